@@ -1,0 +1,43 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+cmake_minimum_required(VERSION 3.25)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_LIST_DIR}/cmake")
+include(Ccache)
+
+project(Quadrobot VERSION 0.1.0
+    DESCRIPTION "Multifunctional user interface for people with severe motor disabilities"
+    LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(QUADROBOT_WERROR "Treat warnings as errors" OFF)
+option(QUADROBOT_BUILD_TESTS "Build the test suite" ON)
+set(QUADROBOT_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "The shared real-data folder (Middlebury, PCL clouds, device streams, corpus)")
+
+include(GNUInstallDirs)
+include(Warnings)
+include(Sanitizers)
+include(Dependencies)
+
+# Everything lands in one bin/ and one plugin folder so the app finds its plugins in the
+# build tree exactly as it does after install.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
+set(QUADROBOT_PLUGIN_OUTPUT_DIR "${PROJECT_BINARY_DIR}/lib/quadrobot/plugins")
+set(QUADROBOT_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/quadrobot/plugins")
+
+if(QUADROBOT_BUILD_TESTS)
+    enable_testing()
+    include(Testing)
+endif()
+
+add_subdirectory(vision)
+
+if(QUADROBOT_BUILD_TESTS)
+    add_subdirectory(tests)
+endif()

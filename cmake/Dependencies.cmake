@@ -1,0 +1,8 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Every dependency comes from a Debian 12 package (scripts/debian-packages.txt) via find_package.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Qml Quick QuickTest SerialPort Network Test Svg)
+find_package(spdlog REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
