@@ -23,6 +23,7 @@ include(GNUInstallDirs)
 include(Warnings)
 include(Sanitizers)
 include(Dependencies)
+include(Plugins)
 
 # Everything lands in one bin/ and one plugin folder so the app finds its plugins in the
 # build tree exactly as it does after install.
@@ -36,7 +37,9 @@ if(QUADROBOT_BUILD_TESTS)
     include(Testing)
 endif()
 
+add_subdirectory(app)
 add_subdirectory(vision)
+add_subdirectory(plugins)
 
 if(QUADROBOT_BUILD_TESTS)
     add_subdirectory(tests)

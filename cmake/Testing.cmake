@@ -11,7 +11,8 @@ function(quadrobot_add_gtest name)
     target_compile_definitions(${name} PRIVATE
         QUADROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         QUADROBOT_SHARED_DATA_DIR="${QUADROBOT_SHARED_DATA_DIR}"
-        QUADROBOT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+        QUADROBOT_BINARY_DIR="${PROJECT_BINARY_DIR}"
+        QUADROBOT_PLUGIN_DIR="${QUADROBOT_PLUGIN_OUTPUT_DIR}")
     gtest_discover_tests(${name}
         PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300
         DISCOVERY_TIMEOUT 60)
