@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "quadrobot/core/config.h"
+#include "quadrobot/core/handlermanager.h"
+#include "quadrobot/core/navigator.h"
+#include "quadrobot/core/plugincatalog.h"
+#include "quadrobot/core/sessionlog.h"
+
+#include <QObject>
+#include <QStringList>
+#include <QVariantMap>
+
+#include <memory>
+
+namespace quadrobot {
+
+/// Builds a whole Quadrobot run from a configuration file: session log, plugins, handlers,
+/// fuser, screens. The executable only adds a QML engine and a window. What went wrong is
+/// kept as user-facing messages (problems(), alert) and never stops the start: a broken
+/// configuration falls back to AppConfig::safeDefault().
+class Application : public QObject {
+    Q_OBJECT
+    Q_PROPERTY(QObject *navigator READ navigatorObject CONSTANT)
+    Q_PROPERTY(QObject *log READ logObject CONSTANT)
+    Q_PROPERTY(QVariantMap style READ style CONSTANT)
+    Q_PROPERTY(QString alert READ alert NOTIFY alertChanged)
+    Q_PROPERTY(QStringList problems READ problems NOTIFY alertChanged)
+public:
+    struct Options {
+        QString configPath;
+        QString startScreen; ///< overrides the configured start screen
+        QString logDir;      ///< overrides the configured log folder
+        QStringList pluginDirs; ///< empty: PluginCatalog::defaultDirectories()
+    };
+
+    explicit Application(Options options, QObject *parent = nullptr);
+    ~Application() override;
+
+    /// Loads everything and shows the start screen. Returns false only if not even the safe
+    /// configuration can show a screen (then *fatal says why).
+    bool start(QString *fatal);
+
+    const AppConfig &config() const { return m_config; }
+    bool usingSafeConfig() const { return m_safe; }
+    HandlerManager *handlers() const { return m_handlers.get(); }
+    Navigator *navigator() const { return m_navigator.get(); }
+    SessionLog *sessionLog() const { return m_log.get(); }
+    PluginCatalog *catalog() const { return m_catalog.get(); }
+
+    QObject *navigatorObject() const { return m_navigator.get(); }
+    QObject *logObject() const { return m_log.get(); }
+    QVariantMap style() const;
+    /// The large message shown over every screen (device lost, configuration problem).
+    QString alert() const;
+    QStringList problems() const { return m_problems; }
+
+signals:
+    void alertChanged();
+
+private:
+    void addProblem(const QString &message);
+    void onDeviceHealth(const QString &id, DeviceHealth health, const QString &message);
+
+    Options m_options;
+    AppConfig m_config;
+    bool m_safe = false;
+    std::unique_ptr<SessionLog> m_log;
+    std::unique_ptr<PluginCatalog> m_catalog;
+    std::unique_ptr<HandlerManager> m_handlers;
+    std::unique_ptr<Navigator> m_navigator;
+    QStringList m_problems;
+    QMap<QString, QString> m_deviceAlerts; ///< instance id -> message, while unhealthy
+};
+
+} // namespace quadrobot

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "quadrobot/core/xmltree.h"
+
+#include <QList>
+#include <QMap>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+namespace quadrobot {
+
+/// One configured plugin instance: <handler plugin="AutoScroll" id="scan"><param .../></handler>
+struct PluginInstanceConfig {
+    QString plugin;                ///< plugin name from its metadata ("AutoScroll")
+    QString id;                    ///< instance id, unique among handlers ("scan")
+    bool enabled = true;
+    QMap<QString, QString> params; ///< <param name="interval" value="1500"/>
+    SourceLocation where;
+};
+
+/// One screen: <screen id="main" type="ItemSelector" list="lists/main.xml"/>. Every attribute
+/// is kept in `properties`, so a screen type reads its own options without a core change.
+struct ScreenConfig {
+    QString id;
+    QString type;
+    QMap<QString, QString> properties;
+    SourceLocation where;
+    /// A path-like property resolved against the configuration file's folder.
+    QString path(const QString &key, const QString &baseDir) const;
+};
+
+struct StyleConfig {
+    QString theme = QStringLiteral("default"); ///< "default" or "high-contrast"
+    int fontSize = 40;                         ///< px, item labels
+    QString highlightColor = QStringLiteral("#ffd400");
+    int highlightWidth = 12;                   ///< px, border of the current item
+    bool fullScreen = true;
+};
+
+struct LoggingConfig {
+    QString dir;                               ///< empty: the per-user data folder
+    QString level = QStringLiteral("info");    ///< lowest level written to the session log
+    QStringList viewerTypes{QStringLiteral("warning"), QStringLiteral("error"),
+                            QStringLiteral("critical")}; ///< shown to the patient
+    bool viewerVisible = true;
+};
+
+/// The typed main configuration (docs/configuration.md).
+struct AppConfig {
+    QString path;    ///< the file it came from (empty for the built-in safe configuration)
+    QString baseDir; ///< relative paths in the file are resolved against this folder
+    QList<PluginInstanceConfig> handlers;
+    PluginInstanceConfig fuser;
+    std::optional<PluginInstanceConfig> textHandler;
+    QList<ScreenConfig> screens;
+    QString startScreen;
+    StyleConfig style;
+    LoggingConfig logging;
+
+    const ScreenConfig *screen(const QString &id) const;
+
+    /// KeySwitch (Space select, Right/Left forward/back) + AutoScroll on a Yes/No screen: what
+    /// the app runs when the configured file cannot be used, so the patient is never left
+    /// without a working input.
+    static AppConfig safeDefault();
+};
+
+struct ConfigLoadResult {
+    std::optional<AppConfig> config; ///< set when the file is usable (possibly with warnings)
+    QList<ConfigError> errors;       ///< why it is not usable
+    QList<ConfigError> warnings;     ///< usable, but something was ignored or defaulted
+    std::optional<XmlDocument> document; ///< the parsed tree, for writing back losslessly
+};
+
+/// Reads and validates the main configuration file.
+ConfigLoadResult loadAppConfig(const QString &path);
+/// Validates an already parsed tree (Settings uses this before saving).
+ConfigLoadResult validateAppConfig(XmlDocument document, const QString &path);
+
+/// One entry of an item list. Nested <item> elements make a sub-list (hierarchical lists).
+struct ListItem {
+    QString name;
+    QString image;   ///< absolute file path or empty
+    QString next;    ///< screen id to show when selected, or empty
+    QString say;     ///< text to speak / log instead of the name, or empty
+    bool isBack = false; ///< the Back entry of a sub-list (added by the loader)
+    QList<ListItem> children;
+    QMap<QString, QString> properties; ///< every attribute (x, y, width, height for CustomList)
+    SourceLocation where;
+};
+
+struct ItemList {
+    QString title;
+    int rows = 0;    ///< 0: computed from the item count
+    int columns = 0; ///< 0: computed from the item count
+    QString background; ///< absolute image path (CustomList)
+    QList<ListItem> items;
+};
+
+struct ListLoadResult {
+    std::optional<ItemList> list;
+    QList<ConfigError> errors;
+    QList<ConfigError> warnings;
+};
+
+/// Reads an item list file. Sub-lists get a "Back" entry at their end.
+ListLoadResult loadItemList(const QString &path);
+
+} // namespace quadrobot

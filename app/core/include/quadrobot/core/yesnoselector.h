@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "quadrobot/core/screen.h"
+
+#include <QStringList>
+
+namespace quadrobot {
+
+/// Thesis 3.5.12: two halves, Yes and No. moveForward/moveBackward toggle; selectCurrent
+/// shows the answer on the whole screen and records it; the next command of any kind returns
+/// to the question (the next question of `questions`, if several are configured) or, when
+/// `next` is set, to that screen.
+///   <screen id="yesno" type="YesNoSelector" questions="Are you in pain?|Are you thirsty?"
+///           next="main"/>
+class YesNoScreen : public Screen {
+    Q_OBJECT
+    Q_PROPERTY(QString question READ question NOTIFY questionChanged)
+    Q_PROPERTY(bool answered READ answered NOTIFY answeredChanged)
+    Q_PROPERTY(QString answer READ answer NOTIFY answeredChanged)
+public:
+    explicit YesNoScreen(const ScreenConfig &config, QObject *parent = nullptr);
+
+    QString question() const;
+    bool answered() const { return m_answered; }
+    QString answer() const { return m_answered ? itemName(currentIndex()) : QString(); }
+
+    int count() const override { return 2; }
+    QString itemName(int index) const override;
+    QUrl viewSource() const override;
+    void shown() override;
+
+public slots:
+    void moveForward() override;
+    void moveBackward() override;
+    void selectCurrent() override;
+    void cursorCoordinates(QPointF point) override;
+
+signals:
+    void questionChanged();
+    void answeredChanged();
+
+protected:
+    void activate(int index) override;
+    QJsonObject eventContext() const override;
+
+private:
+    /// Leaves the full-screen answer; true if it did (the command is then used up).
+    bool dismissAnswer();
+
+    QStringList m_questions;
+    int m_question = 0;
+    bool m_answered = false;
+};
+
+} // namespace quadrobot

@@ -1,0 +1,187 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "quadrobot/core/handlermanager.h"
+
+#include "quadrobot/plugin/eventlog.h"
+#include "quadrobot/plugin/log.h"
+
+#include <QDir>
+#include <QJsonObject>
+#include <QMetaMethod>
+
+namespace quadrobot {
+namespace {
+
+/// Used when the configured fuser cannot be created: the patient keeps a working input.
+class ForwardingFuser : public IFuser {
+public:
+    using IFuser::IFuser;
+
+protected:
+    void fuse(IControlHandler *source, const Command &command) override {
+        forward(source, command);
+    }
+};
+
+QJsonObject commandFields(IControlHandler *source, const Command &command) {
+    QJsonObject f{{QStringLiteral("device"), source ? source->instanceId() : QString()},
+                  {QStringLiteral("command"), commandName(command.type)}};
+    if (source)
+        f.insert(QStringLiteral("plugin"), source->property("quadrobotPlugin").toString());
+    if (command.type == CommandType::CursorCoordinates) {
+        f.insert(QStringLiteral("x"), command.point.x());
+        f.insert(QStringLiteral("y"), command.point.y());
+    }
+    return f;
+}
+
+/// File parameters are written relative to the configuration file, like list paths.
+PluginInstanceConfig withResolvedFiles(const PluginCatalog &catalog, PluginInstanceConfig config,
+                                       const QString &baseDir) {
+    const PluginInfo *info = catalog.find(config.plugin);
+    if (!info || baseDir.isEmpty())
+        return config;
+    for (const auto &spec : info->parameters.specs()) {
+        if (spec.type != ParameterSpec::Type::File)
+            continue;
+        auto it = config.params.find(spec.name);
+        if (it != config.params.end() && !it->isEmpty() && QDir::isRelativePath(*it))
+            *it = QDir::cleanPath(QDir(baseDir).absoluteFilePath(*it));
+    }
+    return config;
+}
+
+} // namespace
+
+HandlerManager::HandlerManager(PluginCatalog *catalog, QObject *parent)
+    : QObject(parent), m_catalog(catalog) {}
+
+HandlerManager::~HandlerManager() {
+    connectGUI(nullptr);
+    // The fuser holds connections to the handlers; it goes first.
+    m_fuser.reset();
+    m_handlers.clear();
+}
+
+HandlerManager::Report HandlerManager::loadHandlers(const AppConfig &config) {
+    Report report;
+    auto log = log::get("core.handlers");
+    for (const auto &hc : config.handlers) {
+        if (!hc.enabled) {
+            log->info("handler {} ({}) is disabled in the configuration", hc.id.toStdString(),
+                      hc.plugin.toStdString());
+            continue;
+        }
+        auto created = m_catalog->createHandler(withResolvedFiles(*m_catalog, hc, config.baseDir));
+        for (const QString &w : created.warnings)
+            report.warnings.append(QStringLiteral("%1 (\"%2\"): %3").arg(hc.plugin, hc.id, w));
+        if (created.error) {
+            log->error("handler skipped: {}", created.error->toString().toStdString());
+            EventLog::record(QStringLiteral("plugin_failed"),
+                             {{QStringLiteral("device"), hc.id},
+                              {QStringLiteral("plugin"), hc.plugin},
+                              {QStringLiteral("reason"), PluginError::kindName(created.error->kind)},
+                              {QStringLiteral("message"), created.error->message}});
+            report.errors.append(*created.error);
+            continue;
+        }
+        adopt(static_cast<IControlHandler *>(created.object), hc.plugin);
+        log->info("handler {} ({}) created", hc.id.toStdString(), hc.plugin.toStdString());
+    }
+
+    auto created = m_catalog->createFuser(config.fuser);
+    if (created.error) {
+        log->error("fuser {} unavailable, forwarding every command instead: {}",
+                   config.fuser.plugin.toStdString(), created.error->toString().toStdString());
+        report.errors.append(*created.error);
+        setFuser(new ForwardingFuser);
+    } else {
+        setFuser(static_cast<IFuser *>(created.object));
+        log->info("fuser {} created", config.fuser.plugin.toStdString());
+    }
+    for (const auto &h : m_handlers)
+        m_fuser->addHandler(h.get());
+    return report;
+}
+
+void HandlerManager::adopt(IControlHandler *handler, const QString &plugin) {
+    handler->setProperty("quadrobotPlugin", plugin);
+    const QString id = handler->instanceId();
+    connect(handler, &IControlHandler::healthChanged, this,
+            [this, id, plugin](DeviceHealth health, const QString &message) {
+                EventLog::record(QStringLiteral("device_health"),
+                                 {{QStringLiteral("device"), id},
+                                  {QStringLiteral("plugin"), plugin},
+                                  {QStringLiteral("health"), healthName(health)},
+                                  {QStringLiteral("message"), message}});
+                auto log = log::get("core.handlers");
+                const auto level = health == DeviceHealth::Connected ? spdlog::level::info
+                                                                     : spdlog::level::warn;
+                log->log(level, "{}: {}{}{}", id.toStdString(), healthName(health).toStdString(),
+                         message.isEmpty() ? "" : " - ", message.toStdString());
+                emit deviceHealthChanged(id, health, message);
+            });
+    m_handlers.emplace_back(handler);
+}
+
+void HandlerManager::setFuser(IFuser *fuser) {
+    m_fuser.reset(fuser);
+    connect(fuser, &IFuser::commandReceived, this,
+            [](IControlHandler *source, const Command &command) {
+                EventLog::record(QStringLiteral("command_received"), commandFields(source, command));
+            });
+    connect(fuser, &IFuser::commandForwarded, this,
+            [this](IControlHandler *source, const Command &command) {
+                EventLog::record(QStringLiteral("command_forwarded"),
+                                 commandFields(source, command));
+                for (const auto &h : m_handlers)
+                    h->onCommandForwarded(command);
+            });
+    connect(fuser, &IFuser::commandSuppressed, this,
+            [](IControlHandler *source, const Command &command, const QString &reason) {
+                QJsonObject f = commandFields(source, command);
+                f.insert(QStringLiteral("reason"), reason);
+                EventLog::record(QStringLiteral("command_suppressed"), f);
+            });
+}
+
+void HandlerManager::startAll() {
+    for (const auto &h : m_handlers)
+        h->start();
+}
+
+void HandlerManager::connectGUI(QObject *screen) {
+    for (const auto &c : m_guiConnections)
+        disconnect(c);
+    m_guiConnections.clear();
+    m_gui = screen;
+    if (!screen || !m_fuser)
+        return;
+    // Connected by signature so any QObject with these slots can be a screen, C++ or QML.
+    const QMetaObject *fm = m_fuser->metaObject();
+    const QMetaObject *sm = screen->metaObject();
+    for (const char *sig : {"moveForward()", "moveBackward()", "selectCurrent()",
+                            "cursorCoordinates(QPointF)"}) {
+        const int slot = sm->indexOfMethod(sig);
+        if (slot < 0)
+            continue;
+        const QMetaMethod signal = fm->method(fm->indexOfSignal(sig));
+        m_guiConnections.append(connect(m_fuser.get(), signal, screen, sm->method(slot)));
+    }
+}
+
+QList<IControlHandler *> HandlerManager::handlers() const {
+    QList<IControlHandler *> list;
+    for (const auto &h : m_handlers)
+        list.append(h.get());
+    return list;
+}
+
+IControlHandler *HandlerManager::handler(const QString &instanceId) const {
+    for (const auto &h : m_handlers) {
+        if (h->instanceId() == instanceId)
+            return h.get();
+    }
+    return nullptr;
+}
+
+} // namespace quadrobot

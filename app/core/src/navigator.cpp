@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "quadrobot/core/navigator.h"
+
+#include "quadrobot/core/handlermanager.h"
+#include "quadrobot/plugin/eventlog.h"
+#include "quadrobot/plugin/log.h"
+
+#include <QJsonObject>
+
+namespace quadrobot {
+
+Navigator::Navigator(HandlerManager *handlers, QObject *parent)
+    : QObject(parent), m_handlers(handlers) {}
+
+Navigator::~Navigator() {
+    if (m_handlers)
+        m_handlers->connectGUI(nullptr);
+}
+
+QStringList Navigator::createScreens(const AppConfig &config) {
+    QStringList problems;
+    for (const auto &sc : config.screens) {
+        QString error;
+        auto screen = ScreenRegistry::create(sc, config, &error);
+        if (!screen) {
+            problems.append(error);
+            log::get("core.screens")->error("screen {} skipped: {}", sc.id.toStdString(),
+                                            error.toStdString());
+            continue;
+        }
+        connect(screen.get(), &Screen::navigateTo, this, [this](const QString &id) {
+            QString why;
+            if (!show(id, &why))
+                emit navigationFailed(why);
+        });
+        m_screens[sc.id] = std::move(screen);
+    }
+    return problems;
+}
+
+bool Navigator::show(const QString &requested, QString *error) {
+    QString id = requested;
+    if (id == QLatin1String("@back")) {
+        if (m_history.size() < 2) {
+            if (error)
+                *error = QStringLiteral("there is no previous screen to go back to");
+            return false;
+        }
+        m_history.removeLast();
+        id = m_history.takeLast();
+    }
+    Screen *next = screen(id);
+    if (!next) {
+        if (error)
+            *error = QStringLiteral("there is no screen \"%1\" (configured: %2)")
+                         .arg(id, screenIds().join(QStringLiteral(", ")));
+        log::get("core.screens")->error("cannot show screen {}: not configured", id.toStdString());
+        return false;
+    }
+    m_current = next;
+    m_history.append(id);
+    if (m_history.size() > 32)
+        m_history.removeFirst();
+    next->shown();
+    if (m_handlers)
+        m_handlers->connectGUI(next);
+    EventLog::record(QStringLiteral("screen_shown"),
+                     {{QStringLiteral("screen"), id},
+                      {QStringLiteral("screen_type"), next->screenType()},
+                      {QStringLiteral("item"), next->currentName()}});
+    emit currentScreenChanged();
+    return true;
+}
+
+Screen *Navigator::screen(const QString &id) const {
+    auto it = m_screens.find(id);
+    return it == m_screens.end() ? nullptr : it->second.get();
+}
+
+QStringList Navigator::screenIds() const {
+    QStringList ids;
+    for (const auto &[id, s] : m_screens)
+        ids.append(id);
+    return ids;
+}
+
+QUrl Navigator::currentView() const { return m_current ? m_current->viewSource() : QUrl(); }
+
+} // namespace quadrobot

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "quadrobot/core/yesnoselector.h"
+
+#include "quadrobot/plugin/eventlog.h"
+
+#include <QJsonObject>
+
+namespace quadrobot {
+
+YesNoScreen::YesNoScreen(const ScreenConfig &config, QObject *parent) : Screen(config, parent) {
+    m_questions = config.properties.value(QStringLiteral("questions"))
+                      .split(QLatin1Char('|'), Qt::SkipEmptyParts);
+    for (QString &q : m_questions)
+        q = q.trimmed();
+}
+
+QString YesNoScreen::question() const {
+    return m_questions.isEmpty() ? QString() : m_questions.at(m_question % m_questions.size());
+}
+
+QString YesNoScreen::itemName(int index) const {
+    return index == 0 ? QStringLiteral("Yes") : QStringLiteral("No");
+}
+
+QUrl YesNoScreen::viewSource() const { return QUrl(QStringLiteral("qrc:/qml/YesNoSelector.qml")); }
+
+void YesNoScreen::shown() {
+    m_answered = false;
+    m_question = 0;
+    resetCurrent(0);
+    emit answeredChanged();
+    emit questionChanged();
+}
+
+QJsonObject YesNoScreen::eventContext() const {
+    QJsonObject f;
+    if (!question().isEmpty())
+        f.insert(QStringLiteral("question"), question());
+    return f;
+}
+
+bool YesNoScreen::dismissAnswer() {
+    if (!m_answered)
+        return false;
+    m_answered = false;
+    emit answeredChanged();
+    const QString next = config().properties.value(QStringLiteral("next"));
+    if (!next.isEmpty()) {
+        emit navigateTo(next);
+        return true;
+    }
+    if (!m_questions.isEmpty()) {
+        m_question = (m_question + 1) % static_cast<int>(m_questions.size());
+        emit questionChanged();
+    }
+    resetCurrent(0);
+    return true;
+}
+
+void YesNoScreen::moveForward() {
+    if (!dismissAnswer())
+        Screen::moveForward();
+}
+
+void YesNoScreen::moveBackward() {
+    if (!dismissAnswer())
+        Screen::moveBackward();
+}
+
+void YesNoScreen::selectCurrent() {
+    if (!dismissAnswer())
+        Screen::selectCurrent();
+}
+
+void YesNoScreen::cursorCoordinates(QPointF point) {
+    // Gaze moving over the answer must not dismiss it; only discrete commands do.
+    if (!m_answered)
+        Screen::cursorCoordinates(point);
+}
+
+void YesNoScreen::activate(int index) {
+    m_answered = true;
+    QJsonObject f = eventContext();
+    f.insert(QStringLiteral("screen"), screenId());
+    f.insert(QStringLiteral("answer"), itemName(index));
+    EventLog::record(QStringLiteral("answer"), f);
+    emit answeredChanged();
+}
+
+namespace {
+const bool kRegistered = ScreenRegistry::registerType(
+    QStringLiteral("YesNoSelector"),
+    [](const ScreenConfig &config, const AppConfig &, QString *) -> std::unique_ptr<Screen> {
+        return std::make_unique<YesNoScreen>(config);
+    });
+} // namespace
+
+} // namespace quadrobot

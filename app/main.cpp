@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// quadrobot [--config FILE] [--screen ID] [--log-dir DIR] [--screenshots DIR]
+//           [--duration SECONDS] [--version]
+#include "quadrobot/core/application.h"
+#include "quadrobot/core/screenshots.h"
+
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFileInfo>
+#include <QGuiApplication>
+#include <QQmlApplicationEngine>
+#include <QQmlContext>
+#include <QQuickWindow>
+#include <QTimer>
+
+#include <cstdio>
+#include <memory>
+
+namespace {
+
+QString defaultConfig() {
+    const QString installed = QDir::cleanPath(QCoreApplication::applicationDirPath() +
+                                              QStringLiteral("/../share/quadrobot/config/quadrobot.xml"));
+    if (QFileInfo::exists(installed))
+        return installed;
+    return QStringLiteral(QUADROBOT_DEFAULT_CONFIG);
+}
+
+} // namespace
+
+int main(int argc, char *argv[]) {
+    QGuiApplication app(argc, argv);
+    QGuiApplication::setApplicationName(QStringLiteral("quadrobot"));
+    QGuiApplication::setApplicationVersion(QStringLiteral(QUADROBOT_VERSION));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        QStringLiteral("Quadrobot: a multifunctional user interface for assistive devices"));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    const QCommandLineOption configOpt({QStringLiteral("c"), QStringLiteral("config")},
+                                       QStringLiteral("Main configuration file."),
+                                       QStringLiteral("FILE"), defaultConfig());
+    const QCommandLineOption screenOpt(QStringLiteral("screen"),
+                                       QStringLiteral("Screen id to start on."), QStringLiteral("ID"));
+    const QCommandLineOption logOpt(QStringLiteral("log-dir"),
+                                    QStringLiteral("Folder for the session log and event stream."),
+                                    QStringLiteral("DIR"));
+    const QCommandLineOption shotOpt(QStringLiteral("screenshots"),
+                                     QStringLiteral("Save a PNG after every screen change and "
+                                                    "selection into DIR."),
+                                     QStringLiteral("DIR"));
+    const QCommandLineOption durationOpt(QStringLiteral("duration"),
+                                         QStringLiteral("Quit after SECONDS (demos, tests)."),
+                                         QStringLiteral("SECONDS"));
+    parser.addOptions({configOpt, screenOpt, logOpt, shotOpt, durationOpt});
+    parser.process(app);
+
+    quadrobot::Application::Options options;
+    options.configPath = parser.value(configOpt);
+    options.startScreen = parser.value(screenOpt);
+    options.logDir = parser.value(logOpt);
+    auto quadrobot = std::make_unique<quadrobot::Application>(options);
+    QString fatal;
+    if (!quadrobot->start(&fatal)) {
+        std::fprintf(stderr, "quadrobot: %s\n", qPrintable(fatal));
+        return 1;
+    }
+
+    QQmlApplicationEngine engine;
+    engine.rootContext()->setContextProperty(QStringLiteral("quadrobot"), quadrobot.get());
+    engine.load(QUrl(QStringLiteral("qrc:/qml/Main.qml")));
+    if (engine.rootObjects().isEmpty()) {
+        std::fprintf(stderr, "quadrobot: the main window could not be created\n");
+        return 1;
+    }
+    auto *window = qobject_cast<QQuickWindow *>(engine.rootObjects().constFirst());
+
+    std::unique_ptr<quadrobot::ScreenshotRecorder> screenshots;
+    if (parser.isSet(shotOpt) && window)
+        screenshots = std::make_unique<quadrobot::ScreenshotRecorder>(window, parser.value(shotOpt));
+    if (window) {
+        const auto geometry = [window, q = quadrobot.get()] {
+            for (auto *h : q->handlers()->handlers())
+                h->setScreenGeometry(QRectF(window->position(), window->size()));
+        };
+        QObject::connect(window, &QWindow::widthChanged, geometry);
+        QObject::connect(window, &QWindow::heightChanged, geometry);
+        geometry();
+    }
+
+    if (parser.isSet(durationOpt)) {
+        const double seconds = parser.value(durationOpt).toDouble();
+        QTimer::singleShot(static_cast<int>(seconds * 1000), &app, &QCoreApplication::quit);
+    }
+    std::fprintf(stderr, "quadrobot: session log %s\nquadrobot: event stream %s\n",
+                 qPrintable(quadrobot->sessionLog()->logPath()),
+                 qPrintable(quadrobot->sessionLog()->eventPath()));
+    const int rc = QGuiApplication::exec();
+    // Destroy the view before the screens it binds to.
+    screenshots.reset();
+    engine.clearComponentCache();
+    return rc;
+}

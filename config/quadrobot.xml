@@ -1,0 +1,27 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Quadrobot default configuration (docs/configuration.md).
+     Switch keys: Space/Return select, Right/Down/Tab forward, Left/Up back;
+     auto-scan moves the highlight every 1.5 s and restarts after every selection. -->
+<quadrobot version="1">
+    <logging level="info" viewer="warning,error,critical" viewerVisible="true"/>
+    <style theme="default" fontSize="44" highlightColor="#ffd400" highlightWidth="14"
+           fullScreen="true"/>
+    <handlers>
+        <handler plugin="KeySwitch" id="keyboard">
+            <param name="selectKeys" value="Space,Return,Enter"/>
+            <param name="forwardKeys" value="Right,Down,Tab"/>
+            <param name="backwardKeys" value="Left,Up"/>
+        </handler>
+        <handler plugin="AutoScroll" id="autoscroll">
+            <param name="interval" value="1500"/>
+            <param name="firstItemExtra" value="500"/>
+        </handler>
+    </handlers>
+    <fuser plugin="NaiveFuser"/>
+    <screens start="main">
+        <screen id="main" type="ItemSelector" list="lists/main.xml"/>
+        <screen id="confirm" type="YesNoSelector" questions="Is that what you want?" next="main"/>
+        <screen id="yesno" type="YesNoSelector"
+                questions="Are you in pain?|Are you thirsty?|Are you comfortable?"/>
+    </screens>
+</quadrobot>

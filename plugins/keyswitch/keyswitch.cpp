@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "keyswitch.h"
+
+#include <QCoreApplication>
+#include <QKeyEvent>
+#include <QKeySequence>
+#include <QMouseEvent>
+#include <QWindow>
+
+namespace quadrobot::plugins {
+namespace {
+// Mouse buttons share the debounce table with keys; offset them out of Qt's key range.
+constexpr int kButtonBase = 0x7f000000;
+} // namespace
+
+QList<int> KeySwitch::parseKeys(const QString &names, QString *error) {
+    QList<int> keys;
+    for (const QString &raw : names.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+        const QString name = raw.trimmed();
+        const QKeySequence seq = QKeySequence::fromString(name, QKeySequence::PortableText);
+        if (seq.isEmpty() || seq[0].key() == Qt::Key_unknown) {
+            *error = QStringLiteral("\"%1\" is not a key name (examples: Space, Return, Right, F1, A)")
+                         .arg(name);
+            return {};
+        }
+        keys.append(seq[0].key());
+    }
+    return keys;
+}
+
+Qt::MouseButton KeySwitch::parseButton(const QString &name) {
+    if (name == QLatin1String("left"))
+        return Qt::LeftButton;
+    if (name == QLatin1String("right"))
+        return Qt::RightButton;
+    if (name == QLatin1String("middle"))
+        return Qt::MiddleButton;
+    return Qt::NoButton;
+}
+
+KeySwitch::KeySwitch(Params params, QObject *parent) : IControlHandler(parent), m_params(params) {}
+
+KeySwitch::~KeySwitch() {
+    if (m_filtering && QCoreApplication::instance())
+        QCoreApplication::instance()->removeEventFilter(this);
+}
+
+void KeySwitch::start() {
+    if (auto *app = QCoreApplication::instance()) {
+        app->installEventFilter(this);
+        m_filtering = true;
+    }
+    setHealth(DeviceHealth::Connected, {});
+}
+
+bool KeySwitch::fire(int switchId, CommandType type) {
+    auto it = m_lastPress.find(switchId);
+    if (it != m_lastPress.end() && it->isValid() && it->elapsed() < m_params.debounceMs)
+        return false;
+    m_lastPress[switchId].start();
+    emitCommand({type, {}});
+    return true;
+}
+
+bool KeySwitch::handleKey(int key, bool autoRepeat) {
+    if (autoRepeat)
+        return false; // a held key is one press, not a stream of them
+    if (m_params.forwardKeys.contains(key))
+        return fire(key, CommandType::MoveForward);
+    if (m_params.backwardKeys.contains(key))
+        return fire(key, CommandType::MoveBackward);
+    if (m_params.selectKeys.contains(key))
+        return fire(key, CommandType::SelectCurrent);
+    return false;
+}
+
+bool KeySwitch::handleButton(Qt::MouseButton button) {
+    if (button == Qt::NoButton)
+        return false;
+    if (button == m_params.forwardButton)
+        return fire(kButtonBase + static_cast<int>(button), CommandType::MoveForward);
+    if (button == m_params.selectButton)
+        return fire(kButtonBase + static_cast<int>(button), CommandType::SelectCurrent);
+    return false;
+}
+
+bool KeySwitch::eventFilter(QObject *watched, QEvent *event) {
+    // Events reach the filter once per receiver in the delivery chain (window, item...);
+    // only the window's copy counts, or one press would fire several commands.
+    if (!qobject_cast<QWindow *>(watched))
+        return false;
+    if (event->type() == QEvent::KeyPress) {
+        auto *ke = static_cast<QKeyEvent *>(event);
+        handleKey(ke->key(), ke->isAutoRepeat());
+    } else if (event->type() == QEvent::MouseButtonPress) {
+        handleButton(static_cast<QMouseEvent *>(event)->button());
+    }
+    return false;
+}
+
+} // namespace quadrobot::plugins

@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Thesis 3.5.13: a grid of equal cells; the current one has a thick highlight border.
+// The logic (navigation, sub-lists, next screen) lives in ItemSelectorScreen (C++).
+import QtQuick
+
+Item {
+    id: root
+    property QtObject screen: null
+    readonly property var style: typeof quadrobot !== "undefined" ? quadrobot.style
+        : ({ fontSize: 40, highlightColor: "#ffd400", highlightWidth: 12, cell: "#f4f1e8",
+             cellText: "#101418", currentCell: "#fff3b0", text: "#f4f1e8" })
+    readonly property int currentIndex: screen ? screen.currentIndex : -1
+    property alias grid: grid
+
+    Text {
+        id: titleText
+        anchors { left: parent.left; right: parent.right; top: parent.top; margins: 8 }
+        height: text.length > 0 ? implicitHeight : 0
+        text: root.screen ? root.screen.title : ""
+        color: root.style.text
+        font.pixelSize: root.style.fontSize
+        font.bold: true
+        horizontalAlignment: Text.AlignHCenter
+    }
+
+    GridView {
+        id: grid
+        objectName: "grid"
+        anchors { left: parent.left; right: parent.right; top: titleText.bottom; bottom: parent.bottom }
+        interactive: false
+        model: root.screen ? root.screen.model : null
+        readonly property int columns: root.screen ? Math.max(1, root.screen.columns) : 1
+        readonly property int rows: root.screen ? Math.max(1, root.screen.rows) : 1
+        cellWidth: Math.floor(width / columns)
+        cellHeight: Math.floor(height / rows)
+        currentIndex: root.currentIndex
+
+        delegate: Item {
+            id: cell
+            width: grid.cellWidth
+            height: grid.cellHeight
+            readonly property bool isCurrent: index === root.currentIndex
+            objectName: "cell" + index
+
+            Rectangle {
+                anchors.fill: parent
+                anchors.margins: 6
+                radius: 10
+                color: cell.isCurrent ? root.style.currentCell : root.style.cell
+                border.color: cell.isCurrent ? root.style.highlightColor : "#5b6570"
+                border.width: cell.isCurrent ? root.style.highlightWidth : 2
+
+                Image {
+                    id: picture
+                    anchors { top: parent.top; left: parent.left; right: parent.right
+                              bottom: label.top; margins: parent.border.width + 6 }
+                    source: model.image
+                    fillMode: Image.PreserveAspectFit
+                    sourceSize.height: height
+                    visible: source != ""
+                    asynchronous: false
+                }
+                Text {
+                    id: label
+                    anchors { left: parent.left; right: parent.right; bottom: parent.bottom
+                              margins: parent.border.width + 4 }
+                    height: picture.visible ? implicitHeight : parent.height - 2 * anchors.margins
+                    text: model.isBack ? "\u2190 " + model.name : model.name
+                    color: root.style.cellText
+                    font.pixelSize: root.style.fontSize
+                    font.bold: cell.isCurrent
+                    fontSizeMode: Text.Fit
+                    minimumPixelSize: 12
+                    horizontalAlignment: Text.AlignHCenter
+                    verticalAlignment: Text.AlignVCenter
+                    wrapMode: Text.WordWrap
+                }
+            }
+        }
+    }
+
+    // cursorCoordinates: the item under the point becomes current.
+    Connections {
+        target: root.screen
+        function onCursorMoved(point) {
+            var local = grid.mapFromGlobal(point.x, point.y)
+            var index = grid.indexAt(local.x + grid.contentX, local.y + grid.contentY)
+            if (index >= 0)
+                root.screen.setCurrentIndex(index)
+        }
+    }
+}

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The patient's window: the current screen, the alert banner and the LogViewer status bar.
+import QtQuick
+import QtQuick.Window
+
+Window {
+    id: window
+    width: 1280
+    height: 800
+    visible: true
+    visibility: quadrobot.style.fullScreen ? Window.FullScreen : Window.Windowed
+    title: "Quadrobot"
+    color: quadrobot.style.background
+
+    Loader {
+        id: screenLoader
+        objectName: "screenLoader"
+        anchors { left: parent.left; right: parent.right; top: parent.top; bottom: statusBar.top }
+        source: quadrobot.navigator.currentView
+        onLoaded: item.screen = Qt.binding(function() { return quadrobot.navigator.currentScreen })
+    }
+
+    AlertBanner {
+        anchors { left: parent.left; right: parent.right; bottom: statusBar.top }
+        text: quadrobot.alert
+        fontSize: quadrobot.style.fontSize
+    }
+
+    LogViewer {
+        id: statusBar
+        anchors { left: parent.left; right: parent.right; bottom: parent.bottom }
+        visible: quadrobot.log.viewerVisible
+        height: visible ? quadrobot.style.fontSize * 1.4 : 0
+        message: quadrobot.log.latestMessage
+        type: quadrobot.log.latestType
+        fontSize: quadrobot.style.fontSize * 0.6
+    }
+}
