@@ -15,7 +15,7 @@ Item {
     Text {
         id: titleText
         anchors { left: parent.left; right: parent.right; top: parent.top; margins: 8 }
-        height: text.length > 0 ? implicitHeight : 0
+        visible: text.length > 0
         text: root.screen ? root.screen.title : ""
         color: root.style.text
         font.pixelSize: root.style.fontSize
@@ -26,7 +26,8 @@ Item {
     GridView {
         id: grid
         objectName: "grid"
-        anchors { left: parent.left; right: parent.right; top: titleText.bottom; bottom: parent.bottom }
+        anchors { left: parent.left; right: parent.right; bottom: parent.bottom
+                  top: titleText.visible ? titleText.bottom : parent.top }
         interactive: false
         model: root.screen ? root.screen.model : null
         readonly property int columns: root.screen ? Math.max(1, root.screen.columns) : 1

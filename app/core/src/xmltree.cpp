@@ -141,9 +141,11 @@ std::optional<XmlDocument> XmlDocument::parse(const QByteArray &data, const QStr
             node->kind = XmlNode::Kind::Comment;
             node->text = xml.text().toString();
             node->where = here;
-            // Comments before the root element are kept on the root so they survive too.
+            // Comments outside the root (a header note, a licence) are kept in the prolog.
             if (!stack.empty())
                 stack.back()->children.push_back(std::move(node));
+            else if (!doc.root)
+                doc.prolog.push_back(std::move(node));
             break;
         }
         default:
@@ -200,6 +202,8 @@ QByteArray XmlDocument::serialize() const {
     w.setAutoFormatting(true);
     w.setAutoFormattingIndent(4);
     w.writeStartDocument();
+    for (const auto &c : prolog)
+        writeNode(w, *c);
     if (root)
         writeNode(w, *root);
     w.writeEndDocument();

@@ -62,6 +62,7 @@ public:
 };
 
 struct XmlDocument {
+    std::vector<std::unique_ptr<XmlNode>> prolog; ///< comments before the root element
     std::unique_ptr<XmlNode> root;
 
     /// Parses \a data; on a syntax error returns nullopt and fills *error with the position.

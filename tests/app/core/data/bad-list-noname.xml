@@ -1,0 +1,4 @@
+<list>
+    <item name="A"/>
+    <item next="x"/>
+</list>

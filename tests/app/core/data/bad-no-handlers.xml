@@ -1,0 +1,3 @@
+<quadrobot version="1">
+    <screens><screen id="yes" type="YesNoSelector"/></screens>
+</quadrobot>

@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+quadrobot_add_gtest(app_e2e_test SOURCES app_e2e_test.cpp LIBS Qt6::Core)
+add_dependencies(app_e2e_test quadrobot naivefuser scriptedinput keyswitch autoscroll)

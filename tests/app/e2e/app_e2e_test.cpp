@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// End to end: the real quadrobot executable, offscreen, driven by a ScriptedInput device.
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+const QString kApp = QStringLiteral(QUADROBOT_BINARY_DIR "/bin/quadrobot");
+const QString kLists = QStringLiteral(QUADROBOT_SOURCE_DIR "/config/lists/main.xml");
+
+struct AppRun {
+    int exitCode = -1;
+    QString output;
+    QList<QJsonObject> events;
+    QString sessionLog;
+    QStringList screenshots;
+};
+
+AppRun runApp(const QTemporaryDir &dir, const QString &configText, double seconds,
+           const QStringList &extra = {}) {
+    const QString configPath = dir.filePath(QStringLiteral("quadrobot.xml"));
+    QFile config(configPath);
+    EXPECT_TRUE(config.open(QIODevice::WriteOnly));
+    config.write(configText.toUtf8());
+    config.close();
+    const QString logDir = dir.filePath(QStringLiteral("logs"));
+    QProcess app;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    app.setProcessEnvironment(env);
+    app.setProcessChannelMode(QProcess::MergedChannels);
+    app.start(kApp, QStringList{QStringLiteral("--config"), configPath, QStringLiteral("--log-dir"),
+                                logDir, QStringLiteral("--duration"), QString::number(seconds)} +
+                        extra);
+    AppRun run;
+    EXPECT_TRUE(app.waitForStarted(10000)) << kApp.toStdString();
+    EXPECT_TRUE(app.waitForFinished(static_cast<int>(seconds * 1000) + 30000));
+    run.exitCode = app.exitCode();
+    run.output = QString::fromUtf8(app.readAll());
+    const QDir logs(logDir);
+    for (const QString &name : logs.entryList({QStringLiteral("events-*.jsonl")})) {
+        QFile f(logs.filePath(name));
+        EXPECT_TRUE(f.open(QIODevice::ReadOnly));
+        for (const QByteArray &line : f.readAll().split('\n')) {
+            if (!line.isEmpty())
+                run.events.append(QJsonDocument::fromJson(line).object());
+        }
+    }
+    for (const QString &name : logs.entryList({QStringLiteral("session-*.log")})) {
+        QFile f(logs.filePath(name));
+        EXPECT_TRUE(f.open(QIODevice::ReadOnly));
+        run.sessionLog += QString::fromUtf8(f.readAll());
+    }
+    return run;
+}
+
+QString mainConfig(const QString &commands) {
+    return QStringLiteral(R"(<?xml version="1.0"?>
+<quadrobot version="1">
+    <handlers>
+        <handler plugin="ScriptedInput" id="script">
+            <param name="commands" value="%1"/>
+            <param name="startDelay" value="300"/>
+        </handler>
+    </handlers>
+    <fuser plugin="NaiveFuser"/>
+    <screens start="main">
+        <screen id="main" type="ItemSelector" list="%2"/>
+        <screen id="confirm" type="YesNoSelector" questions="Is that what you want?" next="main"/>
+        <screen id="yesno" type="YesNoSelector"/>
+    </screens>
+</quadrobot>
+)")
+        .arg(commands, kLists);
+}
+
+QList<QJsonObject> ofType(const QList<QJsonObject> &events, const char *type) {
+    QList<QJsonObject> out;
+    for (const auto &e : events) {
+        if (e.value("type").toString() == QLatin1String(type))
+            out.append(e);
+    }
+    return out;
+}
+
+} // namespace
+
+TEST(QuadrobotApp, ScriptedInputSelectsCellTwelveOfTheGridAndAnswersYes) {
+    QTemporaryDir dir;
+    QString commands;
+    for (int i = 0; i < 11; ++i)
+        commands += QStringLiteral("60 moveForward;");
+    commands += QStringLiteral("200 selectCurrent; 300 selectCurrent; 300 moveForward");
+    const AppRun run = runApp(dir, mainConfig(commands), 5.0,
+                           {QStringLiteral("--screenshots"), dir.filePath(QStringLiteral("shots"))});
+    ASSERT_EQ(run.exitCode, 0) << run.output.toStdString();
+
+    // The whole chain, device -> fuser -> screen -> selection -> next screen, in the stream.
+    const auto received = ofType(run.events, "command_received");
+    const auto forwarded = ofType(run.events, "command_forwarded");
+    EXPECT_EQ(received.size(), 14);
+    EXPECT_EQ(forwarded.size(), 14);
+    for (const auto &e : received)
+        EXPECT_EQ(e.value("device").toString(), "script");
+
+    const auto selected = ofType(run.events, "item_selected");
+    ASSERT_EQ(selected.size(), 2) << run.output.toStdString();
+    EXPECT_EQ(selected[0].value("screen").toString(), "main");
+    EXPECT_EQ(selected[0].value("index").toInt(), 11);
+    EXPECT_EQ(selected[0].value("item").toString(), "Call nurse");
+    EXPECT_EQ(selected[1].value("screen").toString(), "confirm");
+    EXPECT_EQ(selected[1].value("item").toString(), "Yes");
+
+    const auto answers = ofType(run.events, "answer");
+    ASSERT_EQ(answers.size(), 1);
+    EXPECT_EQ(answers[0].value("answer").toString(), "Yes");
+    EXPECT_EQ(answers[0].value("question").toString(), "Is that what you want?");
+
+    QStringList screens;
+    for (const auto &e : ofType(run.events, "screen_shown"))
+        screens.append(e.value("screen").toString());
+    EXPECT_EQ(screens, (QStringList{"main", "confirm", "main"}));
+    EXPECT_EQ(ofType(run.events, "item_current").size(), 11 + 0);
+
+    // Events are in causal order with increasing sequence numbers.
+    qint64 seq = 0;
+    for (const auto &e : run.events) {
+        EXPECT_GT(e.value("seq").toInteger(), seq);
+        seq = e.value("seq").toInteger();
+    }
+
+    // The session log has ISO-8601 millisecond timestamps and says what was loaded.
+    static const QRegularExpression iso(QStringLiteral(
+        R"(^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}[+-]\d\d:\d\d \[info\] \[core\.handlers\] handler script \(ScriptedInput\) created$)"),
+        QRegularExpression::MultilineOption);
+    EXPECT_TRUE(iso.match(run.sessionLog).hasMatch()) << run.sessionLog.toStdString();
+
+    // Screenshots were taken of what the patient saw.
+    EXPECT_FALSE(QDir(dir.filePath(QStringLiteral("shots"))).entryList({QStringLiteral("*.png")}).isEmpty());
+}
+
+TEST(QuadrobotApp, BrokenConfigurationFallsBackToTheSafeSetupAndSaysWhere) {
+    QTemporaryDir dir;
+    const AppRun run = runApp(dir, QStringLiteral("<quadrobot version=\"1\">\n  <handlers>\n    <handler plugin=\"KeySwitch\">\n</quadrobot>\n"), 1.5);
+    EXPECT_EQ(run.exitCode, 0) << run.output.toStdString();
+    EXPECT_TRUE(run.sessionLog.contains(QStringLiteral("quadrobot.xml:4:"))) << run.sessionLog.toStdString();
+    EXPECT_TRUE(run.sessionLog.contains(QStringLiteral("built-in safe setup")));
+    ASSERT_EQ(ofType(run.events, "config_fallback").size(), 1);
+    const auto shown = ofType(run.events, "screen_shown");
+    ASSERT_EQ(shown.size(), 1);
+    EXPECT_EQ(shown[0].value("screen_type").toString(), "YesNoSelector");
+    // The file the therapist wrote is untouched.
+    QFile config(dir.filePath(QStringLiteral("quadrobot.xml")));
+    ASSERT_TRUE(config.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(config.readAll().startsWith("<quadrobot version=\"1\">\n  <handlers>"));
+}
+
+TEST(QuadrobotApp, AMissingPluginIsReportedAndTheOtherDevicesWork) {
+    QTemporaryDir dir;
+    QString config = mainConfig(QStringLiteral("50 moveForward; 50 selectCurrent"));
+    config.replace(QStringLiteral("<handlers>"),
+                   QStringLiteral("<handlers>\n        <handler plugin=\"TelepathyHeadset\" id=\"mind\"/>"));
+    const AppRun run = runApp(dir, config, 2.0);
+    EXPECT_EQ(run.exitCode, 0);
+    const auto failed = ofType(run.events, "plugin_failed");
+    ASSERT_EQ(failed.size(), 1);
+    EXPECT_EQ(failed[0].value("device").toString(), "mind");
+    EXPECT_EQ(failed[0].value("reason").toString(), "not_found");
+    EXPECT_TRUE(run.sessionLog.contains(QStringLiteral("TelepathyHeadset")));
+    ASSERT_EQ(ofType(run.events, "item_selected").size(), 1);
+    EXPECT_EQ(ofType(run.events, "item_selected")[0].value("item").toString(), "Food");
+}
