@@ -6,3 +6,8 @@ foreach(dir IN LISTS _plugin_dirs)
         add_subdirectory("${dir}")
     endif()
 endforeach()
+
+# `cmake --build ... --target plugins` builds every plugin (scripts/run.sh).
+get_property(_all_plugins GLOBAL PROPERTY QUADROBOT_PLUGINS)
+add_custom_target(plugins)
+add_dependencies(plugins ${_all_plugins})
