@@ -12,3 +12,10 @@ target_compile_definitions(quadrobot PRIVATE
 install(TARGETS quadrobot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_subdirectory(probe)
+
+# quadrobot-bench: latency, start-up and memory numbers of docs/benchmarks.md.
+add_executable(quadrobot-bench bench/main.cpp)
+set_target_properties(quadrobot-bench PROPERTIES AUTOMOC ON)
+target_link_libraries(quadrobot-bench PRIVATE Quadrobot::core Qt6::Quick Qt6::Qml Quadrobot::warnings)
+target_compile_definitions(quadrobot-bench PRIVATE QUADROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(quadrobot-bench quadrobot plugins)

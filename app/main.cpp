@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // quadrobot [--config FILE] [--screen ID] [--log-dir DIR] [--screenshots DIR]
-//           [--duration SECONDS] [--version]
+//           [--duration SECONDS] [--exit-after-first-frame] [--version]
 #include "quadrobot/core/application.h"
 #include "quadrobot/core/screenshots.h"
+#include "quadrobot/plugin/log.h"
 
 #include <QCommandLineParser>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QGuiApplication>
 #include <QQmlApplicationEngine>
@@ -29,6 +31,8 @@ QString defaultConfig() {
 } // namespace
 
 int main(int argc, char *argv[]) {
+    QElapsedTimer sinceStart;
+    sinceStart.start();
     QGuiApplication app(argc, argv);
     QGuiApplication::setApplicationName(QStringLiteral("quadrobot"));
     QGuiApplication::setApplicationVersion(QStringLiteral(QUADROBOT_VERSION));
@@ -53,7 +57,11 @@ int main(int argc, char *argv[]) {
     const QCommandLineOption durationOpt(QStringLiteral("duration"),
                                          QStringLiteral("Quit after SECONDS (demos, tests)."),
                                          QStringLiteral("SECONDS"));
-    parser.addOptions({configOpt, screenOpt, logOpt, shotOpt, durationOpt});
+    const QCommandLineOption firstFrameOpt(
+        QStringLiteral("exit-after-first-frame"),
+        QStringLiteral("Print the time from start to the first rendered frame and quit "
+                       "(start-up benchmark)."));
+    parser.addOptions({configOpt, screenOpt, logOpt, shotOpt, durationOpt, firstFrameOpt});
     parser.process(app);
 
     quadrobot::Application::Options options;
@@ -89,6 +97,21 @@ int main(int argc, char *argv[]) {
         geometry();
     }
 
+    if (window) {
+        // The start-up time the patient waits for: until the first screen is on the glass.
+        auto conn = std::make_shared<QMetaObject::Connection>();
+        const bool exitAfter = parser.isSet(firstFrameOpt);
+        *conn = QObject::connect(window, &QQuickWindow::frameSwapped, &app, [conn, &sinceStart, exitAfter] {
+            QObject::disconnect(*conn);
+            const qint64 ms = sinceStart.elapsed();
+            quadrobot::log::get("core.app")->info("first frame after {} ms", ms);
+            if (exitAfter) {
+                std::printf("first_frame_ms=%lld\n", static_cast<long long>(ms));
+                std::fflush(stdout);
+                QCoreApplication::quit();
+            }
+        });
+    }
     if (parser.isSet(durationOpt)) {
         const double seconds = parser.value(durationOpt).toDouble();
         QTimer::singleShot(static_cast<int>(seconds * 1000), &app, &QCoreApplication::quit);
