@@ -12,6 +12,7 @@ target_compile_definitions(quadrobot PRIVATE
 install(TARGETS quadrobot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_subdirectory(probe)
+add_subdirectory(report)
 
 # quadrobot-bench: latency, start-up and memory numbers of docs/benchmarks.md.
 add_executable(quadrobot-bench bench/main.cpp)

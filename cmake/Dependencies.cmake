@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Every dependency comes from a Debian 12 package (scripts/debian-packages.txt) via find_package.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Qml Quick QuickTest SerialPort Network Test Svg)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Qml Quick QuickTest SerialPort Network Test Svg Charts)
 find_package(spdlog REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)

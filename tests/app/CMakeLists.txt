@@ -1,3 +1,4 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 add_subdirectory(core)
 add_subdirectory(e2e)
+add_subdirectory(report)

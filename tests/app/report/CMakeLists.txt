@@ -1,0 +1,2 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+quadrobot_add_gtest(report_test SOURCES report_test.cpp LIBS quadrobot_report Qt6::Widgets)
