@@ -6,3 +6,5 @@ find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# analyst report: fast JSON-lines reading
+find_package(simdjson REQUIRED)

@@ -9,7 +9,7 @@ add_library(quadrobot_report STATIC
     src/reportwriter.cpp)
 target_include_directories(quadrobot_report PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(quadrobot_report PUBLIC Qt6::Core PRIVATE Qt6::Widgets Qt6::Charts
+target_link_libraries(quadrobot_report PUBLIC Qt6::Core PRIVATE Qt6::Widgets Qt6::Charts simdjson::simdjson
     Quadrobot::warnings)
 
 add_executable(quadrobot-report main.cpp)

@@ -11,7 +11,19 @@
 #include <QFile>
 #include <QTemporaryDir>
 
+#include <sys/resource.h>
+
 #include <cstdio>
+
+namespace {
+/// CPU seconds of this process (user + system): comparable on a shared, loaded machine.
+double cpuSeconds() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
+}
+} // namespace
 
 int main(int argc, char *argv[]) {
     QCoreApplication app(argc, argv);
@@ -56,11 +68,15 @@ int main(int argc, char *argv[]) {
     }
     const double writeS = t.elapsed() / 1000.0;
     t.restart();
+    double cpu0 = cpuSeconds();
     const auto logs = quadrobot::report::readLogs({dir.path()});
     const double readS = t.elapsed() / 1000.0;
+    const double readCpu = cpuSeconds() - cpu0;
     t.restart();
+    cpu0 = cpuSeconds();
     const auto report = quadrobot::report::analyze(logs, {});
     const double analyseS = t.elapsed() / 1000.0;
+    const double analyseCpu = cpuSeconds() - cpu0;
     std::printf("| %-28s | %12s |\n|%s|%s|\n", "measure", "value", "------------------------------", "--------------");
     std::printf("| %-28s | %12d |\n", "events read", report.events);
     std::printf("| %-28s | %12d |\n", "sessions", report.sessions);
@@ -68,6 +84,7 @@ int main(int argc, char *argv[]) {
     std::printf("| %-28s | %12.2f |\n", "read + parse (s)", readS);
     std::printf("| %-28s | %12.2f |\n", "analyse (s)", analyseS);
     std::printf("| %-28s | %12.2f |\n", "read + analyse (s)", readS + analyseS);
-    std::printf("| %-28s | %12.0f |\n", "events per second", report.events / (readS + analyseS));
+    std::printf("| %-28s | %12.2f |\n", "read + analyse, CPU (s)", readCpu + analyseCpu);
+    std::printf("| %-28s | %12.0f |\n", "events per wall second", report.events / (readS + analyseS));
     return 0;
 }

@@ -3,7 +3,11 @@
 
 #include "quadrobot/plugin/log.h"
 
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QRegularExpression>
+
+#include <algorithm>
 
 namespace quadrobot::plugins {
 
@@ -50,6 +54,31 @@ QList<ScriptedInput::Step> ScriptedInput::parse(const QString &text, QString *er
         }
         steps.append(step);
     }
+    return steps;
+}
+
+QList<ScriptedInput::Step> ScriptedInput::fromEventLog(const QByteArray &jsonLines,
+                                                       const QString &device, QString *error) {
+    QList<Step> steps;
+    qint64 previous = -1;
+    for (const QByteArray &line : jsonLines.split('\n')) {
+        const QJsonObject e = QJsonDocument::fromJson(line).object();
+        if (e.value(QLatin1String("type")).toString() != QLatin1String("command_received"))
+            continue;
+        if (!device.isEmpty() && e.value(QLatin1String("device")).toString() != device)
+            continue;
+        Step step;
+        if (!parseCommandName(e.value(QLatin1String("command")).toString(), &step.command.type))
+            continue; // a command this version does not know
+        step.command.point = {e.value(QLatin1String("x")).toDouble(), e.value(QLatin1String("y")).toDouble()};
+        const qint64 ms = e.value(QLatin1String("ms")).toInteger();
+        step.delayMs = previous < 0 ? 0 : static_cast<int>(std::max<qint64>(0, ms - previous));
+        previous = ms;
+        steps.append(step);
+    }
+    if (steps.isEmpty())
+        *error = device.isEmpty() ? QStringLiteral("the recording has no commands")
+                                  : QStringLiteral("the recording has no commands of device \"%1\"").arg(device);
     return steps;
 }
 

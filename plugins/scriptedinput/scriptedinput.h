@@ -22,6 +22,11 @@ public:
     };
     /// Parses a script; on error returns nothing and *error says "line N: ...".
     static QList<Step> parse(const QString &text, QString *error);
+    /// The command_received events of a recorded event stream (docs/events.md) as steps
+    /// with their original spacing; \a device selects one instance (empty: all). Damaged
+    /// lines are skipped, as the analyst's report does.
+    static QList<Step> fromEventLog(const QByteArray &jsonLines, const QString &device,
+                                    QString *error);
 
     ScriptedInput(QList<Step> steps, int startDelayMs, bool loop, QObject *parent = nullptr);
 

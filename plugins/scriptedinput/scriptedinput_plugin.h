@@ -27,6 +27,22 @@ public:
             text = QString::fromUtf8(file.readAll());
         }
         QString parseError;
+        const QString replay = params.value(QStringLiteral("replay")).toString();
+        if (!replay.isEmpty()) {
+            QFile file(replay);
+            if (!file.open(QIODevice::ReadOnly)) {
+                *error = QStringLiteral("cannot read the recording %1: %2").arg(replay, file.errorString());
+                return nullptr;
+            }
+            auto steps = ScriptedInput::fromEventLog(
+                file.readAll(), params.value(QStringLiteral("replayDevice")).toString(), &parseError);
+            if (steps.isEmpty()) {
+                *error = replay + QStringLiteral(": ") + parseError;
+                return nullptr;
+            }
+            return new ScriptedInput(steps, params.value(QStringLiteral("startDelay")).toInt(),
+                                     params.value(QStringLiteral("loop")).toBool());
+        }
         auto steps = ScriptedInput::parse(text, &parseError);
         if (!parseError.isEmpty()) {
             *error = path.isEmpty() ? parseError : path + QStringLiteral(": ") + parseError;

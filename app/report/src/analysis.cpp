@@ -93,14 +93,17 @@ bool TaskSpec::matches(const Event &e, bool target) const {
         const bool contains = key.endsWith(QLatin1Char('~'));
         if (contains)
             key.chop(1);
-        const QJsonValue have = e.fields.value(key);
+        const QByteArray latin = key.toLatin1();
+        const EventField *have = e.find(QLatin1String(latin));
+        if (!have)
+            return false;
         if (contains) {
-            if (!have.toString().contains(it.value().toString()))
+            if (!have->text.contains(it.value().toString()))
                 return false;
         } else if (it.value().isDouble()) {
-            if (!have.isDouble() || have.toDouble() != it.value().toDouble())
+            if (!have->isNumber || have->number != it.value().toDouble())
                 return false;
-        } else if (have.toVariant().toString() != it.value().toVariant().toString()) {
+        } else if (have->text != it.value().toVariant().toString()) {
             return false;
         }
     }
@@ -295,12 +298,12 @@ Report analyze(const QList<Session> &sessions, const QList<TaskSpec> &tasks,
         for (const Event &e : s.events) {
             if (e.type != QLatin1String("device_health") && !e.type.endsWith(QLatin1String("fallback")))
                 continue;
-            HealthEntry h{s.profile, s.file, e.time, e.str("device"),
+            HealthEntry h{s.profile, s.file, e.time(), e.str("device"),
                           e.type == QLatin1String("device_health") ? e.str("health") : e.type,
                           e.str("message"), -1};
             if (lastIndex.contains(h.device)) {
                 HealthEntry &prev = r.health[lastIndex.value(h.device)];
-                prev.durationS = prev.time.msecsTo(e.time) / 1000.0;
+                prev.durationS = prev.time.msecsTo(e.time()) / 1000.0;
             }
             lastIndex.insert(h.device, static_cast<int>(r.health.size()));
             r.health.append(h);

@@ -5,15 +5,131 @@
 #include <QDirIterator>
 #include <QFile>
 #include <QFileInfo>
-#include <QJsonDocument>
-#include <QJsonParseError>
+#include <QHash>
+
+#include <simdjson.h>
 
 #include <algorithm>
+#include <string_view>
 
 namespace quadrobot::report {
 namespace {
+
 // The newest event format this reader understands (docs/events.md).
 constexpr int kFormatVersion = 1;
+// Strings longer than this are typed text or messages, rarely repeated: not interned.
+constexpr std::size_t kInternMax = 48;
+
+/// One QString per distinct short string: keys, device names, commands and screen ids repeat
+/// on every line, and sharing them keeps reading fast and memory small.
+class Interner {
+public:
+    const QString &get(std::string_view s) {
+        const QByteArray key = QByteArray::fromRawData(s.data(), static_cast<qsizetype>(s.size()));
+        auto it = m_strings.constFind(key);
+        if (it != m_strings.constEnd())
+            return it.value();
+        const QByteArray owned(s.data(), static_cast<qsizetype>(s.size()));
+        return *m_strings.insert(owned, QString::fromUtf8(owned));
+    }
+
+private:
+    QHash<QByteArray, QString> m_strings;
+};
+
+QString text(Interner &interner, std::string_view s) {
+    return s.size() <= kInternMax ? interner.get(s)
+                                  : QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
+}
+
+enum class LineResult { Ok, Corrupt, NewerVersion };
+
+LineResult parseLine(simdjson::ondemand::parser &parser, const char *data, std::size_t length,
+                     std::size_t capacity, Interner &interner, Event *out, int *version) {
+    using namespace simdjson;
+    ondemand::document doc;
+    if (parser.iterate(data, length, capacity).get(doc) != SUCCESS)
+        return LineResult::Corrupt;
+    ondemand::object object;
+    if (doc.get_object().get(object) != SUCCESS)
+        return LineResult::Corrupt;
+    bool haveMs = false;
+    bool haveType = false;
+    *version = 0;
+    for (auto member : object) {
+        std::string_view key;
+        if (member.unescaped_key().get(key) != SUCCESS)
+            return LineResult::Corrupt;
+        ondemand::value value;
+        if (member.value().get(value) != SUCCESS)
+            return LineResult::Corrupt;
+        ondemand::json_type type;
+        if (value.type().get(type) != SUCCESS)
+            return LineResult::Corrupt;
+        if (key == "v") {
+            int64_t v = 0;
+            if (value.get_int64().get(v) != SUCCESS)
+                return LineResult::Corrupt;
+            *version = static_cast<int>(v);
+            if (*version > kFormatVersion)
+                return LineResult::NewerVersion;
+        } else if (key == "ms") {
+            int64_t ms = 0;
+            if (value.get_int64().get(ms) != SUCCESS)
+                return LineResult::Corrupt;
+            out->ms = ms;
+            haveMs = true;
+        } else if (key == "seq") {
+            int64_t seq = 0;
+            if (value.get_int64().get(seq) != SUCCESS)
+                return LineResult::Corrupt;
+            out->seq = seq;
+        } else if (key == "type" || key == "t" || type == ondemand::json_type::string) {
+            std::string_view s;
+            if (value.get_string().get(s) != SUCCESS)
+                return LineResult::Corrupt;
+            if (key == "type") {
+                out->type = interner.get(s);
+                haveType = true;
+            } else if (key == "t") {
+                out->timeText = QString::fromLatin1(s.data(), static_cast<qsizetype>(s.size()));
+            } else {
+                out->fields.append({interner.get(key), text(interner, s), 0, false});
+            }
+        } else if (type == ondemand::json_type::number) {
+            double d = 0;
+            if (value.get_double().get(d) != SUCCESS)
+                return LineResult::Corrupt;
+            std::string_view raw = value.raw_json_token();
+            while (!raw.empty() && (raw.back() == ' ' || raw.back() == ','))
+                raw.remove_suffix(1);
+            out->fields.append({interner.get(key), text(interner, raw), d, true});
+        } else if (type == ondemand::json_type::boolean) {
+            bool b = false;
+            if (value.get_bool().get(b) != SUCCESS)
+                return LineResult::Corrupt;
+            out->fields.append({interner.get(key), b ? QStringLiteral("true") : QStringLiteral("false"),
+                                b ? 1.0 : 0.0, false});
+        } else if (type == ondemand::json_type::array) {
+            // Lists of names (list_path): kept as "Food / Drinks".
+            QStringList parts;
+            ondemand::array array;
+            if (value.get_array().get(array) != SUCCESS)
+                return LineResult::Corrupt;
+            for (auto element : array) {
+                std::string_view part;
+                if (element.get_string().get(part) == SUCCESS)
+                    parts.append(text(interner, part));
+            }
+            out->fields.append({interner.get(key), parts.join(QStringLiteral(" / ")), 0, false});
+        }
+        // Objects and nulls carry nothing the report uses; they are skipped.
+    }
+    if (!haveMs || !haveType || *version < 1)
+        return LineResult::Corrupt;
+    return LineResult::Ok;
+}
+
 } // namespace
 
 Session readSession(const QString &path, const ReadOptions &options) {
@@ -27,49 +143,60 @@ Session readSession(const QString &path, const ReadOptions &options) {
         s.rejected = QStringLiteral("cannot read: %1").arg(file.errorString());
         return s;
     }
+    // simdjson reads up to SIMDJSON_PADDING bytes past a document: the whole file is loaded
+    // once with that much slack, and each line is parsed in place.
+    const qint64 size = file.size();
+    std::string buffer(static_cast<std::size_t>(size) + simdjson::SIMDJSON_PADDING, '\0');
+    if (file.read(buffer.data(), size) != size) {
+        s.rejected = QStringLiteral("cannot read: %1").arg(file.errorString());
+        return s;
+    }
+    simdjson::ondemand::parser parser;
+    Interner interner;
+    const bool filter = options.from.isValid() || options.to.isValid();
     int good = 0;
-    while (!file.atEnd()) {
-        const QByteArray line = file.readLine().trimmed();
-        if (line.isEmpty())
-            continue;
-        QJsonParseError error;
-        const QJsonDocument doc = QJsonDocument::fromJson(line, &error);
-        if (error.error != QJsonParseError::NoError || !doc.isObject()) {
-            ++s.corruptLines;
-            continue;
+    std::size_t pos = 0;
+    const auto end = static_cast<std::size_t>(size);
+    while (pos < end) {
+        std::size_t nl = buffer.find('\n', pos);
+        if (nl == std::string::npos || nl > end)
+            nl = end;
+        std::size_t len = nl - pos;
+        while (len > 0 && (buffer[pos + len - 1] == '\r' || buffer[pos + len - 1] == ' '))
+            --len;
+        if (len > 0) {
+            Event e;
+            int version = 0;
+            const auto r = parseLine(parser, buffer.data() + pos, len, buffer.size() - pos,
+                                     interner, &e, &version);
+            if (r == LineResult::NewerVersion) {
+                s.rejected = QStringLiteral("written by a newer Quadrobot (event format %1; this "
+                                            "report reads up to %2)")
+                                 .arg(version)
+                                 .arg(kFormatVersion);
+                s.events.clear();
+                return s;
+            }
+            if (r == LineResult::Corrupt) {
+                ++s.corruptLines;
+            } else {
+                ++good;
+                bool keep = true;
+                if (filter) {
+                    const QDateTime t = e.time();
+                    keep = !t.isValid() || ((!options.from.isValid() || t >= options.from) &&
+                                            (!options.to.isValid() || t <= options.to));
+                }
+                if (keep)
+                    s.events.append(std::move(e));
+            }
         }
-        QJsonObject o = doc.object();
-        const int version = o.value(QLatin1String("v")).toInt(0);
-        if (version > kFormatVersion) {
-            s.rejected = QStringLiteral("written by a newer Quadrobot (event format %1; this "
-                                        "report reads up to %2)")
-                             .arg(version)
-                             .arg(kFormatVersion);
-            s.events.clear();
-            return s;
-        }
-        if (version < 1 || !o.contains(QLatin1String("type")) || !o.contains(QLatin1String("ms"))) {
-            ++s.corruptLines;
-            continue;
-        }
-        Event e;
-        e.type = o.take(QLatin1String("type")).toString();
-        e.ms = o.take(QLatin1String("ms")).toInteger();
-        e.seq = o.take(QLatin1String("seq")).toInteger();
-        e.time = QDateTime::fromString(o.take(QLatin1String("t")).toString(), Qt::ISODateWithMs);
-        o.remove(QLatin1String("v"));
-        e.fields = std::move(o);
-        ++good;
-        if (options.from.isValid() && e.time.isValid() && e.time < options.from)
-            continue;
-        if (options.to.isValid() && e.time.isValid() && e.time > options.to)
-            continue;
-        s.events.append(std::move(e));
+        pos = nl + 1;
     }
     if (good == 0 && s.corruptLines > 0)
         s.rejected = QStringLiteral("not a Quadrobot event stream (%1 unreadable lines)").arg(s.corruptLines);
     if (!s.events.isEmpty()) {
-        s.start = s.events.first().time;
+        s.start = s.events.first().time();
         s.durationMs = s.events.last().ms - s.events.first().ms;
     }
     return s;

@@ -178,3 +178,40 @@ TEST(QuadrobotApp, AMissingPluginIsReportedAndTheOtherDevicesWork) {
     ASSERT_EQ(ofType(run.events, "item_selected").size(), 1);
     EXPECT_EQ(ofType(run.events, "item_selected")[0].value("item").toString(), "Food");
 }
+
+TEST(QuadrobotApp, ReplayingARecordedSessionReproducesItsCommandsAndSelections) {
+    // Record: a scripted session. Replay: a ScriptedInput fed with that session's event
+    // stream must produce the same command sequence and land on the same items.
+    QTemporaryDir first;
+    const AppRun original = runApp(first, mainConfig(QStringLiteral(
+        "50 moveForward; 120 moveForward; 80 moveBackward; 150 moveForward; 100 selectCurrent")), 2.5);
+    ASSERT_EQ(original.exitCode, 0);
+    const QString recording = QDir(first.filePath(QStringLiteral("logs")))
+                                  .entryInfoList({QStringLiteral("events-*.jsonl")})
+                                  .value(0)
+                                  .absoluteFilePath();
+    ASSERT_FALSE(recording.isEmpty());
+    QTemporaryDir second;
+    QString config = mainConfig(QStringLiteral("0 moveForward"));
+    config.replace(QStringLiteral("<param name=\"commands\" value=\"0 moveForward\"/>"),
+                   QStringLiteral("<param name=\"replay\" value=\"%1\"/>").arg(recording));
+    const AppRun replay = runApp(second, config, 2.5);
+    ASSERT_EQ(replay.exitCode, 0) << replay.output.toStdString();
+    auto commands = [](const AppRun &r) {
+        QStringList c;
+        for (const auto &e : ofType(r.events, "command_forwarded"))
+            c.append(e.value("command").toString());
+        return c;
+    };
+    auto items = [](const AppRun &r, const char *type) {
+        QStringList c;
+        for (const auto &e : ofType(r.events, type))
+            c.append(e.value("item").toString());
+        return c;
+    };
+    EXPECT_EQ(commands(replay), commands(original));
+    EXPECT_EQ(commands(original).size(), 5);
+    EXPECT_EQ(items(replay, "item_current"), items(original, "item_current"));
+    EXPECT_EQ(items(replay, "item_selected"), items(original, "item_selected"));
+    EXPECT_EQ(items(original, "item_selected"), QStringList{"Pain"});
+}

@@ -9,16 +9,39 @@
 
 namespace quadrobot::report {
 
-/// One line of an event stream (docs/events.md, format version 1).
+/// One field of an event: a string or a number (other JSON values are kept as their text).
+struct EventField {
+    QString key;
+    QString text;   ///< string value, or the number's text
+    double number = 0;
+    bool isNumber = false;
+};
+
+/// One line of an event stream (docs/events.md, format version 1). Keys and repeated values
+/// (device names, commands, screens) share one QString each, so a million events fit in a
+/// few hundred MB and read in seconds.
 struct Event {
-    qint64 ms = 0;   ///< monotonic ms since the session started
+    qint64 ms = 0;     ///< monotonic ms since the session started
     qint64 seq = 0;
-    QDateTime time;  ///< wall clock
     QString type;
-    QJsonObject fields;
-    QString str(const char *key) const { return fields.value(QLatin1String(key)).toString(); }
+    QString timeText;  ///< wall clock, ISO-8601 as written
+    QList<EventField> fields;
+
+    QDateTime time() const { return QDateTime::fromString(timeText, Qt::ISODateWithMs); }
+    const EventField *find(QLatin1String key) const {
+        for (const auto &f : fields) {
+            if (f.key == key)
+                return &f;
+        }
+        return nullptr;
+    }
+    QString str(const char *key) const {
+        const EventField *f = find(QLatin1String(key));
+        return f ? f->text : QString();
+    }
     int integer(const char *key, int fallback = -1) const {
-        return fields.value(QLatin1String(key)).toInt(fallback);
+        const EventField *f = find(QLatin1String(key));
+        return f && f->isNumber ? static_cast<int>(f->number) : fallback;
     }
 };
 
