@@ -4,5 +4,5 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Qml Quick QuickTest SerialPort
 find_package(spdlog REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d photo videoio)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
