@@ -129,11 +129,11 @@ int sweep(const Options &o) {
         double gainDb;
     };
     const std::vector<Series> series = {
-        {"5.8", "bright", 100.0, 4.0, 12.0}, {"5.8", "medium", 50.0, 4.0, 12.0},
-        {"5.8", "dark", 25.0, 4.0, 12.0},    {"5.9", "f/2", 50.0, 2.0, 0.0},
-        {"5.9", "f/4", 50.0, 4.0, 0.0},      {"5.9", "f/8", 50.0, 8.0, 0.0},
-        {"5.10", "0 dB", 50.0, 4.0, 0.0},    {"5.10", "12 dB", 50.0, 4.0, 12.0},
-        {"5.10", "24 dB", 50.0, 4.0, 24.0},
+        {"5.8", "bright", 300.0, 4.0, 12.0}, {"5.8", "medium", 150.0, 4.0, 12.0},
+        {"5.8", "dark", 75.0, 4.0, 12.0},    {"5.9", "f/2", 150.0, 2.0, 0.0},
+        {"5.9", "f/4", 150.0, 4.0, 0.0},     {"5.9", "f/8", 150.0, 8.0, 0.0},
+        {"5.10", "0 dB", 150.0, 4.0, 0.0},   {"5.10", "12 dB", 150.0, 4.0, 12.0},
+        {"5.10", "24 dB", 150.0, 4.0, 24.0},
     };
     std::ofstream file;
     std::ostream *out = &std::cout;
@@ -150,7 +150,7 @@ int sweep(const Options &o) {
         camera.setLuminance(s.luminance);
         for (int ms = 0; ms <= 25; ++ms) {
             const double hct =
-                measureExposure(camera.capture({std::max(ms, 0) * 1e-3, s.gainDb})).hct;
+                measureExposure(camera.capture({ms * 1e-3, s.gainDb})).hct;
             *out << s.figure << ',' << s.label << ',' << ms << ',' << hct << '\n';
         }
     }
