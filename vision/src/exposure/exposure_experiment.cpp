@@ -9,6 +9,15 @@
 
 namespace quadrobot::vision {
 
+ExposureScenario ExposureScenario::lensCap(double luminance) {
+    ExposureScenario scenario;
+    scenario.name = "lens-cap";
+    scenario.luminanceBefore = 0.0;
+    scenario.luminanceAfter = luminance;
+    scenario.preroll = 240.0;
+    return scenario;
+}
+
 std::vector<ExposureSample> runScenario(ExposureController &controller, CameraSimulator &camera,
                                         const ExposureScenario &scenario, double fps,
                                         const ExposureLimits &limits) {

@@ -101,7 +101,7 @@ int lensCap(const Options &o) {
     CameraSimulator::Params cp;
     cp.seed = o.seed;
     CameraSimulator camera(cp);
-    ExposureScenario scenario{"lens-cap", 0.0, o.luminance};
+    const ExposureScenario scenario = ExposureScenario::lensCap(o.luminance);
     const ExposureLimits limits;
     const auto samples = runScenario(*controller, camera, scenario, o.fps, limits);
     const StepMetrics m = analyseStep(samples, scenario.stepTime, o.target);
@@ -185,7 +185,9 @@ int table(const Options &o) {
             CameraSimulator::Params cp;
             cp.seed = o.seed;
             CameraSimulator camera(cp);
-            ExposureScenario scenario{c.name, c.before, c.after};
+            ExposureScenario scenario =
+                c.before == 0.0 ? ExposureScenario::lensCap(c.after)
+                                : ExposureScenario{c.name, c.before, c.after};
             const auto samples = runScenario(*controller, camera, scenario, o.fps, {});
             const StepMetrics m = analyseStep(samples, scenario.stepTime, o.target);
             std::printf(" %s / %.1f / %.2f |", fmtTime(m).c_str(), 100.0 * m.overshoot / 255.0,

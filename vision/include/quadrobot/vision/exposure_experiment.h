@@ -17,8 +17,12 @@ struct ExposureScenario {
     double stepTime = 0.75;       ///< s; the thesis removed the cap at 0.75 s
     double duration = 8.0;        ///< s recorded from t = 0
     /// s run before t = 0 at luminanceBefore, unrecorded: long enough for every controller to
-    /// reach its limits under the cap (thesis 5.4.2 step 3) or to settle.
+    /// settle, or under the cap to reach its limits (thesis 5.4.2 step 3; see lensCap()).
     double preroll = 20.0;
+
+    /// The lens-cap experiment onto a scene of `luminance` cd/m². The pre-roll is 240 s
+    /// because the unscheduled single loop needs ~180 s to open up fully under the cap.
+    static ExposureScenario lensCap(double luminance);
 };
 
 /// One recorded frame.
