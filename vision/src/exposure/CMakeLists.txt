@@ -6,4 +6,6 @@ target_sources(quadrobot_vision PRIVATE
     exposure_controller.cpp
     camera_simulator.cpp
     exposure_stack.cpp
-    exposure_experiment.cpp)
+    exposure_experiment.cpp
+    exposure_camera.cpp
+    v4l2_camera.cpp)
