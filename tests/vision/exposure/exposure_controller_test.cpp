@@ -209,6 +209,16 @@ struct StepCase {
     double after;
 };
 
+ExposureScenario makeScenario(const StepCase &step) {
+    ExposureScenario scenario = step.before == 0.0 ? ExposureScenario::lensCap(step.after)
+                                                   : ExposureScenario{step.name, step.before,
+                                                                      step.after};
+    // The cascade settles (or, under the cap, reaches its limits: 3 EV per frame) within
+    // 1 s; the long default pre-rolls exist for the single loop and only slow the suite.
+    scenario.preroll = 5.0;
+    return scenario;
+}
+
 class CascadeStepResponse
     : public ::testing::TestWithParam<std::tuple<StepCase, double /*fps*/>> {};
 
@@ -216,9 +226,7 @@ TEST_P(CascadeStepResponse, SettlesWithinOneSecondWithoutOvershootOrRipple) {
     const auto &[step, fps] = GetParam();
     CascadeExposureController controller(cascadeParams());
     CameraSimulator camera; // seeded: the run is reproducible
-    const ExposureScenario scenario = step.before == 0.0
-                                          ? ExposureScenario::lensCap(step.after)
-                                          : ExposureScenario{step.name, step.before, step.after};
+    const ExposureScenario scenario = makeScenario(step);
     const auto samples = runScenario(controller, camera, scenario, fps, {});
     const StepMetrics m = analyseStep(samples, scenario.stepTime, kTarget);
     ASSERT_TRUE(m.settled);
@@ -260,6 +268,50 @@ TEST(CascadeStepResponse, SettleTimeInSecondsBarelyDependsOnTheFrameRate) {
     }
     EXPECT_NEAR(settle[1], settle[0], 1.0 / 6.66 + 1e-9);
     EXPECT_NEAR(settle[2], settle[0], 1.0 / 6.66 + 1e-9);
+}
+
+class CascadeWithSensorLatency : public ::testing::TestWithParam<std::tuple<StepCase, int>> {};
+
+TEST_P(CascadeWithSensorLatency, StaysStableWithoutOvershoot) {
+    // The controller works from each frame's own settings (metadata), so settings still in
+    // the sensor pipeline are not corrected twice: more latency slows it (a clipped frame
+    // proves a safe step only once per round trip) but does not make it overshoot.
+    const auto &[step, latency] = GetParam();
+    CascadeExposureController controller(cascadeParams());
+    CameraSimulator camera;
+    ExposureScenario scenario = makeScenario(step);
+    scenario.sensorLatency = latency;
+    const StepMetrics m =
+        analyseStep(runScenario(controller, camera, scenario, 6.66, {}), 0.75, kTarget);
+    ASSERT_TRUE(m.settled);
+    EXPECT_LE(m.settleTime, 1.0 * latency);
+    EXPECT_LE(m.overshoot, kBand);
+    EXPECT_LE(m.peakToPeak, 2.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    TwoAndThreeFrames, CascadeWithSensorLatency,
+    ::testing::Combine(::testing::ValuesIn(kSteps), ::testing::Values(2, 3)),
+    [](const auto &param) {
+        return std::get<0>(param.param).name + "Latency" +
+               std::to_string(std::get<1>(param.param));
+    });
+
+TEST(CascadeStepResponse, RippleStaysWithinTwoLevelsAtFullGainOnASmallRegion) {
+    // 40 x 30 pixels at 24 dB: sensor noise on H_ct is ~0.3 levels rms here; the loop
+    // (k_i T = 1) raises it by at most sqrt(2), so the peak-to-peak stays under 2 levels.
+    CameraSimulator::Params small;
+    small.width = 40;
+    small.height = 30;
+    CameraSimulator camera(small);
+    CascadeExposureController controller(cascadeParams());
+    ExposureScenario scenario{"dim", 2.0, 8.0};
+    scenario.duration = 20.0;
+    const auto samples = runScenario(controller, camera, scenario, 6.66, {});
+    const StepMetrics m = analyseStep(samples, 0.75, kTarget, kBand, 15.0);
+    EXPECT_DOUBLE_EQ(samples.back().gainDb, 24.0);
+    EXPECT_LE(m.peakToPeak, 2.0);
+    EXPECT_LE(m.settleTime, 1.0);
 }
 
 TEST(LensCapExperiment, CascadeBeatsTheAutoModeModelAndTheSingleLoop) {

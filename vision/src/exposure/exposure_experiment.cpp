@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 
 namespace quadrobot::vision {
@@ -28,6 +29,9 @@ std::vector<ExposureSample> runScenario(ExposureController &controller, CameraSi
                               0.5 * (limits.minGainDb + limits.maxGainDb)};
     controller.configure(limits, settings);
     std::vector<ExposureSample> samples;
+    // Requests in flight: front() exposes the next frame.
+    std::deque<ExposureSettings> pipeline(
+        static_cast<size_t>(std::max(scenario.sensorLatency, 1)), settings);
     const long first = -static_cast<long>(std::ceil(scenario.preroll / period));
     const long last = static_cast<long>(std::floor(scenario.duration / period + 1e-9));
     for (long k = first; k <= last; ++k) {
@@ -36,7 +40,8 @@ std::vector<ExposureSample> runScenario(ExposureController &controller, CameraSi
         // micro-period puts the step on the frame the thesis puts it on (0.75 s at 6.66 Hz).
         const bool after = t >= scenario.stepTime - 1e-6 * period;
         camera.setLuminance(after ? scenario.luminanceAfter : scenario.luminanceBefore);
-        const ExposureSettings applied = camera.quantise(settings);
+        const ExposureSettings applied = camera.quantise(pipeline.front());
+        pipeline.pop_front();
         const ExposureStats stats = measureExposure(camera.capture(applied));
         if (k >= 0)
             samples.push_back({t, camera.luminance(), stats.hct, applied.shutter, applied.gainDb});
@@ -46,7 +51,7 @@ std::vector<ExposureSample> runScenario(ExposureController &controller, CameraSi
         frame.clippedHigh = stats.clippedHigh;
         frame.clippedLow = stats.clippedLow;
         frame.applied = applied;
-        settings = controller.process(frame);
+        pipeline.push_back(controller.process(frame));
     }
     return samples;
 }

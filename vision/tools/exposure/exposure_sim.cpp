@@ -38,13 +38,25 @@ struct Options {
     double luminance = kBright;
     std::string csv;
     std::uint64_t seed = 1;
+    int latency = 1;
+    int width = CameraSimulator::Params{}.width;
+    int height = CameraSimulator::Params{}.height;
+
+    CameraSimulator::Params camera() const {
+        CameraSimulator::Params p;
+        p.seed = seed;
+        p.width = width;
+        p.height = height;
+        return p;
+    }
 };
 
 void usage() {
     std::cerr << "usage: exposure_sim --experiment lens-cap|sweep|table [--controller "
                  "cascade|single|auto|thesis]\n"
                  "                    [--fps 6.66] [--target 66.7] [--luminance 4000] "
-                 "[--seed 1] [--csv FILE]\n";
+                 "[--seed 1] [--latency 1] [--size 160x120]\n"
+                 "                    [--csv FILE]\n";
 }
 
 std::unique_ptr<ExposureController> makeController(const std::string &name, double target) {
@@ -98,17 +110,16 @@ int lensCap(const Options &o) {
         usage();
         return 2;
     }
-    CameraSimulator::Params cp;
-    cp.seed = o.seed;
-    CameraSimulator camera(cp);
-    const ExposureScenario scenario = ExposureScenario::lensCap(o.luminance);
+    CameraSimulator camera(o.camera());
+    ExposureScenario scenario = ExposureScenario::lensCap(o.luminance);
+    scenario.sensorLatency = o.latency;
     const ExposureLimits limits;
     const auto samples = runScenario(*controller, camera, scenario, o.fps, limits);
     const StepMetrics m = analyseStep(samples, scenario.stepTime, o.target);
     if (!o.csv.empty())
         writeCsv(o.csv, o.controller, samples);
-    std::printf("lens-cap: controller=%s fps=%.2f target=%.1f luminance=%.0f cd/m2\n",
-                o.controller.c_str(), o.fps, o.target, o.luminance);
+    std::printf("lens-cap: controller=%s fps=%.2f target=%.1f luminance=%.0f cd/m2 latency=%d\n",
+                o.controller.c_str(), o.fps, o.target, o.luminance, o.latency);
     std::printf("settle time:        %s s after cap removal (band +-%.2f levels)\n",
                 fmtTime(m).c_str(), 0.05 * 255.0);
     std::printf("overshoot:          %.2f levels (%.2f%% of full scale)\n", m.overshoot,
@@ -173,21 +184,20 @@ int table(const Options &o) {
         cases.push_back({std::string("step up x4 -> ") + label, lum / kStepRatio, lum});
         cases.push_back({std::string("step down /4 -> ") + label, lum * kStepRatio, lum});
     }
-    std::printf("fps=%.2f target=%.1f band=+-%.2f; settle s / overshoot %%FS / steady p-p "
-                "levels\n\n",
-                o.fps, o.target, 0.05 * 255.0);
+    std::printf("fps=%.2f target=%.1f latency=%d frame(s) image=%dx%d band=+-%.2f; settle s / "
+                "overshoot %%FS / steady p-p levels\n\n",
+                o.fps, o.target, o.latency, o.width, o.height, 0.05 * 255.0);
     std::printf("| scenario | cascade | single | auto | thesis (eq. 4.11 only) |\n");
     std::printf("|---|---|---|---|---|\n");
     for (const auto &c : cases) {
         std::printf("| %s |", c.name.c_str());
         for (const char *name : {"cascade", "single", "auto", "thesis"}) {
             auto controller = makeController(name, o.target);
-            CameraSimulator::Params cp;
-            cp.seed = o.seed;
-            CameraSimulator camera(cp);
+            CameraSimulator camera(o.camera());
             ExposureScenario scenario =
                 c.before == 0.0 ? ExposureScenario::lensCap(c.after)
                                 : ExposureScenario{c.name, c.before, c.after};
+            scenario.sensorLatency = o.latency;
             const auto samples = runScenario(*controller, camera, scenario, o.fps, {});
             const StepMetrics m = analyseStep(samples, scenario.stepTime, o.target);
             std::printf(" %s / %.1f / %.2f |", fmtTime(m).c_str(), 100.0 * m.overshoot / 255.0,
@@ -223,6 +233,15 @@ int main(int argc, char **argv) {
             o.luminance = std::stod(value());
         else if (arg == "--csv")
             o.csv = value();
+        else if (arg == "--size") {
+            const std::string v = value();
+            if (std::sscanf(v.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 8 ||
+                o.height < 6) {
+                usage();
+                return 2;
+            }
+        } else if (arg == "--latency")
+            o.latency = std::stoi(value());
         else if (arg == "--seed")
             o.seed = std::stoull(value());
         else {
@@ -230,7 +249,7 @@ int main(int argc, char **argv) {
             return arg == "--help" ? 0 : 2;
         }
     }
-    if (!(o.fps > 0.0)) {
+    if (!(o.fps > 0.0) || o.latency < 1) {
         usage();
         return 2;
     }

@@ -70,15 +70,20 @@ public:
     struct Params {
         /// H_target, grey levels. 128 is the thesis default (4.2.2); lens-cap runs use 66.7.
         double target = 128.0;
-        /// Shutter loop on e_ss = H_ct - H_target, dimensionless after scheduling: with
-        /// ki = 5 /s the linear-plant closed loop has a 0.2 s time constant at any frame
-        /// rate (k_i * T = 0.75 per frame at 6.66 Hz: fast but with margin for the
-        /// non-linear H_ct curve ends); kp = 0 and kd = 0 because the sensor is a static
-        /// plant with one frame of delay, where proportional kick and derivative only pass
-        /// sensor noise (which grows with gain, thesis fig. 4.12) to the shutter.
+        /// Shutter loop on e_ss = H_ct - H_target, dimensionless after scheduling (the
+        /// Slope schedule makes the loop gain exactly k_i T on the linear part of the H_ct
+        /// curve). ki = 6.66 /s: k_i T = 1 at the thesis's 6.66 Hz, i.e. deadbeat, and a
+        /// 0.15 s closed-loop time constant at higher frame rates. The discrete loop stays
+        /// stable for k_i T < 2, so a slope estimate may be off by 2x before it oscillates.
+        /// kp = 0 and kd = 0: the sensor is a static plant with one frame of delay, where a
+        /// proportional kick and a derivative only pass sensor noise (which grows with gain,
+        /// thesis fig. 4.12) to the shutter. Both are implemented and tested.
         PidGains shutter{0.0, 6.66, 0.0};
         ShutterScheduling scheduling = ShutterScheduling::Slope;
         /// K_gs for ShutterScheduling::Gain, seconds of shutter per grey level at unit gain.
+        /// 2.5e-5 is tuned like the thesis's: fast in sunlight (the 4000 cd/m² scene's
+        /// inverse slope at 0 dB is 1.9e-5 s/level, loop gain 1.3, a small overshoot as in
+        /// fig. 5.11); the 250 cd/m² scene's slope is 16x lower, so there it is 16x too slow.
         double kgs = 2.5e-5;
         /// T_ss of eq. 4.9, seconds: 20 ms keeps motion blur of a hand moving 0.5 m/s at 1 m
         /// under ~1 cm with the 8 mm lens of thesis 5.4.2 yet still lets indoor scenes
@@ -133,10 +138,10 @@ class SingleLoopExposureController final : public ExposureController {
 public:
     struct Params {
         double target = 128.0; ///< H_target, grey levels
-        /// Exposure (s x linear gain) per grey level per second. 0.15 s·gain/level/s makes the
-        /// loop deadbeat (k T = 1 at 6.66 Hz) for the bright 4000 cd/m² scene's slope
-        /// (~1.4e-5 s/level at 0 dB... see docs/exposure.md): tuned on the brightest scene
-        /// because a faster tuning goes unstable there.
+        /// Exposure (s x linear gain) per grey level per second. 1.27e-4: k_i T at 6.66 Hz
+        /// equals the sunlit (4000 cd/m²) scene's inverse slope, 1.9e-5 s/level, so the loop
+        /// is deadbeat there; any faster goes unstable in sunlight, and in the 25 cd/m² scene
+        /// (157x lower slope) it is then 157x too slow. That dilemma is what eq. 4.11 removes.
         PidGains loop{0.0, 1.27e-4, 0.0};
         double nominalFramePeriod = 0.15; ///< s, used for the first frame
     };

@@ -19,6 +19,9 @@ struct ExposureScenario {
     /// s run before t = 0 at luminanceBefore, unrecorded: long enough for every controller to
     /// settle, or under the cap to reach its limits (thesis 5.4.2 step 3; see lensCap()).
     double preroll = 20.0;
+    /// Frames between a settings request and the first frame exposed with it. 1 is the
+    /// minimum (settings from frame k expose frame k+1); UVC webcams often show 2-3.
+    int sensorLatency = 1;
 
     /// The lens-cap experiment onto a scene of `luminance` cd/m². The pre-roll is 240 s
     /// because the unscheduled single loop needs ~180 s to open up fully under the cap.
@@ -44,7 +47,8 @@ struct StepMetrics {
 };
 
 /// Runs `controller` against `camera` at `fps` through `scenario`. The settings computed from
-/// frame k expose frame k+1 (one frame of latency, the minimum of a real sensor).
+/// frame k expose frame k + scenario.sensorLatency; each frame's stats carry the settings it
+/// was really exposed with.
 std::vector<ExposureSample> runScenario(ExposureController &controller, CameraSimulator &camera,
                                         const ExposureScenario &scenario, double fps,
                                         const ExposureLimits &limits);
