@@ -154,7 +154,7 @@ TEST_F(MemorialStack, SimulatorPredictsHeldOutFramesHct) {
         // levels is that plus rounding. The first and last frames are extrapolations (no
         // remaining frame is as bright or as dark) and agree to 8.8 levels; allow 10.
         const bool end = k == 0 || k + 1 == static_cast<int>(s_stack->size());
-        EXPECT_NEAR(simulated, real, end ? 10.0 : 4.0) << frame.file << " at " << frame.shutter
-                                                       << " s";
+        EXPECT_NEAR(simulated, real, end ? 10.0 : 4.0)
+            << frame.file << " at " << frame.shutter << " s";
     }
 }

@@ -39,7 +39,9 @@ CascadeExposureController::Params cascadeParams() {
     return p;
 }
 
-double exposureOf(const ExposureSettings &s) { return s.shutter * dbToLinear(s.gainDb); }
+double exposureOf(const ExposureSettings &s) {
+    return s.shutter * dbToLinear(s.gainDb);
+}
 
 } // namespace
 
@@ -68,7 +70,7 @@ INSTANTIATE_TEST_SUITE_P(BothSchedules, GainScheduling,
                          ::testing::Values(ShutterScheduling::Gain, ShutterScheduling::Slope),
                          [](const auto &param) {
                              return param.param == ShutterScheduling::Gain ? "Eq411ConstantKgs"
-                                                                          : "Eq411SlopeKgs";
+                                                                           : "Eq411SlopeKgs";
                          });
 
 TEST(GainScheduling, SlopeScheduleAlsoFallsAsTheSceneBrightens) {
@@ -104,8 +106,8 @@ TEST_P(AnyController, NeverLeavesItsLimits) {
     for (int k = 0; k < 2000; ++k) {
         // Adversarial measurements: anything from black to clipped, in bursts.
         const double hct = (k / 50) % 2 == 0 ? rng.uniform(0.0, 255.0) : (k % 3 == 0 ? 0 : 255);
-        settings = controller->process(frame(0.15 * k, hct, settings, hct >= 255 ? 1.0 : 0.0,
-                                             hct <= 0 ? 1.0 : 0.0));
+        settings = controller->process(
+            frame(0.15 * k, hct, settings, hct >= 255 ? 1.0 : 0.0, hct <= 0 ? 1.0 : 0.0));
         ASSERT_GE(settings.shutter, limits.minShutter) << k;
         ASSERT_LE(settings.shutter, limits.maxShutter) << k;
         ASSERT_GE(settings.gainDb, limits.minGainDb) << k;
@@ -210,17 +212,17 @@ struct StepCase {
 };
 
 ExposureScenario makeScenario(const StepCase &step) {
-    ExposureScenario scenario = step.before == 0.0 ? ExposureScenario::lensCap(step.after)
-                                                   : ExposureScenario{step.name, step.before,
-                                                                      step.after};
+    ExposureScenario scenario = step.before == 0.0
+                                    ? ExposureScenario::lensCap(step.after)
+                                    : ExposureScenario{step.name, step.before, step.after};
     // The cascade settles (or, under the cap, reaches its limits: 3 EV per frame) within
     // 1 s; the long default pre-rolls exist for the single loop and only slow the suite.
     scenario.preroll = 5.0;
     return scenario;
 }
 
-class CascadeStepResponse
-    : public ::testing::TestWithParam<std::tuple<StepCase, double /*fps*/>> {};
+class CascadeStepResponse : public ::testing::TestWithParam<std::tuple<StepCase, double /*fps*/>> {
+};
 
 TEST_P(CascadeStepResponse, SettlesWithinOneSecondWithoutOvershootOrRipple) {
     const auto &[step, fps] = GetParam();
@@ -244,13 +246,14 @@ const StepCase kSteps[] = {
     {"DownDark", kDark * 4, kDark},
 };
 
-INSTANTIATE_TEST_SUITE_P(
-    ScenesAndRates, CascadeStepResponse,
-    ::testing::Combine(::testing::ValuesIn(kSteps), ::testing::Values(6.66, 15.0, 30.0)),
-    [](const auto &param) {
-        const double fps = std::get<1>(param.param);
-        return std::get<0>(param.param).name + "At" + std::to_string(static_cast<int>(fps)) + "Hz";
-    });
+INSTANTIATE_TEST_SUITE_P(ScenesAndRates, CascadeStepResponse,
+                         ::testing::Combine(::testing::ValuesIn(kSteps),
+                                            ::testing::Values(6.66, 15.0, 30.0)),
+                         [](const auto &param) {
+                             const double fps = std::get<1>(param.param);
+                             return std::get<0>(param.param).name + "At" +
+                                    std::to_string(static_cast<int>(fps)) + "Hz";
+                         });
 
 TEST(CascadeStepResponse, SettleTimeInSecondsBarelyDependsOnTheFrameRate) {
     // Frame-rate independence: gains in continuous-time units give the same closed-loop
@@ -289,13 +292,12 @@ TEST_P(CascadeWithSensorLatency, StaysStableWithoutOvershoot) {
     EXPECT_LE(m.peakToPeak, 2.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    TwoAndThreeFrames, CascadeWithSensorLatency,
-    ::testing::Combine(::testing::ValuesIn(kSteps), ::testing::Values(2, 3)),
-    [](const auto &param) {
-        return std::get<0>(param.param).name + "Latency" +
-               std::to_string(std::get<1>(param.param));
-    });
+INSTANTIATE_TEST_SUITE_P(TwoAndThreeFrames, CascadeWithSensorLatency,
+                         ::testing::Combine(::testing::ValuesIn(kSteps), ::testing::Values(2, 3)),
+                         [](const auto &param) {
+                             return std::get<0>(param.param).name + "Latency" +
+                                    std::to_string(std::get<1>(param.param));
+                         });
 
 TEST(CascadeStepResponse, RippleStaysWithinTwoLevelsAtFullGainOnASmallRegion) {
     // 40 x 30 pixels at 24 dB: sensor noise on H_ct is ~0.3 levels rms here; the loop
@@ -345,8 +347,8 @@ TEST(LensCapExperiment, ParametersAreAtTheirMaximumUnderTheCap) {
     CascadeExposureController cascade(cascadeParams());
     SingleLoopExposureController single;
     CameraAutoModeModel autoMode;
-    for (ExposureController *c : std::initializer_list<ExposureController *>{&cascade, &single,
-                                                                            &autoMode}) {
+    for (ExposureController *c :
+         std::initializer_list<ExposureController *>{&cascade, &single, &autoMode}) {
         const auto samples = runScenario(*c, camera, scenario, 6.66, limits);
         EXPECT_DOUBLE_EQ(samples.front().shutter, limits.maxShutter);
         EXPECT_DOUBLE_EQ(samples.front().gainDb, limits.maxGainDb);

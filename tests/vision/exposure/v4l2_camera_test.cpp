@@ -142,8 +142,8 @@ TEST(V4l2Camera, RealDeviceTakesManualSettings) {
     try {
         camera = V4l2Camera::open(path);
     } catch (const std::exception &e) {
-        GTEST_SKIP() << path << " is not a usable capture device with exposure controls: "
-                     << e.what();
+        GTEST_SKIP() << path
+                     << " is not a usable capture device with exposure controls: " << e.what();
     }
     const ExposureLimits limits = camera->limits();
     const double shutter = std::clamp(10e-3, limits.minShutter, limits.maxShutter);

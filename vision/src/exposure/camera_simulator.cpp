@@ -42,11 +42,13 @@ cv::Mat makeChart(int width, int height, double dynamicRange) {
 
 } // namespace
 
-CameraSimulator::CameraSimulator() : CameraSimulator(Params{}) {}
+CameraSimulator::CameraSimulator()
+    : CameraSimulator(Params{}) {}
 
 CameraSimulator::CameraSimulator(const Params &params)
-    : m_params(params), m_rng(params.seed),
-      m_chart(makeChart(params.width, params.height, params.sceneDynamicRange)) {
+    : m_params(params)
+    , m_rng(params.seed)
+    , m_chart(makeChart(params.width, params.height, params.sceneDynamicRange)) {
     setLuminance(0.0);
 }
 
@@ -67,7 +69,8 @@ void CameraSimulator::setRadianceMap(const cv::Mat &radiance, double scale,
               (inverseResponse.type() == CV_32FC1 && inverseResponse.total() == 256));
     m_radiance = radiance.clone();
     m_scale = scale;
-    m_inverseResponse = inverseResponse.empty() ? cv::Mat() : inverseResponse.reshape(1, 256).clone();
+    m_inverseResponse =
+        inverseResponse.empty() ? cv::Mat() : inverseResponse.reshape(1, 256).clone();
     m_luminance = cv::mean(radiance)[0];
 }
 

@@ -10,8 +10,10 @@ namespace quadrobot::vision {
 
 SimulatedCamera::SimulatedCamera(CameraSimulator &simulator, double fps,
                                  const ExposureLimits &limits)
-    : m_simulator(simulator), m_period(1.0 / fps), m_limits(limits),
-      m_settings(simulator.quantise({limits.maxShutter, limits.minGainDb})) {}
+    : m_simulator(simulator)
+    , m_period(1.0 / fps)
+    , m_limits(limits)
+    , m_settings(simulator.quantise({limits.maxShutter, limits.minGainDb})) {}
 
 ExposureSettings SimulatedCamera::apply(const ExposureSettings &settings) {
     m_settings = m_simulator.quantise(
@@ -27,7 +29,8 @@ bool SimulatedCamera::grab(cv::Mat &frame, double &timestamp) {
 }
 
 StereoCameraPair::StereoCameraPair(ExposureCamera &left, ExposureCamera &right)
-    : m_left(left), m_right(right) {}
+    : m_left(left)
+    , m_right(right) {}
 
 ExposureLimits StereoCameraPair::limits() const {
     const ExposureLimits a = m_left.limits();
@@ -62,7 +65,9 @@ bool StereoCameraPair::grabPair(cv::Mat &left, cv::Mat &right, double &timestamp
 }
 
 ExposureLoop::ExposureLoop(ExposureCamera &camera, ExposureController &controller, cv::Mat mask)
-    : m_camera(camera), m_controller(controller), m_mask(std::move(mask)) {
+    : m_camera(camera)
+    , m_controller(controller)
+    , m_mask(std::move(mask)) {
     m_controller.configure(m_camera.limits(), m_camera.current());
 }
 

@@ -6,8 +6,12 @@
 
 namespace quadrobot::vision {
 
-double dbToLinear(double gainDb) { return std::pow(10.0, gainDb / 20.0); }
-double linearToDb(double gain) { return 20.0 * std::log10(gain); }
+double dbToLinear(double gainDb) {
+    return std::pow(10.0, gainDb / 20.0);
+}
+double linearToDb(double gain) {
+    return 20.0 * std::log10(gain);
+}
 
 namespace {
 
@@ -43,16 +47,18 @@ void remember(std::deque<double> &history, double y) {
 // ---------------------------------------------------------------------------------------------
 // CascadeExposureController
 
-CascadeExposureController::CascadeExposureController() : CascadeExposureController(Params{}) {}
+CascadeExposureController::CascadeExposureController()
+    : CascadeExposureController(Params{}) {}
 
-CascadeExposureController::CascadeExposureController(const Params &params) : m_params(params) {}
+CascadeExposureController::CascadeExposureController(const Params &params)
+    : m_params(params) {}
 
 void CascadeExposureController::configure(const ExposureLimits &limits,
                                           const ExposureSettings &current) {
     m_limits = limits;
     m_shutter = std::clamp(current.shutter, limits.minShutter, limits.maxShutter);
-    m_gainEv = std::log2(dbToLinear(std::clamp(current.gainDb, limits.minGainDb,
-                                               limits.maxGainDb)));
+    m_gainEv =
+        std::log2(dbToLinear(std::clamp(current.gainDb, limits.minGainDb, limits.maxGainDb)));
     m_lastTimestamp.reset();
     m_lastError.reset();
     m_lastHct.clear();
@@ -80,8 +86,8 @@ ExposureSettings CascadeExposureController::process(const FrameStats &stats) {
 
     // Work from what the sensor actually used (metadata), not from what we asked for: the
     // camera may have quantised the shutter (V4L2: 100 µs units) or clamped the gain.
-    const double shutter = std::clamp(stats.applied.shutter, m_limits.minShutter,
-                                      m_limits.maxShutter);
+    const double shutter =
+        std::clamp(stats.applied.shutter, m_limits.minShutter, m_limits.maxShutter);
     const double gain = dbToLinear(stats.applied.gainDb);
     const double gainMinEv = std::log2(dbToLinear(m_limits.minGainDb));
     const double gainMaxEv = std::log2(dbToLinear(m_limits.maxGainDb));
@@ -111,8 +117,8 @@ ExposureSettings CascadeExposureController::process(const FrameStats &stats) {
     double shutterDemand = shutter - schedule * increment;
     // The velocity form can overshoot through zero on a huge error (k_i T > 1 in Gain
     // scheduling); bound the step to [-8, +maxStepUp] EV so the demand stays positive.
-    shutterDemand = std::clamp(shutterDemand, shutter / 256.0,
-                               shutter * std::exp2(m_params.maxStepUpEv));
+    shutterDemand =
+        std::clamp(shutterDemand, shutter / 256.0, shutter * std::exp2(m_params.maxStepUpEv));
     m_lastError = error;
     remember(m_lastHct, stats.hct);
 
@@ -146,13 +152,13 @@ ExposureSettings CascadeExposureController::process(const FrameStats &stats) {
         gainEv = std::clamp(std::log2(exposureDemand / m_limits.maxShutter), gainEv, gainMaxEv);
     else if (newShutter < m_limits.minShutter)
         gainEv = std::clamp(std::log2(exposureDemand / m_limits.minShutter), gainMinEv, gainEv);
-    newShutter = std::clamp(exposureDemand / std::exp2(gainEv), m_limits.minShutter,
-                            m_limits.maxShutter);
+    newShutter =
+        std::clamp(exposureDemand / std::exp2(gainEv), m_limits.minShutter, m_limits.maxShutter);
 
     m_shutter = newShutter;
     m_gainEv = gainEv;
-    return {m_shutter, std::clamp(linearToDb(std::exp2(m_gainEv)), m_limits.minGainDb,
-                                  m_limits.maxGainDb)};
+    return {m_shutter,
+            std::clamp(linearToDb(std::exp2(m_gainEv)), m_limits.minGainDb, m_limits.maxGainDb)};
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -204,12 +210,13 @@ ExposureSettings SingleLoopExposureController::process(const FrameStats &stats) 
 // ---------------------------------------------------------------------------------------------
 // CameraAutoModeModel
 
-CameraAutoModeModel::CameraAutoModeModel() : CameraAutoModeModel(Params{}) {}
+CameraAutoModeModel::CameraAutoModeModel()
+    : CameraAutoModeModel(Params{}) {}
 
-CameraAutoModeModel::CameraAutoModeModel(const Params &params) : m_params(params) {}
+CameraAutoModeModel::CameraAutoModeModel(const Params &params)
+    : m_params(params) {}
 
-void CameraAutoModeModel::configure(const ExposureLimits &limits,
-                                    const ExposureSettings &current) {
+void CameraAutoModeModel::configure(const ExposureLimits &limits, const ExposureSettings &current) {
     m_limits = limits;
     m_commandEv = std::log2(current.shutter * dbToLinear(current.gainDb));
     m_pipeline.clear();
@@ -230,8 +237,8 @@ ExposureSettings CameraAutoModeModel::process(const FrameStats &stats) {
     const double gainMax = dbToLinear(m_limits.maxGainDb);
     const double shutter = std::clamp(exposure / gainMin, m_limits.minShutter, m_limits.maxShutter);
     const double gain = std::clamp(exposure / shutter, gainMin, gainMax);
-    m_pipeline.push_back({shutter, std::clamp(linearToDb(gain), m_limits.minGainDb,
-                                              m_limits.maxGainDb)});
+    m_pipeline.push_back(
+        {shutter, std::clamp(linearToDb(gain), m_limits.minGainDb, m_limits.maxGainDb)});
     if (static_cast<int>(m_pipeline.size()) <= m_params.pipelineFrames)
         return stats.applied; // the sensor keeps what it has until the command arrives
     const ExposureSettings out = m_pipeline.front();

@@ -30,8 +30,8 @@ std::vector<ExposureSample> runScenario(ExposureController &controller, CameraSi
     controller.configure(limits, settings);
     std::vector<ExposureSample> samples;
     // Requests in flight: front() exposes the next frame.
-    std::deque<ExposureSettings> pipeline(
-        static_cast<size_t>(std::max(scenario.sensorLatency, 1)), settings);
+    std::deque<ExposureSettings> pipeline(static_cast<size_t>(std::max(scenario.sensorLatency, 1)),
+                                          settings);
     const long first = -static_cast<long>(std::ceil(scenario.preroll / period));
     const long last = static_cast<long>(std::floor(scenario.duration / period + 1e-9));
     for (long k = first; k <= last; ++k) {
@@ -56,8 +56,8 @@ std::vector<ExposureSample> runScenario(ExposureController &controller, CameraSi
     return samples;
 }
 
-StepMetrics analyseStep(const std::vector<ExposureSample> &samples, double stepTime,
-                        double target, double band, double steadyWindow) {
+StepMetrics analyseStep(const std::vector<ExposureSample> &samples, double stepTime, double target,
+                        double band, double steadyWindow) {
     StepMetrics metrics;
     std::vector<const ExposureSample *> after;
     for (const auto &s : samples) {

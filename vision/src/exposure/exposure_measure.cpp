@@ -32,7 +32,8 @@ ExposureStats measureExposure(cv::InputArray image, cv::InputArray mask) {
     long long total = 0;
     double weighted = 0.0;
     for (int i = 0; i < 256; ++i) {
-        stats.histogram[static_cast<size_t>(i)] = static_cast<double>(counts[static_cast<size_t>(i)]);
+        stats.histogram[static_cast<size_t>(i)] =
+            static_cast<double>(counts[static_cast<size_t>(i)]);
         total += counts[static_cast<size_t>(i)];
         weighted += static_cast<double>(i) * static_cast<double>(counts[static_cast<size_t>(i)]);
     }

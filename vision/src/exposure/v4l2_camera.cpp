@@ -23,7 +23,9 @@ namespace quadrobot::vision {
 
 V4l2ExposureMapping::V4l2ExposureMapping(const V4l2ControlRange &exposure,
                                          const V4l2ControlRange &gain, const Params &params)
-    : m_exposure(exposure), m_gain(gain), m_params(params) {}
+    : m_exposure(exposure)
+    , m_gain(gain)
+    , m_params(params) {}
 
 std::vector<V4l2Control> V4l2ExposureMapping::manualModeControls() {
     return {{V4L2_CID_EXPOSURE_AUTO, V4L2_EXPOSURE_MANUAL}, {V4L2_CID_AUTOGAIN, 0}};
@@ -123,8 +125,9 @@ V4l2ControlRange V4l2Camera::require(V4l2ControlDevice &device, std::uint32_t id
 V4l2Camera::V4l2Camera(std::unique_ptr<V4l2ControlDevice> controls,
                        std::unique_ptr<cv::VideoCapture> capture,
                        const V4l2ExposureMapping::Params &params)
-    : m_controls(std::move(controls)), m_capture(std::move(capture)),
-      m_mapping(require(*m_controls, V4L2_CID_EXPOSURE_ABSOLUTE, "exposure_absolute"),
+    : m_controls(std::move(controls))
+    , m_capture(std::move(capture))
+    , m_mapping(require(*m_controls, V4L2_CID_EXPOSURE_ABSOLUTE, "exposure_absolute"),
                 require(*m_controls, V4L2_CID_GAIN, "gain"), params) {
     // Auto modes off first, or the driver overrides what we set. Exposure must go manual;
     // many UVC cameras have no separate AUTOGAIN (their gain follows EXPOSURE_AUTO), so a
@@ -168,10 +171,11 @@ bool V4l2Camera::grab(cv::Mat &frame, double &timestamp) {
     if (!m_capture || !m_capture->read(frame))
         return false;
     const double ms = m_capture->get(cv::CAP_PROP_POS_MSEC);
-    timestamp = ms > 0.0 ? ms / 1000.0
-                         : std::chrono::duration<double>(
-                               std::chrono::steady_clock::now().time_since_epoch())
-                               .count();
+    timestamp =
+        ms > 0.0
+            ? ms / 1000.0
+            : std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+                  .count();
     return true;
 }
 

@@ -5,6 +5,7 @@
 #include "quadrobot/vision/exposure_controller.h"
 #include "quadrobot/vision/exposure_experiment.h"
 #include "quadrobot/vision/exposure_measure.h"
+#include "quadrobot/vision/exposure_stack.h"
 
 #include <cmath>
 #include <cstdio>
@@ -37,6 +38,7 @@ struct Options {
     double target = kThesisTarget;
     double luminance = kBright;
     std::string csv;
+    std::string stack; // --experiment memorial: the bracketed stack folder
     std::uint64_t seed = 1;
     int latency = 1;
     int width = CameraSimulator::Params{}.width;
@@ -52,11 +54,11 @@ struct Options {
 };
 
 void usage() {
-    std::cerr << "usage: exposure_sim --experiment lens-cap|sweep|table [--controller "
+    std::cerr << "usage: exposure_sim --experiment lens-cap|sweep|table|memorial [--controller "
                  "cascade|single|auto|thesis]\n"
                  "                    [--fps 6.66] [--target 66.7] [--luminance 4000] "
                  "[--seed 1] [--latency 1] [--size 160x120]\n"
-                 "                    [--csv FILE]\n";
+                 "                    [--csv FILE] [--stack DIR (memorial)]\n";
 }
 
 std::unique_ptr<ExposureController> makeController(const std::string &name, double target) {
@@ -160,8 +162,7 @@ int sweep(const Options &o) {
         CameraSimulator camera(cp);
         camera.setLuminance(s.luminance);
         for (int ms = 0; ms <= 25; ++ms) {
-            const double hct =
-                measureExposure(camera.capture({ms * 1e-3, s.gainDb})).hct;
+            const double hct = measureExposure(camera.capture({ms * 1e-3, s.gainDb})).hct;
             *out << s.figure << ',' << s.label << ',' << ms << ',' << hct << '\n';
         }
     }
@@ -194,9 +195,9 @@ int table(const Options &o) {
         for (const char *name : {"cascade", "single", "auto", "thesis"}) {
             auto controller = makeController(name, o.target);
             CameraSimulator camera(o.camera());
-            ExposureScenario scenario =
-                c.before == 0.0 ? ExposureScenario::lensCap(c.after)
-                                : ExposureScenario{c.name, c.before, c.after};
+            ExposureScenario scenario = c.before == 0.0
+                                            ? ExposureScenario::lensCap(c.after)
+                                            : ExposureScenario{c.name, c.before, c.after};
             scenario.sensorLatency = o.latency;
             const auto samples = runScenario(*controller, camera, scenario, o.fps, {});
             const StepMetrics m = analyseStep(samples, scenario.stepTime, o.target);
@@ -204,6 +205,28 @@ int table(const Options &o) {
                         m.peakToPeak);
         }
         std::printf("\n");
+    }
+    return 0;
+}
+
+int memorial(const Options &o) {
+    // Leave-one-out check of the simulator against the real stack (as the test does).
+    const auto stack = loadBracketedStack(o.stack);
+    const cv::Mat mask = stackValidMask(stack);
+    std::printf("| frame | shutter (s) | real H_ct | simulated H_ct | difference |\n");
+    std::printf("|---|---|---|---|---|\n");
+    for (int k = 0; k < static_cast<int>(stack.size()); ++k) {
+        const RadianceEstimate estimate = estimateRadiance(stack, k);
+        CameraSimulator::Params p;
+        p.shutterStep = 0.0;
+        p.noise = false;
+        CameraSimulator camera(p);
+        camera.setRadianceMap(estimate.radiance, 1.0, estimate.inverseResponse);
+        const BracketedFrame &frame = stack[static_cast<size_t>(k)];
+        const double sim = measureExposure(camera.capture({frame.shutter, 0.0}), mask).hct;
+        const double real = measureExposure(frame.image, mask).hct;
+        std::printf("| %s | %g | %.2f | %.2f | %+.2f |\n", frame.file.c_str(), frame.shutter, real,
+                    sim, sim - real);
     }
     return 0;
 }
@@ -242,6 +265,8 @@ int main(int argc, char **argv) {
             }
         } else if (arg == "--latency")
             o.latency = std::stoi(value());
+        else if (arg == "--stack")
+            o.stack = value();
         else if (arg == "--seed")
             o.seed = std::stoull(value());
         else {
@@ -259,6 +284,8 @@ int main(int argc, char **argv) {
         return sweep(o);
     if (o.experiment == "table")
         return table(o);
+    if (o.experiment == "memorial" && !o.stack.empty())
+        return memorial(o);
     usage();
     return 2;
 }

@@ -15,15 +15,15 @@ namespace quadrobot::vision {
 class CameraSimulator {
 public:
     struct Params {
-        double fNumber = 4.0;            ///< aperture N; thesis 5.4.2 used f/4
+        double fNumber = 4.0;              ///< aperture N; thesis 5.4.2 used f/4
         double calibrationConstant = 0.65; ///< q of ISO 2720 (lens transmission, vignetting)
         /// Sensor exposure (lux·s) that fills the well at 0 dB. 0.78 lux·s is ISO 100 by the
         /// saturation-based rating of ISO 12232 (78 / ISO).
         double saturationExposure = 0.78;
-        double fullWell = 10000.0;       ///< electrons at saturation; sets shot noise
-        double readNoise = 10.0;         ///< electrons rms; amplified by the gain
-        int width = 160;                 ///< synthetic scene size, pixels (19 200 px: the
-        int height = 120;                ///< mean of H_ct is then stable to ~0.05 levels)
+        double fullWell = 10000.0; ///< electrons at saturation; sets shot noise
+        double readNoise = 10.0;   ///< electrons rms; amplified by the gain
+        int width = 160;           ///< synthetic scene size, pixels (19 200 px: the
+        int height = 120;          ///< mean of H_ct is then stable to ~0.05 levels)
         /// Brightest / darkest patch luminance of the synthetic scene: 8 (3 EV), a low-contrast
         /// indoor scene; H_ct stays linear in shutter up to ~100 levels, as in fig. 5.8.
         double sceneDynamicRange = 8.0;
@@ -32,7 +32,7 @@ public:
         /// false: noise-free rendering. Noise models the linear sensor only; it is not applied
         /// with a tabulated inverse response (whose data already carries its own grain).
         bool noise = true;
-        std::uint64_t seed = 1;          ///< RNG seed; equal seeds give equal frames
+        std::uint64_t seed = 1; ///< RNG seed; equal seeds give equal frames
     };
 
     CameraSimulator();
@@ -62,10 +62,10 @@ private:
     Params m_params;
     cv::RNG m_rng;
     double m_luminance = 0.0;
-    cv::Mat m_radiance;          // CV_32FC1
-    double m_scale = 1.0;        // radiance x s x gain -> response units
-    cv::Mat m_inverseResponse;   // empty = linear
-    cv::Mat m_chart;             // relative luminance of the synthetic chart, mean 1
+    cv::Mat m_radiance;        // CV_32FC1
+    double m_scale = 1.0;      // radiance x s x gain -> response units
+    cv::Mat m_inverseResponse; // empty = linear
+    cv::Mat m_chart;           // relative luminance of the synthetic chart, mean 1
 };
 
 } // namespace quadrobot::vision

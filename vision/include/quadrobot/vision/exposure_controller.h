@@ -23,11 +23,11 @@ struct ExposureLimits {
 /// Per-frame input of a controller: the measurement and the settings the frame was taken with
 /// (libcamera-style metadata, so the controller never guesses what the sensor applied).
 struct FrameStats {
-    double timestamp = 0.0;     ///< capture time, seconds (any epoch, increasing)
-    double hct = 0.0;           ///< histogram mass centre, eq. 4.6, grey levels
-    double clippedHigh = 0.0;   ///< fraction of measured pixels at 255
-    double clippedLow = 0.0;    ///< fraction of measured pixels at 0
-    ExposureSettings applied;   ///< shutter and gain this frame was exposed with
+    double timestamp = 0.0;   ///< capture time, seconds (any epoch, increasing)
+    double hct = 0.0;         ///< histogram mass centre, eq. 4.6, grey levels
+    double clippedHigh = 0.0; ///< fraction of measured pixels at 255
+    double clippedLow = 0.0;  ///< fraction of measured pixels at 0
+    ExposureSettings applied; ///< shutter and gain this frame was exposed with
 };
 
 double dbToLinear(double gainDb);
@@ -121,12 +121,12 @@ public:
 private:
     Params m_params;
     ExposureLimits m_limits;
-    double m_shutter = 0.0;  // u_ss, s (last commanded, clamped)
-    double m_gainEv = 0.0;   // u_g in EV (log2 of linear gain)
+    double m_shutter = 0.0; // u_ss, s (last commanded, clamped)
+    double m_gainEv = 0.0;  // u_g in EV (log2 of linear gain)
     std::optional<double> m_lastTimestamp;
-    std::optional<double> m_lastError;       // e_ss(k-1)
-    std::deque<double> m_lastHct;            // H_ct(k-1), H_ct(k-2) for derivative on measurement
-    std::optional<double> m_lastGainError;   // e_g(k-1)
+    std::optional<double> m_lastError;         // e_ss(k-1)
+    std::deque<double> m_lastHct;              // H_ct(k-1), H_ct(k-2) for derivative on measurement
+    std::optional<double> m_lastGainError;     // e_g(k-1)
     std::optional<double> m_lastShutterDemand; // u_ss*(k-1), for the gain loop's derivative
     std::optional<double> m_prevShutterDemand; // u_ss*(k-2)
 };
@@ -173,10 +173,10 @@ private:
 class CameraAutoModeModel final : public ExposureController {
 public:
     struct Params {
-        double target = 128.0;     ///< grey levels (66.7 is where the PointGrey mode settled)
-        double maxStepEv = 0.52;   ///< EV per frame: calibrated to the 3.45 s of fig. 5.11
-        double smoothing = 0.6;    ///< fraction of the log error corrected per frame
-        int pipelineFrames = 1;    ///< extra frames before a command reaches the sensor
+        double target = 128.0;   ///< grey levels (66.7 is where the PointGrey mode settled)
+        double maxStepEv = 0.52; ///< EV per frame: calibrated to the 3.45 s of fig. 5.11
+        double smoothing = 0.6;  ///< fraction of the log error corrected per frame
+        int pipelineFrames = 1;  ///< extra frames before a command reaches the sensor
     };
 
     CameraAutoModeModel();

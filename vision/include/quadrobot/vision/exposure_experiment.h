@@ -12,10 +12,10 @@ namespace quadrobot::vision {
 /// A luminance step in the style of the lens-cap experiment (thesis 5.4.2).
 struct ExposureScenario {
     std::string name;
-    double luminanceBefore = 0.0; ///< cd/m² before the step (0 = lens cap on)
+    double luminanceBefore = 0.0;   ///< cd/m² before the step (0 = lens cap on)
     double luminanceAfter = 4000.0; ///< cd/m² after (4000: sunlit outdoor scene, EV 15)
-    double stepTime = 0.75;       ///< s; the thesis removed the cap at 0.75 s
-    double duration = 8.0;        ///< s recorded from t = 0
+    double stepTime = 0.75;         ///< s; the thesis removed the cap at 0.75 s
+    double duration = 8.0;          ///< s recorded from t = 0
     /// s run before t = 0 at luminanceBefore, unrecorded: long enough for every controller to
     /// settle, or under the cap to reach its limits (thesis 5.4.2 step 3; see lensCap()).
     double preroll = 20.0;
@@ -39,11 +39,11 @@ struct ExposureSample {
 
 /// Step-response figures (thesis 5.4.3 and issue 9's targets).
 struct StepMetrics {
-    bool settled = false;     ///< H_ct inside the band at the end of the run
-    double settleTime = 0.0;  ///< s after the step: first time after which H_ct stays in band
-    double overshoot = 0.0;   ///< grey levels beyond the target on the far side of the approach
-    double peakToPeak = 0.0;  ///< grey levels, max - min over the steady window
-    double finalHct = 0.0;    ///< mean H_ct over the steady window
+    bool settled = false;    ///< H_ct inside the band at the end of the run
+    double settleTime = 0.0; ///< s after the step: first time after which H_ct stays in band
+    double overshoot = 0.0;  ///< grey levels beyond the target on the far side of the approach
+    double peakToPeak = 0.0; ///< grey levels, max - min over the steady window
+    double finalHct = 0.0;   ///< mean H_ct over the steady window
 };
 
 /// Runs `controller` against `camera` at `fps` through `scenario`. The settings computed from
@@ -56,7 +56,7 @@ std::vector<ExposureSample> runScenario(ExposureController &controller, CameraSi
 /// Settle time, overshoot and steady peak-to-peak of a recorded step at `stepTime`. The band
 /// is +-`band` levels around `target` (default 5% of full scale, 12.75 levels); the steady
 /// window is the last `steadyWindow` seconds.
-StepMetrics analyseStep(const std::vector<ExposureSample> &samples, double stepTime,
-                        double target, double band = 0.05 * 255.0, double steadyWindow = 2.0);
+StepMetrics analyseStep(const std::vector<ExposureSample> &samples, double stepTime, double target,
+                        double band = 0.05 * 255.0, double steadyWindow = 2.0);
 
 } // namespace quadrobot::vision

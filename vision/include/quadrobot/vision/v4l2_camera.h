@@ -108,8 +108,7 @@ public:
     bool grab(cv::Mat &frame, double &timestamp) override;
 
 private:
-    static V4l2ControlRange require(V4l2ControlDevice &device, std::uint32_t id,
-                                    const char *name);
+    static V4l2ControlRange require(V4l2ControlDevice &device, std::uint32_t id, const char *name);
 
     std::unique_ptr<V4l2ControlDevice> m_controls;
     std::unique_ptr<cv::VideoCapture> m_capture;
