@@ -43,6 +43,22 @@ double exposureOf(const ExposureSettings &s) {
     return s.shutter * dbToLinear(s.gainDb);
 }
 
+struct StepCase {
+    std::string name;
+    double before;
+    double after;
+};
+
+ExposureScenario makeScenario(const StepCase &step) {
+    ExposureScenario scenario = step.before == 0.0
+                                    ? ExposureScenario::lensCap(step.after)
+                                    : ExposureScenario{step.name, step.before, step.after};
+    // The cascade settles (or, under the cap, reaches its limits: 3 EV per frame) within
+    // 1 s; the long default pre-rolls exist for the single loop and only slow the suite.
+    scenario.preroll = 5.0;
+    return scenario;
+}
+
 } // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -191,35 +207,21 @@ TEST(CascadeExposureController, GainTakesOverSoTheShutterReturnsToItsTarget) {
     // Dark scene: the inner loop (eqs. 4.9-4.10) raises the gain until u_ss = T_ss.
     CascadeExposureController controller(cascadeParams());
     CameraSimulator camera;
-    const auto samples = runScenario(controller, camera, {"dark", kDark, kDark}, 6.66, {});
+    const auto samples =
+        runScenario(controller, camera, makeScenario({"dark", kDark, kDark}), 6.66, {});
     const ExposureSample &last = samples.back();
     EXPECT_NEAR(last.shutter, controller.params().shutterTarget,
                 0.05 * controller.params().shutterTarget);
     EXPECT_GT(last.gainDb, 6.0);
     // Bright scene: below T_ss with gain at its minimum (no noise bought for nothing).
-    const auto bright = runScenario(controller, camera, {"bright", kBright, kBright}, 6.66, {});
+    const auto bright =
+        runScenario(controller, camera, makeScenario({"bright", kBright, kBright}), 6.66, {});
     EXPECT_DOUBLE_EQ(bright.back().gainDb, 0.0);
     EXPECT_LT(bright.back().shutter, controller.params().shutterTarget);
 }
 
 // ---------------------------------------------------------------------------------------------
 // Step responses against the simulator: issue 9's targets, one tuning for every scene.
-
-struct StepCase {
-    std::string name;
-    double before;
-    double after;
-};
-
-ExposureScenario makeScenario(const StepCase &step) {
-    ExposureScenario scenario = step.before == 0.0
-                                    ? ExposureScenario::lensCap(step.after)
-                                    : ExposureScenario{step.name, step.before, step.after};
-    // The cascade settles (or, under the cap, reaches its limits: 3 EV per frame) within
-    // 1 s; the long default pre-rolls exist for the single loop and only slow the suite.
-    scenario.preroll = 5.0;
-    return scenario;
-}
 
 class CascadeStepResponse : public ::testing::TestWithParam<std::tuple<StepCase, double /*fps*/>> {
 };
@@ -263,7 +265,7 @@ TEST(CascadeStepResponse, SettleTimeInSecondsBarelyDependsOnTheFrameRate) {
     for (int i = 0; i < 3; ++i) {
         CascadeExposureController controller(cascadeParams());
         CameraSimulator camera;
-        const ExposureScenario scenario{"up", kMedium / 4, kMedium};
+        const ExposureScenario scenario = makeScenario({"up", kMedium / 4, kMedium});
         const auto m = analyseStep(runScenario(controller, camera, scenario, rates[i], {}),
                                    scenario.stepTime, kTarget);
         ASSERT_TRUE(m.settled);
@@ -307,7 +309,7 @@ TEST(CascadeStepResponse, RippleStaysWithinTwoLevelsAtFullGainOnASmallRegion) {
     small.height = 30;
     CameraSimulator camera(small);
     CascadeExposureController controller(cascadeParams());
-    ExposureScenario scenario{"dim", 2.0, 8.0};
+    ExposureScenario scenario = makeScenario({"dim", 2.0, 8.0});
     scenario.duration = 20.0;
     const auto samples = runScenario(controller, camera, scenario, 6.66, {});
     const StepMetrics m = analyseStep(samples, 0.75, kTarget, kBand, 15.0);

@@ -15,7 +15,6 @@ ExposureScenario ExposureScenario::lensCap(double luminance) {
     scenario.name = "lens-cap";
     scenario.luminanceBefore = 0.0;
     scenario.luminanceAfter = luminance;
-    scenario.preroll = 240.0;
     return scenario;
 }
 

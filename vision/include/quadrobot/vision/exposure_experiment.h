@@ -17,14 +17,15 @@ struct ExposureScenario {
     double stepTime = 0.75;         ///< s; the thesis removed the cap at 0.75 s
     double duration = 8.0;          ///< s recorded from t = 0
     /// s run before t = 0 at luminanceBefore, unrecorded: long enough for every controller to
-    /// settle, or under the cap to reach its limits (thesis 5.4.2 step 3; see lensCap()).
-    double preroll = 20.0;
+    /// settle, or under the cap to reach its limits (thesis 5.4.2 step 3). 240 s because the
+    /// unscheduled single loop needs ~180 s to open up fully under the cap; the cascade
+    /// needs about 1 s (tests shorten it).
+    double preroll = 240.0;
     /// Frames between a settings request and the first frame exposed with it. 1 is the
     /// minimum (settings from frame k expose frame k+1); UVC webcams often show 2-3.
     int sensorLatency = 1;
 
-    /// The lens-cap experiment onto a scene of `luminance` cd/m². The pre-roll is 240 s
-    /// because the unscheduled single loop needs ~180 s to open up fully under the cap.
+    /// The lens-cap experiment onto a scene of `luminance` cd/m².
     static ExposureScenario lensCap(double luminance);
 };
 
