@@ -4,7 +4,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Qml Quick QuickTest Se
 find_package(spdlog REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d photo videoio)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # analyst report: fast JSON-lines reading
 find_package(simdjson REQUIRED)
