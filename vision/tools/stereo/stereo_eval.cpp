@@ -1,0 +1,356 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// stereo_eval: Middlebury evaluation of Cyclops against OpenCV SGBM/BM (thesis 5.5, issue 8).
+// Time per image excludes I/O and is the median of --repeat runs in this process, so the
+// SGBM anchor sees the same machine load. Peak memory comes from a child process per scene
+// and algorithm (this program re-executed with --memory-probe), as the VmHWM increment over
+// the same process's high-water mark right after loading the images.
+#include "quadrobot/vision/middlebury.h"
+#include "quadrobot/vision/pfm.h"
+#include "quadrobot/vision/stereo_algorithm.h"
+#include "quadrobot/vision/stereo_metrics.h"
+
+#include <opencv2/core/utility.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace quadrobot::vision;
+
+namespace {
+
+struct Options {
+    fs::path data;
+    std::vector<std::string> algorithms{"cyclops", "sgbm"};
+    std::vector<std::string> scenes;
+    fs::path csv;
+    fs::path saveDir;
+    int repeat = 3;
+    int threads = 1;
+    bool memory = true;
+    std::string probeAlgorithm; // --memory-probe (child mode)
+};
+
+std::vector<std::string> splitList(const std::string &text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ','))
+        if (!item.empty())
+            out.push_back(item);
+    return out;
+}
+
+void usage() {
+    std::cerr << "usage: stereo_eval --data DIR [--algorithms cyclops,sgbm,bm] [--scenes A,B]\n"
+                 "                   [--csv FILE] [--repeat N] [--threads N] [--no-memory]\n"
+                 "                   [--save-disparity DIR]\n"
+                 "  DIR: a Middlebury 2014 / 2001-2003 scene folder, a folder of them, or the\n"
+                 "       OpenCV samples folder (Aloe). Algorithms: sgbm, bm, cyclops[:opts],\n"
+                 "       cyclops-thesis[:opts]; opts as key=value:key=value (docs/stereo.md).\n";
+}
+
+long readVmHwmKib() {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.rfind("VmHWM:", 0) == 0)
+            return std::stol(line.substr(6));
+    return -1;
+}
+
+// Child mode: load, note the high-water mark, run once, report both.
+int runMemoryProbe(const Options &o) {
+    try {
+        cv::setNumThreads(o.threads);
+        const StereoScene scene = loadStereoScene(o.data);
+        auto algorithm = createStereoAlgorithm(o.probeAlgorithm, scene.numDisparities);
+        const long before = readVmHwmKib();
+        const cv::Mat disparity = algorithm->compute(scene.left, scene.right);
+        const long after = readVmHwmKib();
+        std::cout << "MEMORY " << before << ' ' << after << '\n';
+        return disparity.empty() ? 1 : 0;
+    } catch (const std::exception &e) {
+        std::cerr << "error: " << e.what() << '\n';
+        return 1;
+    }
+}
+
+struct MemoryResult {
+    long baselineKib = -1;
+    long peakKib = -1;
+};
+
+MemoryResult probeMemory(const fs::path &sceneDir, const std::string &algorithm, int threads) {
+    const fs::path self = fs::read_symlink("/proc/self/exe");
+    const std::string command = "'" + self.string() + "' --memory-probe '" + algorithm +
+                                "' --threads " + std::to_string(threads) + " --data '" +
+                                sceneDir.string() + "'";
+    MemoryResult result;
+    FILE *pipe = popen(command.c_str(), "r");
+    if (!pipe)
+        return result;
+    char buffer[256];
+    while (std::fgets(buffer, sizeof buffer, pipe)) {
+        std::istringstream line(buffer);
+        std::string tag;
+        line >> tag;
+        if (tag == "MEMORY")
+            line >> result.baselineKib >> result.peakKib;
+    }
+    pclose(pipe);
+    return result;
+}
+
+struct Row {
+    std::string scene;
+    std::string algorithm;
+    double seconds = 0.0;
+    DisparityMetrics metrics;
+    MemoryResult memory;
+    CyclopsStageTimes stages;
+    CyclopsStats stats;
+    bool hasStages = false;
+};
+
+std::string fixed(double value, int digits) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", digits, value);
+    return text;
+}
+
+std::string memoryText(const MemoryResult &m) {
+    if (m.peakKib < 0)
+        return "n/a";
+    return fixed((m.peakKib - m.baselineKib) / 1024.0, 1) + " / " + fixed(m.peakKib / 1024.0, 1);
+}
+
+} // namespace
+
+int main(int argc, char **argv) {
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        auto next = [&]() -> std::string {
+            if (i + 1 >= argc) {
+                usage();
+                std::exit(2);
+            }
+            return argv[++i];
+        };
+        if (arg == "--data")
+            o.data = next();
+        else if (arg == "--algorithms")
+            o.algorithms = splitList(next());
+        else if (arg == "--scenes")
+            o.scenes = splitList(next());
+        else if (arg == "--csv")
+            o.csv = next();
+        else if (arg == "--save-disparity")
+            o.saveDir = next();
+        else if (arg == "--repeat")
+            o.repeat = std::max(1, std::stoi(next()));
+        else if (arg == "--threads")
+            o.threads = std::max(1, std::stoi(next()));
+        else if (arg == "--no-memory")
+            o.memory = false;
+        else if (arg == "--memory-probe")
+            o.probeAlgorithm = next();
+        else {
+            usage();
+            return 2;
+        }
+    }
+    if (o.data.empty()) {
+        usage();
+        return 2;
+    }
+    if (!o.probeAlgorithm.empty())
+        return runMemoryProbe(o);
+
+    // One thread for every algorithm so that the comparison is about the algorithms.
+    cv::setNumThreads(o.threads);
+    const std::vector<fs::path> sceneDirs = findStereoScenes(o.data, o.scenes);
+    if (sceneDirs.empty()) {
+        std::cerr << "error: " << o.data.string() << ": no stereo scenes found\n";
+        return 1;
+    }
+    std::vector<Row> rows;
+    int failures = 0;
+    for (const fs::path &dir : sceneDirs) {
+        StereoScene scene;
+        try {
+            scene = loadStereoScene(dir);
+        } catch (const std::exception &e) {
+            std::cerr << "error: " << e.what() << " (scene skipped)\n";
+            ++failures;
+            continue;
+        }
+        DisparityMetricsParams mp;
+        mp.maxDisparity = static_cast<float>(scene.numDisparities);
+        mp.roundDisparity = scene.integerGroundTruth;
+        for (const std::string &spec : o.algorithms) {
+            Row row;
+            row.scene = scene.name;
+            row.algorithm = spec;
+            try {
+                auto algorithm = createStereoAlgorithm(spec, scene.numDisparities);
+                std::vector<double> times;
+                cv::Mat disparity;
+                for (int r = 0; r < o.repeat; ++r) {
+                    const auto start = std::chrono::steady_clock::now();
+                    disparity = algorithm->compute(scene.left, scene.right);
+                    times.push_back(std::chrono::duration<double>(
+                                        std::chrono::steady_clock::now() - start)
+                                        .count());
+                    if (const CyclopsStageTimes *st = algorithm->stageTimes()) {
+                        row.hasStages = true;
+                        row.stages.mser += st->mser / o.repeat;
+                        row.stages.normalization += st->normalization / o.repeat;
+                        row.stages.matching += st->matching / o.repeat;
+                        row.stages.disparity += st->disparity / o.repeat;
+                        row.stages.holeFilling += st->holeFilling / o.repeat;
+                        if (const CyclopsStats *stats = algorithm->stats())
+                            row.stats = *stats;
+                    }
+                }
+                std::sort(times.begin(), times.end());
+                row.seconds = times[times.size() / 2];
+                row.metrics = evaluateDisparity(disparity, scene.groundTruth, scene.mask, mp);
+                if (!o.saveDir.empty()) {
+                    fs::create_directories(o.saveDir);
+                    std::string file = scene.name + "_" + spec + ".pfm";
+                    std::replace(file.begin(), file.end(), ':', '_');
+                    writePfm(o.saveDir / file, disparity);
+                }
+            } catch (const std::exception &e) {
+                std::cerr << "error: " << dir.string() << " with " << spec << ": " << e.what()
+                          << '\n';
+                ++failures;
+                continue;
+            }
+            if (o.memory)
+                row.memory = probeMemory(dir, spec, o.threads);
+            rows.push_back(row);
+        }
+    }
+
+    // Markdown table: per scene, then the per-algorithm means over scenes (thesis 5.4/5.5).
+    std::cout << "| scene | algorithm | time s | x SGBM | bad % | invalid % | bad+inv % | "
+                 "avg bad err px | mem incr / peak MiB |\n"
+                 "|---|---|---|---|---|---|---|---|---|\n";
+    std::map<std::string, double> sgbmTime;
+    for (const Row &r : rows)
+        if (r.algorithm == "sgbm")
+            sgbmTime[r.scene] = r.seconds;
+    auto speedup = [&](const Row &r) -> std::string {
+        const auto it = sgbmTime.find(r.scene);
+        return it == sgbmTime.end() || r.seconds <= 0 ? "n/a" : fixed(it->second / r.seconds, 2);
+    };
+    for (const Row &r : rows)
+        std::cout << "| " << r.scene << " | " << r.algorithm << " | " << fixed(r.seconds, 4)
+                  << " | " << speedup(r) << " | " << fixed(r.metrics.badPercent, 2) << " | "
+                  << fixed(r.metrics.invalidPercent, 2) << " | "
+                  << fixed(r.metrics.totalBadPercent, 2) << " | "
+                  << fixed(r.metrics.avgBadError, 2) << " | " << memoryText(r.memory) << " |\n";
+    for (const std::string &spec : o.algorithms) {
+        Row mean;
+        int n = 0;
+        double sgbmSum = 0.0;
+        int sgbmN = 0;
+        long incrSum = 0;
+        long peakSum = 0;
+        int memN = 0;
+        for (const Row &r : rows) {
+            if (r.algorithm != spec)
+                continue;
+            ++n;
+            mean.seconds += r.seconds;
+            mean.metrics.badPercent += r.metrics.badPercent;
+            mean.metrics.invalidPercent += r.metrics.invalidPercent;
+            mean.metrics.totalBadPercent += r.metrics.totalBadPercent;
+            mean.metrics.avgBadError += r.metrics.avgBadError;
+            if (sgbmTime.count(r.scene)) {
+                sgbmSum += sgbmTime[r.scene];
+                ++sgbmN;
+            }
+            if (r.memory.peakKib >= 0) {
+                incrSum += r.memory.peakKib - r.memory.baselineKib;
+                peakSum += r.memory.peakKib;
+                ++memN;
+            }
+        }
+        if (n == 0)
+            continue;
+        const double ratio = sgbmN == n && mean.seconds > 0 ? sgbmSum / mean.seconds : 0.0;
+        std::cout << "| **mean of " << n << "** | " << spec << " | " << fixed(mean.seconds / n, 4)
+                  << " | " << (ratio > 0 ? fixed(ratio, 2) : std::string("n/a")) << " | "
+                  << fixed(mean.metrics.badPercent / n, 2) << " | "
+                  << fixed(mean.metrics.invalidPercent / n, 2) << " | "
+                  << fixed(mean.metrics.totalBadPercent / n, 2) << " | "
+                  << fixed(mean.metrics.avgBadError / n, 2) << " | "
+                  << (memN ? fixed(incrSum / 1024.0 / memN, 1) + " / " +
+                                 fixed(peakSum / 1024.0 / memN, 1)
+                           : std::string("n/a"))
+                  << " |\n";
+    }
+    // Stage shares (thesis table 5.3) for every Cyclops variant, summed over scenes.
+    for (const std::string &spec : o.algorithms) {
+        CyclopsStageTimes sum;
+        double regions = 0.0;
+        double matches = 0.0;
+        int n = 0;
+        bool any = false;
+        for (const Row &r : rows)
+            if (r.algorithm == spec && r.hasStages) {
+                any = true;
+                sum.mser += r.stages.mser;
+                sum.normalization += r.stages.normalization;
+                sum.matching += r.stages.matching;
+                sum.disparity += r.stages.disparity;
+                sum.holeFilling += r.stages.holeFilling;
+                regions += r.stats.leftRegions + r.stats.rightRegions;
+                matches += r.stats.matches;
+                ++n;
+            }
+        if (!any || sum.total() <= 0)
+            continue;
+        const double t = sum.total() / 100.0;
+        std::cout << "\nstages of " << spec << " (% of time): MSER " << fixed(sum.mser / t, 1)
+                  << ", normalisation " << fixed(sum.normalization / t, 1) << ", matching "
+                  << fixed(sum.matching / t, 1) << ", disparity " << fixed(sum.disparity / t, 1)
+                  << ", hole filling " << fixed(sum.holeFilling / t, 1) << "; per scene "
+                  << fixed(regions / n, 0) << " regions (L+R), " << fixed(matches / n, 0)
+                  << " matches\n";
+    }
+
+    const std::string header = "scene,algorithm,seconds,bad_percent,invalid_percent,"
+                               "total_bad_percent,avg_bad_error,evaluated,baseline_kib,peak_kib";
+    std::ostringstream csv;
+    for (const Row &r : rows)
+        csv << r.scene << ',' << r.algorithm << ',' << fixed(r.seconds, 6) << ','
+            << fixed(r.metrics.badPercent, 3) << ',' << fixed(r.metrics.invalidPercent, 3) << ','
+            << fixed(r.metrics.totalBadPercent, 3) << ',' << fixed(r.metrics.avgBadError, 3)
+            << ',' << r.metrics.evaluated << ',' << r.memory.baselineKib << ','
+            << r.memory.peakKib << '\n';
+    std::cout << '\n' << header << '\n' << csv.str();
+    if (!o.csv.empty()) {
+        std::ofstream out(o.csv);
+        out << header << '\n' << csv.str();
+        if (!out) {
+            std::cerr << "error: " << o.csv.string() << ": cannot write CSV\n";
+            return 1;
+        }
+    }
+    if (failures > 0)
+        std::cerr << failures << " scene/algorithm evaluation(s) failed, see above\n";
+    return failures > 0 ? 1 : 0;
+}
