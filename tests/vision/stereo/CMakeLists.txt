@@ -1,4 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 quadrobot_add_gtest(vision_stereo_test
-    SOURCES cyclops_test.cpp middlebury_test.cpp pfm_test.cpp stereo_metrics_test.cpp
+    SOURCES cyclops_test.cpp middlebury_test.cpp pfm_test.cpp stereo_camera_test.cpp
+        stereo_metrics_test.cpp
     LIBS Quadrobot::vision)

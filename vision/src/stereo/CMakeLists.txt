@@ -4,6 +4,7 @@
 target_sources(quadrobot_vision PRIVATE
     cyclops.cpp
     stereo_algorithm.cpp
+    stereo_camera.cpp
     middlebury.cpp
     pfm.cpp
     stereo_matchers.cpp
