@@ -220,17 +220,24 @@ std::vector<CyclopsRegion> Cyclops::detectRegions(const cv::Mat &image) const {
     return detectRegions(image, m_params);
 }
 
-std::vector<CyclopsRegion> Cyclops::detectRegions(const cv::Mat &image, const Params &p) {
+namespace {
+
+cv::Ptr<cv::MSER> createMser(const CyclopsParams &p) {
     auto mser = cv::MSER::create(p.mserDelta, p.mserMinArea, p.mserMaxArea, p.mserMaxVariation,
                                  p.mserMinDiversity);
     // OpenCV runs two grey passes by default; one pass per requested polarity keeps MSER+
     // and MSER- separately switchable as in thesis 4.3.1.
     mser->setPass2Only(true);
-    std::vector<CyclopsRegion> regions;
+    return mser;
+}
+
+// Stage 1 on sub-image `index` (rows [y0, y0 + height)), appending to `regions`.
+void detectSubImage(const cv::Mat &image, int y0, int height, int index, const CyclopsParams &p,
+                    cv::MSER &mser, std::vector<CyclopsRegion> &regions) {
     std::vector<std::vector<cv::Point>> points;
     std::vector<cv::Rect> boxes;
-    auto collect = [&](const cv::Mat &strip, int y0, int index) {
-        mser->detectRegions(strip, points, boxes);
+    auto collect = [&](const cv::Mat &strip) {
+        mser.detectRegions(strip, points, boxes);
         for (std::size_t k = 0; k < points.size(); ++k) {
             CyclopsRegion region;
             region.points = std::move(points[k]);
@@ -241,25 +248,41 @@ std::vector<CyclopsRegion> Cyclops::detectRegions(const cv::Mat &image, const Pa
             regions.push_back(std::move(region));
         }
     };
-    // Eq. 4.12: horizontal sub-images of height h_sub, optionally overlapping.
+    const cv::Mat strip = image.rowRange(y0, y0 + height);
+    if (image.channels() == 3) {
+        collect(strip); // colour: OpenCV's MSCR, polarity-free
+        return;
+    }
+    if (p.detectBright)
+        collect(strip);
+    if (p.detectDark) {
+        cv::Mat inverted;
+        cv::bitwise_not(strip, inverted);
+        collect(inverted);
+    }
+}
+
+// Eq. 4.12: horizontal sub-images of height h_sub, optionally overlapping; calls
+// visit(y0, height, index) for each.
+template <typename Visit>
+void forEachSubImage(int rows, const CyclopsParams &p, Visit visit) {
     const int step = p.subImageHeight - p.subImageOverlap;
-    cv::Mat inverted;
-    for (int y0 = 0, index = 0; y0 < image.rows; y0 += step, ++index) {
-        const int height = std::min(p.subImageHeight, image.rows - y0);
-        const cv::Mat strip = image.rowRange(y0, y0 + height);
-        if (image.channels() == 3) {
-            collect(strip, y0, index); // colour: OpenCV's MSCR, polarity-free
-        } else {
-            if (p.detectBright)
-                collect(strip, y0, index);
-            if (p.detectDark) {
-                cv::bitwise_not(strip, inverted);
-                collect(inverted, y0, index);
-            }
-        }
-        if (y0 + height >= image.rows)
+    for (int y0 = 0, index = 0; y0 < rows; y0 += step, ++index) {
+        const int height = std::min(p.subImageHeight, rows - y0);
+        visit(y0, height, index);
+        if (y0 + height >= rows)
             break;
     }
+}
+
+} // namespace
+
+std::vector<CyclopsRegion> Cyclops::detectRegions(const cv::Mat &image, const Params &p) {
+    auto mser = createMser(p);
+    std::vector<CyclopsRegion> regions;
+    forEachSubImage(image.rows, p, [&](int y0, int height, int index) {
+        detectSubImage(image, y0, height, index, p, *mser, regions);
+    });
     return regions;
 }
 
@@ -298,74 +321,79 @@ cv::Mat Cyclops::compute(const cv::Mat &left, const cv::Mat &right) {
         cv::resize(leftWork, leftFront, small, 0, 0, cv::INTER_AREA);
         cv::resize(rightWork, rightFront, small, 0, 0, cv::INTER_AREA);
     }
-    std::vector<CyclopsRegion> leftRegions = detectRegions(leftFront, fp);
-    std::vector<CyclopsRegion> rightRegions = detectRegions(rightFront, fp);
-    m_stats.leftRegions = static_cast<int>(leftRegions.size());
-    m_stats.rightRegions = static_cast<int>(rightRegions.size());
     m_times.mser = secondsSince(start);
 
-    start = Clock::now();
-    // Only regions with at least one geometrically possible partner are normalised: the
-    // checks are cheap, resizing every one of the (nested, overlapping) MSERs is not.
-    std::vector<char> leftNeeded(leftRegions.size(), 0);
-    std::vector<char> rightNeeded(rightRegions.size(), 0);
-    {
-        int subImages = 0;
-        for (const auto &r : rightRegions)
-            subImages = std::max(subImages, r.subImage + 1);
-        std::vector<std::vector<std::size_t>> bySubImage(static_cast<std::size_t>(subImages));
-        for (std::size_t j = 0; j < rightRegions.size(); ++j)
-            bySubImage[static_cast<std::size_t>(rightRegions[j].subImage)].push_back(j);
-        for (std::size_t i = 0; i < leftRegions.size(); ++i) {
-            if (leftRegions[i].subImage >= subImages)
-                continue;
-            for (std::size_t j : bySubImage[static_cast<std::size_t>(leftRegions[i].subImage)])
-                if (checkGeometry(leftRegions[i], rightRegions[j], fp) ==
-                    CyclopsRejection::Accepted) {
+    // Stages 1-3 run sub-image by sub-image (thesis 4.3.1: each is processed independently),
+    // so only one sub-image's regions and pixel lists are alive at a time; the left regions
+    // that found a partner are kept for stage 4, with their pixels only if it needs them.
+    const bool keepPoints = p.finalMatcher != CyclopsFinalMatcher::SgbmStrip;
+    auto mser = createMser(fp);
+    std::vector<CyclopsRegion> leftRegions; // matched left regions, full resolution
+    std::vector<CyclopsMatch> matches;
+    std::vector<CyclopsRegion> stripLeft;
+    std::vector<CyclopsRegion> stripRight;
+    forEachSubImage(leftFront.rows, fp, [&](int y0, int height, int index) {
+        auto t = Clock::now();
+        stripLeft.clear();
+        stripRight.clear();
+        detectSubImage(leftFront, y0, height, index, fp, *mser, stripLeft);
+        detectSubImage(rightFront, y0, height, index, fp, *mser, stripRight);
+        m_stats.leftRegions += static_cast<int>(stripLeft.size());
+        m_stats.rightRegions += static_cast<int>(stripRight.size());
+        m_times.mser += secondsSince(t);
+
+        t = Clock::now();
+        // Only regions with at least one geometrically possible partner are normalised: the
+        // checks are cheap, resizing every one of the (nested, overlapping) MSERs is not.
+        std::vector<char> leftNeeded(stripLeft.size(), 0);
+        std::vector<char> rightNeeded(stripRight.size(), 0);
+        for (std::size_t i = 0; i < stripLeft.size(); ++i)
+            for (std::size_t j = 0; j < stripRight.size(); ++j)
+                if (checkGeometry(stripLeft[i], stripRight[j], fp) == CyclopsRejection::Accepted) {
                     leftNeeded[i] = 1;
                     rightNeeded[j] = 1;
                 }
-        }
-    }
-    for (std::size_t i = 0; i < leftRegions.size(); ++i)
-        if (leftNeeded[i])
-            normalizeRegion(leftFront, leftRegions[i], p.normalizedSize);
-    for (std::size_t j = 0; j < rightRegions.size(); ++j)
-        if (rightNeeded[j])
-            normalizeRegion(rightFront, rightRegions[j], p.normalizedSize);
-    m_times.normalization = secondsSince(start);
+        for (std::size_t i = 0; i < stripLeft.size(); ++i)
+            if (leftNeeded[i])
+                normalizeRegion(leftFront, stripLeft[i], p.normalizedSize);
+        for (std::size_t j = 0; j < stripRight.size(); ++j)
+            if (rightNeeded[j])
+                normalizeRegion(rightFront, stripRight[j], p.normalizedSize);
+        m_times.normalization += secondsSince(t);
 
-    start = Clock::now();
-    std::vector<CyclopsMatch> matches = matchRegions(leftRegions, rightRegions, fp);
-    m_stats.matches = static_cast<int>(matches.size());
-    if (scale > 1) {
-        // Back to full resolution: boxes and estimates scale, each point becomes a block.
-        std::vector<char> done(leftRegions.size(), 0);
-        for (CyclopsMatch &m : matches) {
-            m.disparity *= scale;
-            m.leftEdgeDisparity *= scale;
-            m.rightEdgeDisparity *= scale;
-            CyclopsRegion &r = leftRegions[static_cast<std::size_t>(m.left)];
-            if (done[static_cast<std::size_t>(m.left)]++)
-                continue;
-            r.box = cv::Rect(r.box.x * scale, r.box.y * scale, r.box.width * scale,
-                             r.box.height * scale) &
-                    cv::Rect(0, 0, left.cols, left.rows);
-            if (p.finalMatcher == CyclopsFinalMatcher::SgbmStrip)
-                continue; // the strip matcher needs boxes and estimates only
-            std::vector<cv::Point> full;
-            full.reserve(r.points.size() * static_cast<std::size_t>(scale * scale));
-            for (const cv::Point &pt : r.points)
-                for (int dy = 0; dy < scale; ++dy)
-                    for (int dx = 0; dx < scale; ++dx) {
-                        const cv::Point q(pt.x * scale + dx, pt.y * scale + dy);
-                        if (q.x < left.cols && q.y < left.rows)
-                            full.push_back(q);
-                    }
-            r.points = std::move(full);
+        t = Clock::now();
+        for (CyclopsMatch m : matchRegions(stripLeft, stripRight, fp)) {
+            CyclopsRegion region = std::move(stripLeft[static_cast<std::size_t>(m.left)]);
+            region.normalized.release();
+            if (!keepPoints)
+                std::vector<cv::Point>().swap(region.points);
+            if (scale > 1) {
+                // Back to full resolution: boxes and estimates scale, each point a block.
+                m.disparity *= scale;
+                m.leftEdgeDisparity *= scale;
+                m.rightEdgeDisparity *= scale;
+                region.box = cv::Rect(region.box.x * scale, region.box.y * scale,
+                                      region.box.width * scale, region.box.height * scale) &
+                             cv::Rect(0, 0, left.cols, left.rows);
+                std::vector<cv::Point> full;
+                full.reserve(region.points.size() * static_cast<std::size_t>(scale * scale));
+                for (const cv::Point &pt : region.points)
+                    for (int dy = 0; dy < scale; ++dy)
+                        for (int dx = 0; dx < scale; ++dx) {
+                            const cv::Point q(pt.x * scale + dx, pt.y * scale + dy);
+                            if (q.x < left.cols && q.y < left.rows)
+                                full.push_back(q);
+                        }
+                region.points = std::move(full);
+            }
+            m.left = static_cast<int>(leftRegions.size());
+            leftRegions.push_back(std::move(region));
+            matches.push_back(m);
         }
-    }
-    m_times.matching = secondsSince(start);
+        m_times.matching += secondsSince(t);
+    });
+    m_stats.matches = static_cast<int>(matches.size());
+    // (the greyscale conversion and downsampling above are counted as MSER time)
 
     start = Clock::now();
     cv::Mat disparity(left.size(), CV_32F, cv::Scalar(kInvalidDisparity));
@@ -375,10 +403,14 @@ cv::Mat Cyclops::compute(const cv::Mat &left, const cv::Mat &right) {
         return leftRegions[static_cast<std::size_t>(a.left)].points.size() >
                leftRegions[static_cast<std::size_t>(b.left)].points.size();
     });
-    // Pixels some matched region set (region pixels take priority over ROI fill-in).
-    cv::Mat claimed(left.size(), CV_8U, cv::Scalar(0));
-    // Estimate each pixel was last computed with, for skipping nested duplicates.
-    cv::Mat estimates(left.size(), CV_32F, cv::Scalar(kInvalidDisparity));
+    // ROI matchers only: pixels some matched region set (region pixels take priority over
+    // ROI fill-in) and the estimate each pixel was last computed with (nested duplicates).
+    cv::Mat claimed;
+    cv::Mat estimates;
+    if (keepPoints) {
+        claimed = cv::Mat(left.size(), CV_8U, cv::Scalar(0));
+        estimates = cv::Mat(left.size(), CV_32F, cv::Scalar(kInvalidDisparity));
+    }
     const float sameEstimate = static_cast<float>(p.searchRadius) / 2.0f;
     auto isCovered = [&](const CyclopsRegion &region, double estimate) {
         const float e = static_cast<float>(estimate);
