@@ -436,6 +436,8 @@ cv::Mat Cyclops::compute(const cv::Mat &left, const cv::Mat &right) {
         // Speckle filtering would delete whole small ROIs: a region is one segment already.
         sp.speckleWindowSize = 0;
         auto sgbm = createSgbm(sp, leftWork.channels());
+        if (p.sgbmThreeWay)
+            sgbm->setMode(cv::StereoSGBM::MODE_SGBM_3WAY);
         cv::Mat roiDisparity;
         const int lowest = 16 * p.rangeBorderReject;
         for (const CyclopsMatch &m : matches) {
@@ -610,6 +612,8 @@ void Cyclops::computeStrips(const cv::Mat &left, const cv::Mat &right,
     SgbmParams sp;
     sp.blockSize = p.sgbmBlockSize;
     auto sgbm = createSgbm(sp, left.channels());
+    if (p.sgbmThreeWay)
+        sgbm->setMode(cv::StereoSGBM::MODE_SGBM_3WAY);
     cv::Mat stripDisparity;
     for (std::size_t cell = 0; cell < cells; ++cell) {
         const int s = static_cast<int>(cell) / tiles;

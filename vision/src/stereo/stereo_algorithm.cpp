@@ -125,6 +125,8 @@ CyclopsParams parseCyclopsOptions(const std::string &options, CyclopsParams p) {
             p.roiMargin = toInt(key, value);
         else if (key == "block")
             p.sgbmBlockSize = toInt(key, value);
+        else if (key == "threeway")
+            p.sgbmThreeWay = toInt(key, value) != 0;
         else if (key == "tiles")
             p.stripTiles = toInt(key, value);
         else if (key == "levels")
@@ -169,7 +171,8 @@ CyclopsParams tunedCyclopsParams() {
     p.edgeRange = true;          // occlusion-cut regions keep one correct edge
     p.rangeBorderReject = 1;     // values at the range ends are mostly out-of-range truths
     p.finalMatcher = CyclopsFinalMatcher::SgbmStrip;
-    p.stripTiles = 4;            // narrower ranges per quarter-width tile
+    p.sgbmThreeWay = true;       // 3-path SGBM: as accurate here (bad 12.9 vs 14.4%), faster
+    p.subImageHeight = 70;       // fewer, taller strips: fewer SGBM calls, fewer seams
     return p;
 }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // stereo_eval: Middlebury evaluation of Cyclops against OpenCV SGBM/BM (thesis 5.5, issue 8).
-// Time per image excludes I/O and is the median of --repeat runs in this process, so the
-// SGBM anchor sees the same machine load. Peak memory comes from a child process per scene
+// Time per image excludes I/O and is the fastest of --repeat runs in this process, the
+// algorithms interleaved run by run, so the SGBM anchor sees the same machine load. Peak memory comes from a child process per scene
 // and algorithm (this program re-executed with --memory-probe), as the VmHWM increment over
 // the same process's high-water mark right after loading the images.
 #include "quadrobot/vision/middlebury.h"
@@ -113,7 +113,8 @@ MemoryResult probeMemory(const fs::path &sceneDir, const std::string &algorithm,
 struct Row {
     std::string scene;
     std::string algorithm;
-    double seconds = 0.0;
+    double seconds = 0.0;       // fastest run
+    double medianSeconds = 0.0; // median run
     DisparityMetrics metrics;
     MemoryResult memory;
     CyclopsStageTimes stages;
@@ -197,54 +198,82 @@ int main(int argc, char **argv) {
         DisparityMetricsParams mp;
         mp.maxDisparity = static_cast<float>(scene.numDisparities);
         mp.roundDisparity = scene.integerGroundTruth;
-        for (const std::string &spec : o.algorithms) {
+        // Algorithms run round-robin (repeat r of every algorithm before repeat r + 1), so
+        // that a load burst from other processes hits all of them alike; each algorithm's
+        // time is its fastest run, the least disturbed estimate of its own cost.
+        struct Job {
             Row row;
-            row.scene = scene.name;
-            row.algorithm = spec;
+            std::unique_ptr<StereoAlgorithm> algorithm;
+            std::vector<double> times;
+            cv::Mat disparity;
+            bool failed = false;
+        };
+        std::vector<Job> jobs;
+        for (const std::string &spec : o.algorithms) {
+            Job job;
+            job.row.scene = scene.name;
+            job.row.algorithm = spec;
             try {
-                auto algorithm = createStereoAlgorithm(spec, scene.numDisparities);
-                std::vector<double> times;
-                cv::Mat disparity;
-                for (int r = 0; r < o.repeat; ++r) {
-                    const auto start = std::chrono::steady_clock::now();
-                    disparity = algorithm->compute(scene.left, scene.right);
-                    times.push_back(std::chrono::duration<double>(
-                                        std::chrono::steady_clock::now() - start)
-                                        .count());
-                    if (const CyclopsStageTimes *st = algorithm->stageTimes()) {
-                        row.hasStages = true;
-                        row.stages.mser += st->mser / o.repeat;
-                        row.stages.normalization += st->normalization / o.repeat;
-                        row.stages.matching += st->matching / o.repeat;
-                        row.stages.disparity += st->disparity / o.repeat;
-                        row.stages.holeFilling += st->holeFilling / o.repeat;
-                        if (const CyclopsStats *stats = algorithm->stats())
-                            row.stats = *stats;
-                    }
-                }
-                std::sort(times.begin(), times.end());
-                row.seconds = times[times.size() / 2];
-                row.metrics = evaluateDisparity(disparity, scene.groundTruth, scene.mask, mp);
-                if (!o.saveDir.empty()) {
-                    fs::create_directories(o.saveDir);
-                    std::string file = scene.name + "_" + spec + ".pfm";
-                    std::replace(file.begin(), file.end(), ':', '_');
-                    writePfm(o.saveDir / file, disparity);
-                }
+                job.algorithm = createStereoAlgorithm(spec, scene.numDisparities);
             } catch (const std::exception &e) {
-                std::cerr << "error: " << dir.string() << " with " << spec << ": " << e.what()
-                          << '\n';
+                std::cerr << "error: " << spec << ": " << e.what() << '\n';
                 ++failures;
+                job.failed = true;
+            }
+            jobs.push_back(std::move(job));
+        }
+        for (int r = 0; r < o.repeat; ++r) {
+            for (Job &job : jobs) {
+                if (job.failed)
+                    continue;
+                try {
+                    const auto start = std::chrono::steady_clock::now();
+                    job.disparity = job.algorithm->compute(scene.left, scene.right);
+                    job.times.push_back(std::chrono::duration<double>(
+                                            std::chrono::steady_clock::now() - start)
+                                            .count());
+                } catch (const std::exception &e) {
+                    std::cerr << "error: " << dir.string() << " with " << job.row.algorithm
+                              << ": " << e.what() << '\n';
+                    ++failures;
+                    job.failed = true;
+                    continue;
+                }
+                if (const CyclopsStageTimes *st = job.algorithm->stageTimes()) {
+                    Row &row = job.row;
+                    row.hasStages = true;
+                    row.stages.mser += st->mser / o.repeat;
+                    row.stages.normalization += st->normalization / o.repeat;
+                    row.stages.matching += st->matching / o.repeat;
+                    row.stages.disparity += st->disparity / o.repeat;
+                    row.stages.holeFilling += st->holeFilling / o.repeat;
+                    if (const CyclopsStats *stats = job.algorithm->stats())
+                        row.stats = *stats;
+                }
+            }
+        }
+        for (Job &job : jobs) {
+            if (job.failed)
                 continue;
+            Row &row = job.row;
+            std::sort(job.times.begin(), job.times.end());
+            row.seconds = job.times.front();
+            row.medianSeconds = job.times[job.times.size() / 2];
+            row.metrics = evaluateDisparity(job.disparity, scene.groundTruth, scene.mask, mp);
+            if (!o.saveDir.empty()) {
+                fs::create_directories(o.saveDir);
+                std::string file = scene.name + "_" + row.algorithm + ".pfm";
+                std::replace(file.begin(), file.end(), ':', '_');
+                writePfm(o.saveDir / file, job.disparity);
             }
             if (o.memory)
-                row.memory = probeMemory(dir, spec, o.threads);
+                row.memory = probeMemory(dir, row.algorithm, o.threads);
             rows.push_back(row);
         }
     }
 
     // Markdown table: per scene, then the per-algorithm means over scenes (thesis 5.4/5.5).
-    std::cout << "| scene | algorithm | time s | x SGBM | bad % | invalid % | bad+inv % | "
+    std::cout << "| scene | algorithm | time s (min) | x SGBM | bad % | invalid % | bad+inv % | "
                  "avg bad err px | mem incr / peak MiB |\n"
                  "|---|---|---|---|---|---|---|---|---|\n";
     std::map<std::string, double> sgbmTime;
@@ -332,11 +361,12 @@ int main(int argc, char **argv) {
                   << " matches\n";
     }
 
-    const std::string header = "scene,algorithm,seconds,bad_percent,invalid_percent,"
+    const std::string header = "scene,algorithm,seconds,median_seconds,bad_percent,invalid_percent,"
                                "total_bad_percent,avg_bad_error,evaluated,baseline_kib,peak_kib";
     std::ostringstream csv;
     for (const Row &r : rows)
         csv << r.scene << ',' << r.algorithm << ',' << fixed(r.seconds, 6) << ','
+            << fixed(r.medianSeconds, 6) << ','
             << fixed(r.metrics.badPercent, 3) << ',' << fixed(r.metrics.invalidPercent, 3) << ','
             << fixed(r.metrics.totalBadPercent, 3) << ',' << fixed(r.metrics.avgBadError, 3)
             << ',' << r.metrics.evaluated << ',' << r.memory.baselineKib << ','

@@ -71,6 +71,9 @@ struct CyclopsParams {
     /// dropped: the regions are shaped too differently to be one surface. Pixels.
     int maxEdgeDisagreement = 32;
     int sgbmBlockSize = 3;     ///< pixels, as the full-image SGBM reference
+    /// Final-stage SGBM in OpenCV's MODE_SGBM_3WAY (3 paths, vectorised) instead of the
+    /// thesis's 5-path MODE_SGBM.
+    bool sgbmThreeWay = false;
     /// Drop pixels whose final disparity lies within this many pixels of either end of the
     /// searched range: the true disparity is then probably outside it (0 = keep all; thesis).
     int rangeBorderReject = 0;

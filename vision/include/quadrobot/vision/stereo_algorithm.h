@@ -25,7 +25,7 @@ public:
 /// Parses a Cyclops option list "key=value:key=value" on top of `params`. Keys: h (sub-image
 /// height), overlap, colour (0/1), bright (0/1), dark (0/1), delta, minarea, maxarea, size
 /// (I_f side), overlapmin (vertical overlap), maxsad, matcher (sgbm|census|strip), radius,
-/// margin, levels, tiles, wholeroi (0/1), edges (0/1), edgediff, block, border, skip, mutual (0/1), fill (none|scanline), gap, slope. Throws std::invalid_argument naming the
+/// margin, levels, tiles, threeway (0/1), wholeroi (0/1), edges (0/1), edgediff, block, border, skip, mutual (0/1), fill (none|scanline), gap, slope. Throws std::invalid_argument naming the
 /// bad key or value.
 CyclopsParams parseCyclopsOptions(const std::string &options, CyclopsParams params = {});
 
