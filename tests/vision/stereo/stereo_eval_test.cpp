@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Runs the real stereo_eval binary on a folder with one good and one broken scene.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readText(const fs::path &file) {
+    std::ifstream in(file);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+} // namespace
+
+TEST(StereoEvalTool, ReportsTheBrokenSceneByFileAndEvaluatesTheOthers) {
+    const fs::path root = fs::temp_directory_path() / "quadrobot_stereo_eval_test";
+    fs::remove_all(root);
+    const fs::path teddy = fs::path(QUADROBOT_SHARED_DATA_DIR) / "middlebury2014/trainingQ/Teddy";
+    for (const char *scene : {"Broken", "Good"}) {
+        fs::create_directories(root / scene);
+        for (const char *f : {"im0.png", "im1.png", "disp0GT.pfm", "mask0nocc.png", "calib.txt"}) {
+            fs::copy_file(teddy / f, root / scene / f);
+            fs::permissions(root / scene / f, fs::perms::owner_write, fs::perm_options::add);
+        }
+    }
+    std::ofstream(root / "Broken" / "calib.txt") << "cam0=[1 0 0; 0 1 0; 0 0 1]\n"
+                                                    "cam1=[1 0 0; 0 1 0; 0 0 1]\nbaseline=1\n";
+    const fs::path tool = fs::path(QUADROBOT_BINARY_DIR) / "bin" / "stereo_eval";
+    const std::string command = "'" + tool.string() + "' --data '" + root.string() +
+                                "' --algorithms bm,sgbm --no-memory --repeat 1 --csv '" +
+                                (root / "out.csv").string() + "' > '" +
+                                (root / "stdout.txt").string() + "' 2> '" +
+                                (root / "stderr.txt").string() + "'";
+    const int status = std::system(command.c_str());
+    EXPECT_NE(status, 0); // a failed scene makes the run fail...
+    const std::string err = readText(root / "stderr.txt");
+    EXPECT_NE(err.find((root / "Broken" / "calib.txt").string()), std::string::npos) << err;
+    EXPECT_NE(err.find("ndisp"), std::string::npos) << err;
+    const std::string csv = readText(root / "out.csv"); // ...after evaluating the others
+    EXPECT_NE(csv.find("Good,bm,"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("Good,sgbm,"), std::string::npos) << csv;
+    EXPECT_EQ(csv.find("Broken"), std::string::npos) << csv;
+    EXPECT_NE(readText(root / "stdout.txt").find("| Good | sgbm |"), std::string::npos);
+    fs::remove_all(root);
+}
