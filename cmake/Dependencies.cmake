@@ -6,3 +6,7 @@ find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Device plugins (issue 5): the SipPuff plugin reads HID reports through hidapi's hidraw
+# backend (the kernel's /dev/hidraw*, no libusb detaching of the mouse driver needed).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(hidapi REQUIRED IMPORTED_TARGET hidapi-hidraw)
