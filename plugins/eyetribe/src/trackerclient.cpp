@@ -16,8 +16,6 @@ const QStringList kInfoValues{QStringLiteral("push"),        QStringLiteral("hea
 TrackerClient::TrackerClient(Params params, QObject *parent)
     : QObject(parent), m_params(std::move(params)),
       m_backoff(m_params.backoffInitialMs, m_params.backoffMaximumMs) {
-    // Frames are small and frequent: Nagle would hold our heartbeats back for nothing.
-    m_socket.setSocketOption(QAbstractSocket::LowDelayOption, 1);
     connect(&m_socket, &QTcpSocket::connected, this, &TrackerClient::onConnected);
     connect(&m_socket, &QTcpSocket::readyRead, this, &TrackerClient::onReadyRead);
     connect(&m_socket, &QTcpSocket::disconnected, this,
@@ -78,6 +76,9 @@ void TrackerClient::connectNow() {
 
 void TrackerClient::onConnected() {
     m_connectTimeout.stop();
+    // Our messages are small: Nagle would hold heartbeats and calibration requests back.
+    // Set here, on the connected socket, where the option reaches the kernel.
+    m_socket.setSocketOption(QAbstractSocket::LowDelayOption, 1);
     // API "Request set": push mode and protocol version 1, then read what the server is
     // (heartbeat interval, calibration, device state) before trusting its frames.
     m_socket.write(api::setPush());

@@ -48,6 +48,9 @@ public:
     FakeTrackerServer() {
         connect(&m_server, &QTcpServer::newConnection, this, [this] {
             while (QTcpSocket *s = m_server.nextPendingConnection()) {
+                // Frames are pushed as they are computed; Nagle + delayed ACK would hold
+                // them ~40 ms and measure the kernel, not the client.
+                s->setSocketOption(QAbstractSocket::LowDelayOption, 1);
                 m_clients.append(s);
                 connect(s, &QTcpSocket::readyRead, this, [this, s] { onRead(s); });
             }
