@@ -7,8 +7,11 @@
 #include "qtapp.h"
 #include "thinkgearbytes.h"
 
+#include "quadrobot/plugin/eventlog.h"
+
 #include <QDir>
 #include <QFile>
+#include <QJsonObject>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
@@ -260,4 +263,29 @@ TEST_F(MindWaveHandlerTest, RandomBytesThroughThePortNeverProduceCommands) {
     writer.join();
     EXPECT_EQ(handler.parserStats().bytes, std::uint64_t(noise.size()));
     EXPECT_TRUE(rec.commands.empty());
+}
+
+TEST_F(MindWaveHandlerTest, HealthChangesReachTheEventStream) {
+    std::vector<QJsonObject> events;
+    const int id = quadrobot::EventLog::addObserver([&](const QJsonObject &e) {
+        if (e.value(QStringLiteral("type")).toString() == QStringLiteral("device_health"))
+            events.push_back(e);
+    });
+    {
+        MindWaveHandler handler(fastParams(m_pty.slavePath()));
+        handler.setInstanceId(QStringLiteral("eeg1"));
+        handler.start();
+        m_pty.write(eSensePacket(0, 20, 20) + eSensePacket(120, 20, 20));
+        waitUntil([&] { return handler.health() == DeviceHealth::PoorSignal; });
+    }
+    quadrobot::EventLog::removeObserver(id);
+    ASSERT_GE(events.size(), 3u);
+    const QJsonObject last = events.back();
+    EXPECT_EQ(last.value(QStringLiteral("device")).toString(), QStringLiteral("MindWave"));
+    EXPECT_EQ(last.value(QStringLiteral("instance")).toString(), QStringLiteral("eeg1"));
+    EXPECT_EQ(last.value(QStringLiteral("health")).toString(), QStringLiteral("poor_signal"));
+    EXPECT_EQ(last.value(QStringLiteral("message")).toString(),
+              QStringLiteral("MindWave headset: poor signal — keep still"));
+    EXPECT_EQ(events[events.size() - 2].value(QStringLiteral("health")).toString(),
+              QStringLiteral("connected"));
 }
