@@ -6,3 +6,15 @@ find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# text prediction (plugins/texthandler): Presage has no CMake or pkg-config file in Debian 12,
+# so it becomes an imported target here; SQLite through CMake's own FindSQLite3.
+find_package(SQLite3 REQUIRED)
+find_path(PRESAGE_INCLUDE_DIR presage.h REQUIRED)
+find_library(PRESAGE_LIBRARY presage REQUIRED)
+add_library(Presage::presage UNKNOWN IMPORTED)
+set_target_properties(Presage::presage PROPERTIES
+    IMPORTED_LOCATION "${PRESAGE_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${PRESAGE_INCLUDE_DIR}")
+set(QUADROBOT_PRESAGE_STANDARD_MODEL "/usr/share/presage/database_en.db" CACHE FILEPATH
+    "Presage's standard English n-gram model (libpresage-data)")

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "ngrammodel.h"
+#include "wordlist.h"
+#include "wordpredictor.h"
+
+#include <memory>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+namespace quadrobot::textpred {
+
+/// Quadrobot's own predictor on top of the Presage-format n-gram models (docs/text-prediction.md).
+/// It scores every candidate word w with
+///   P(w | h) = (1 - generalWeight) * P_domain(w | h) + generalWeight * P_general(w | h)
+/// where both are interpolated Kneser-Ney estimates: the domain model is the specialized
+/// topic model plus what the user typed, the general one Presage's standard English model,
+/// so that words the domain never saw can still be completed. Words no model knows come
+/// from a plain word list, shortest first. Words already offered for the current word and
+/// passed over are not offered again (Presage's REPEAT_SUGGESTIONS=no, made explicit).
+class NgramPredictor : public WordPredictor {
+public:
+    struct Params {
+        /// Weight of the general model. 0.2 was best of 0/0.01/0.05/0.2/0.4 on held-out
+        /// folds (docs); it is close to the share of new words among the corpus words
+        /// (430 types / 1656 tokens = 0.26), the Witten-Bell estimate of "a word not seen".
+        double generalWeight = 0.2;
+        /// Absolute discount D of Kneser-Ney; 0.75 is Chen & Goodman's recommended value and
+        /// was the best of 0.5/0.75/0.9 on held-out folds.
+        double discount = 0.75;
+        /// Most frequent words that are candidates when no letter is typed. 50 covers the
+        /// words that make up 60% of the medical corpus; more only costs time.
+        std::size_t topWords = 50;
+        /// Offer a word again after it was shown and passed over for the same word.
+        bool repeatSuggestions = false;
+    };
+
+    NgramPredictor();
+    explicit NgramPredictor(Params params);
+
+    /// The model the user's domain is described by (specialized or adapted). Owned by the
+    /// caller; learnSentence() adds to it, so give it a copy if the original must not change.
+    void setDomainModel(NgramModel *model) { m_domain = model; }
+    void setGeneralModel(const NgramModel *model) { m_general = model; }
+    void setWordList(const WordList *words) { m_words = words; }
+    /// Counts learned online go into this model instead of the domain model (the user's
+    /// learning store, kept apart from the shipped model).
+    void setLearningModel(NgramModel *model) { m_learning = model; }
+    const Params &params() const { return m_params; }
+
+    std::vector<std::string> predict(const Sentence &context, const std::string &prefix,
+                                     std::size_t count) override;
+    void learnSentence(const Sentence &sentence) override;
+    std::string name() const override { return "quadrobot"; }
+
+    /// Forgets what was offered for the current word.
+    void resetShown();
+
+private:
+    double score(const std::string &word, const std::vector<std::string> &domainContext,
+                 const std::vector<std::string> &generalContext) const;
+
+    Params m_params;
+    NgramModel *m_domain = nullptr;
+    NgramModel *m_learning = nullptr;
+    const NgramModel *m_general = nullptr;
+    const WordList *m_words = nullptr;
+
+    // What was offered for the word being typed.
+    Sentence m_lastContext;
+    std::string m_lastPrefix;
+    std::vector<std::string> m_lastPredictions;
+    std::unordered_set<std::string> m_shown;
+    bool m_haveLast = false;
+};
+
+} // namespace quadrobot::textpred

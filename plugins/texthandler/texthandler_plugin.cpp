@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "texthandler_plugin.h"
+
+#include "texthandler.h"
+
+namespace quadrobot::textpred {
+
+ITextHandler *TextHandlerFactory::createTextHandler(const QVariantMap &params, QString *error) {
+    auto config = TextHandlerConfig::fromParameters(params);
+    if (config.engine != QLatin1String("quadrobot") && config.engine != QLatin1String("presage")) {
+        *error = QStringLiteral("engine: \"%1\" is not quadrobot or presage").arg(config.engine);
+        return nullptr;
+    }
+    // A missing model is not a refusal: the handler exists, says unavailable() and the
+    // keyboard works without predictions (issue 4, "bad input").
+    return new TextHandler(std::move(config));
+}
+
+} // namespace quadrobot::textpred

@@ -1,0 +1,309 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// quadrobot-predict-eval: the text predictor experiments of thesis 5.6 (POC, TPOC eq. 5.1,
+// STD eq. 5.2, 95% CI, plus keystroke savings), on the training set as the thesis did or on
+// held-out folds (--folds K), for plain Presage and for Quadrobot's predictor.
+#include "corpus.h"
+#include "evaluation.h"
+#include "ngrammodel.h"
+#include "ngrampredictor.h"
+#include "presagepredictor.h"
+#include "wordlist.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <QTemporaryDir>
+
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <optional>
+
+using namespace quadrobot::textpred;
+
+namespace {
+
+struct Setup {
+    QString standardPath;
+    std::optional<NgramModel> standard; // capped at the largest cardinality asked for
+    std::optional<WordList> words;
+    QTemporaryDir tmp;
+    int tmpCount = 0;
+    bool learn = false;
+    NgramPredictor::Params params;
+};
+
+enum class Kind { Standard, Adapted, Specialized, File };
+
+const char *kindName(Kind k) {
+    switch (k) {
+    case Kind::Standard: return "standard";
+    case Kind::Adapted: return "adapted";
+    case Kind::Specialized: return "specialized";
+    case Kind::File: return "file";
+    }
+    return "?";
+}
+
+NgramModel cappedStandard(const Setup &setup, int cardinality) {
+    NgramModel m(cardinality);
+    m.merge(*setup.standard);
+    return m;
+}
+
+/// The model of one table cell, trained on \a training (thesis 5.6.2).
+NgramModel buildModel(Kind kind, const std::vector<Sentence> &training, int cardinality,
+                      const Setup &setup) {
+    NgramModel model(cardinality);
+    if (kind == Kind::Standard || kind == Kind::Adapted)
+        model = cappedStandard(setup, cardinality);
+    if (kind == Kind::Adapted || kind == Kind::Specialized)
+        for (const auto &s : training)
+            model.addSentence(s);
+    return model;
+}
+
+/// Owns the models a predictor reads.
+class OwningPredictor : public WordPredictor {
+public:
+    std::vector<std::string> predict(const Sentence &c, const std::string &p,
+                                     std::size_t n) override {
+        return inner->predict(c, p, n);
+    }
+    void learnSentence(const Sentence &s) override { inner->learnSentence(s); }
+    std::string name() const override { return inner->name(); }
+
+    std::unique_ptr<NgramModel> domain;
+    std::unique_ptr<NgramModel> general;
+    std::unique_ptr<WordPredictor> inner;
+};
+
+std::unique_ptr<WordPredictor> makePredictor(const std::string &engine, Kind kind,
+                                             NgramModel model, Setup &setup, int cardinality) {
+    auto owner = std::make_unique<OwningPredictor>();
+    if (engine == "presage") {
+        QString path = setup.standardPath;
+        if (kind != Kind::Standard) {
+            path = setup.tmp.filePath(QStringLiteral("model%1.db").arg(setup.tmpCount++));
+            QString error;
+            if (!model.save(path, &error)) {
+                std::fprintf(stderr, "quadrobot-predict-eval: %s\n", qPrintable(error));
+                std::exit(1);
+            }
+        }
+        auto presage = std::make_unique<PresagePredictor>(path, cardinality, setup.learn);
+        if (!presage->ok()) {
+            std::fprintf(stderr, "quadrobot-predict-eval: %s\n", qPrintable(presage->error()));
+            std::exit(1);
+        }
+        owner->inner = std::move(presage);
+        return owner;
+    }
+    auto ngram = std::make_unique<NgramPredictor>(setup.params);
+    owner->domain = std::make_unique<NgramModel>(std::move(model));
+    ngram->setDomainModel(owner->domain.get());
+    // The standard row is the general model on its own; every other row adds it as the
+    // general source, as the TextHandler does.
+    if (kind != Kind::Standard && setup.standard) {
+        owner->general = std::make_unique<NgramModel>(cappedStandard(setup, cardinality));
+        ngram->setGeneralModel(owner->general.get());
+    }
+    if (setup.words)
+        ngram->setWordList(&*setup.words);
+    owner->inner = std::move(ngram);
+    return owner;
+}
+
+struct Cell {
+    Summary summary;
+};
+
+Summary run(const std::string &engine, Kind kind, const std::vector<Sentence> &corpus,
+            const std::optional<NgramModel> &fileModel, int predictions, int cardinality,
+            int folds, Setup &setup) {
+    EvaluationOptions options;
+    options.predictions = static_cast<std::size_t>(predictions);
+    options.cardinality = cardinality;
+    options.learn = setup.learn;
+    std::vector<WordOutcome> outcomes;
+    if (folds >= 2) {
+        outcomes = crossValidate(
+            corpus, folds,
+            [&](const std::vector<Sentence> &training) {
+                return makePredictor(engine, kind, buildModel(kind, training, cardinality, setup),
+                                     setup, cardinality);
+            },
+            options);
+    } else {
+        NgramModel model = kind == Kind::File ? *fileModel
+                                              : buildModel(kind, corpus, cardinality, setup);
+        auto predictor = makePredictor(engine, kind, std::move(model), setup, cardinality);
+        outcomes = evaluate(corpus, *predictor, options);
+    }
+    const Summary s = summarize(outcomes);
+    std::printf("engine=%s model=%s predictions=%d cardinality=%d folds=%d learn=%s words=%zu "
+                "TPOC=%.2f%% STD=%.2f%% CI=%.2f%% KSR=%.2f%%\n",
+                engine.c_str(), kindName(kind), predictions, cardinality, folds,
+                setup.learn ? "yes" : "no", s.words, s.tpoc, s.std, s.ci95, s.ksr);
+    std::fflush(stdout);
+    return s;
+}
+
+void printTable(const char *title, const char *rowName, const std::vector<int> &rows,
+                const std::vector<std::string> &columns,
+                const std::map<std::pair<int, std::string>, Summary> &cells) {
+    std::printf("\n%s\n\n| %s | measurement |", title, rowName);
+    for (const auto &c : columns)
+        std::printf(" %s |", c.c_str());
+    std::printf("\n|---|---|");
+    for (std::size_t i = 0; i < columns.size(); ++i)
+        std::printf("---|");
+    std::printf("\n");
+    for (const int r : rows) {
+        for (const char *m : {"TPOC, %", "STD, %", "CI, %"}) {
+            std::printf("| %s | %s |", m[0] == 'T' ? std::to_string(r).c_str() : "", m);
+            for (const auto &c : columns) {
+                const Summary &s = cells.at({r, c});
+                const double v = m[0] == 'T' ? s.tpoc : (m[0] == 'S' ? s.std : s.ci95);
+                std::printf(" %.2f |", v);
+            }
+            std::printf("\n");
+        }
+    }
+    std::fflush(stdout);
+}
+
+} // namespace
+
+int main(int argc, char **argv) {
+    QCoreApplication app(argc, argv);
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Evaluates word prediction as in thesis 5.6: one line per configuration with "
+        "TPOC=<value>%; --table emits tables 5.6 and/or 5.7."));
+    parser.addHelpOption();
+    const auto opt = [&](const char *name, const char *help, const char *value = nullptr,
+                         const char *def = nullptr) {
+        QCommandLineOption o(QString::fromLatin1(name), QString::fromLatin1(help));
+        if (value)
+            o.setValueName(QString::fromLatin1(value));
+        if (def)
+            o.setDefaultValue(QString::fromLatin1(def));
+        parser.addOption(o);
+    };
+    opt("model", "Model to evaluate (default: train a specialized one from --corpus).", "MODEL");
+    opt("corpus", "Test corpus; also the training corpus for --folds and --table.", "FILE");
+    opt("predictions", "Words offered at a time.", "N", "3");
+    opt("cardinality", "N-gram order; context is up to N-1 preceding words.", "N", "3");
+    opt("folds", "Train on K-1 folds, test on the held-out one (0: test on training).", "K",
+        "0");
+    opt("engine", "quadrobot, presage or both.", "ENGINE", "quadrobot");
+    opt("kind", "With --folds or without --model: standard, adapted or specialized.", "KIND",
+        "specialized");
+    opt("standard", "Presage's standard model.", "MODEL", QUADROBOT_STANDARD_MODEL);
+    opt("word-list", "Word list for unknown words (quadrobot engine); empty for none.", "FILE",
+        "/usr/share/dict/words");
+    opt("learn", "Learn each test sentence after it was typed (online learning).");
+    opt("general-weight", "Weight of the standard model in the quadrobot engine.", "W", "0.2");
+    opt("discount", "Kneser-Ney discount D of the quadrobot engine.", "D", "0.75");
+    opt("repeat", "Offer words again that were passed over for the same word.");
+    opt("table", "Emit table 5.6, 5.7 or all (every cell trained on --corpus).", "TABLE");
+    parser.process(app);
+
+    auto intValue = [&](const char *name) { return parser.value(QString::fromLatin1(name)).toInt(); };
+    const int predictions = intValue("predictions");
+    const int cardinality = intValue("cardinality");
+    const int folds = intValue("folds");
+    if (!parser.isSet(QStringLiteral("corpus")) || predictions < 1 || cardinality < 1 ||
+        cardinality > 6 || folds < 0 || folds == 1) {
+        std::fprintf(stderr, "usage: quadrobot-predict-eval --corpus FILE [--model MODEL] "
+                             "--predictions N --cardinality N [--folds K] [--engine E] "
+                             "[--table 5.6|5.7|all]\n");
+        return 2;
+    }
+    QString error;
+    const auto corpus = readCorpus(parser.value(QStringLiteral("corpus")), &error);
+    if (!corpus) {
+        std::fprintf(stderr, "quadrobot-predict-eval: %s\n", qPrintable(error));
+        return 1;
+    }
+    Setup setup;
+    setup.learn = parser.isSet(QStringLiteral("learn"));
+    setup.params.generalWeight = parser.value(QStringLiteral("general-weight")).toDouble();
+    setup.params.discount = parser.value(QStringLiteral("discount")).toDouble();
+    setup.params.repeatSuggestions = parser.isSet(QStringLiteral("repeat"));
+    setup.standardPath = parser.value(QStringLiteral("standard"));
+    // Table 5.7 goes up to cardinality 5; the standard model has 3 orders anyway.
+    setup.standard = NgramModel::load(setup.standardPath, &error, 6);
+    if (!setup.standard) {
+        std::fprintf(stderr, "quadrobot-predict-eval: standard model: %s\n", qPrintable(error));
+        return 1;
+    }
+    const QString wordList = parser.value(QStringLiteral("word-list"));
+    if (!wordList.isEmpty()) {
+        setup.words = WordList::load(wordList, &error);
+        if (!setup.words)
+            std::fprintf(stderr, "quadrobot-predict-eval: %s (continuing without)\n",
+                         qPrintable(error));
+    }
+    std::vector<std::string> engines;
+    const std::string engine = parser.value(QStringLiteral("engine")).toStdString();
+    if (engine == "both")
+        engines = {"presage", "quadrobot"};
+    else if (engine == "presage" || engine == "quadrobot")
+        engines = {engine};
+    else {
+        std::fprintf(stderr, "quadrobot-predict-eval: unknown engine %s\n", engine.c_str());
+        return 2;
+    }
+
+    const QString table = parser.value(QStringLiteral("table"));
+    if (!table.isEmpty()) {
+        for (const auto &e : engines) {
+            if (table == QLatin1String("5.6") || table == QLatin1String("all")) {
+                std::map<std::pair<int, std::string>, Summary> cells;
+                for (int p = 2; p <= 6; ++p)
+                    for (Kind k : {Kind::Standard, Kind::Adapted, Kind::Specialized})
+                        cells[{p, kindName(k)}] =
+                            run(e, k, *corpus, std::nullopt, p, 3, folds, setup);
+                printTable(("Table 5.6 (" + e + ", cardinality 3, folds " +
+                            std::to_string(folds) + "): model type impact").c_str(),
+                           "predictions", {2, 3, 4, 5, 6}, {"standard", "adapted", "specialized"},
+                           cells);
+            }
+            if (table == QLatin1String("5.7") || table == QLatin1String("all")) {
+                std::map<std::pair<int, std::string>, Summary> cells;
+                for (int n = 1; n <= 5; ++n)
+                    for (int p = 2; p <= 6; ++p)
+                        cells[{n, std::to_string(p)}] =
+                            run(e, Kind::Specialized, *corpus, std::nullopt, p, n, folds, setup);
+                printTable(("Table 5.7 (" + e + ", specialized, folds " + std::to_string(folds) +
+                            "): cardinality impact; columns = predictions").c_str(),
+                           "cardinality", {1, 2, 3, 4, 5}, {"2", "3", "4", "5", "6"}, cells);
+            }
+        }
+        return 0;
+    }
+
+    std::optional<NgramModel> fileModel;
+    Kind kind = Kind::Specialized;
+    const QString kindText = parser.value(QStringLiteral("kind"));
+    if (kindText == QLatin1String("standard"))
+        kind = Kind::Standard;
+    else if (kindText == QLatin1String("adapted"))
+        kind = Kind::Adapted;
+    if (parser.isSet(QStringLiteral("model")) && folds == 0) {
+        const QString path = parser.value(QStringLiteral("model"));
+        fileModel = NgramModel::load(path, &error, cardinality);
+        if (!fileModel) {
+            std::fprintf(stderr, "quadrobot-predict-eval: %s\n", qPrintable(error));
+            return 1;
+        }
+        kind = QFileInfo(path).canonicalFilePath() == QFileInfo(setup.standardPath).canonicalFilePath()
+                   ? Kind::Standard
+                   : Kind::File;
+    }
+    for (const auto &e : engines)
+        run(e, kind, *corpus, fileModel, predictions, cardinality, folds, setup);
+    return 0;
+}
