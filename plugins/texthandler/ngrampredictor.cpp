@@ -22,13 +22,14 @@ double NgramPredictor::score(const std::string &word,
     if (m_domain) {
         double pd = m_domain->probability(word, domainContext, m_params.discount);
         if (m_learning && m_learning->totalWords() > 0) {
-            // The learning store is a second domain source of the same kind; the two are
-            // pooled by their sizes, which is what adding its counts to the domain model
-            // would do, without touching the shipped model.
+            // The learning store is a second domain source of the same kind, pooled by size
+            // (what adding its counts to the domain model would do, without touching the
+            // shipped model) but never below learningShare, so what this user types counts.
             const double nd = static_cast<double>(m_domain->totalWords());
             const double nl = static_cast<double>(m_learning->totalWords());
-            pd = (nd * pd + nl * m_learning->probability(word, domainContext, m_params.discount)) /
-                 (nd + nl);
+            const double share = std::max(nl / (nd + nl), m_params.learningShare);
+            pd = (1.0 - share) * pd +
+                 share * m_learning->probability(word, domainContext, m_params.discount);
         }
         p += (1.0 - wg) * pd;
     }

@@ -33,6 +33,11 @@ public:
         /// Most frequent words that are candidates when no letter is typed. 50 covers the
         /// words that make up 60% of the medical corpus; more only costs time.
         std::size_t topWords = 50;
+        /// Least weight of the user's learned counts against the domain model once anything
+        /// was learned: pooling by size alone (about 1% after a few statements) would let
+        /// the shipped model drown what this user keeps typing (thesis 2.3.2). 0.2 was best
+        /// of 0/0.1/0.2/0.3/0.5 with --learn on 5 folds (30.4% vs 30.5% pooled by size).
+        double learningShare = 0.2;
         /// Offer a word again after it was shown and passed over for the same word.
         bool repeatSuggestions = false;
     };

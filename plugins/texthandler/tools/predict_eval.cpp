@@ -75,6 +75,7 @@ public:
 
     std::unique_ptr<NgramModel> domain;
     std::unique_ptr<NgramModel> general;
+    std::unique_ptr<NgramModel> learning;
     std::unique_ptr<WordPredictor> inner;
 };
 
@@ -102,6 +103,8 @@ std::unique_ptr<WordPredictor> makePredictor(const std::string &engine, Kind kin
     auto ngram = std::make_unique<NgramPredictor>(setup.params);
     owner->domain = std::make_unique<NgramModel>(std::move(model));
     ngram->setDomainModel(owner->domain.get());
+    owner->learning = std::make_unique<NgramModel>(cardinality);
+    ngram->setLearningModel(owner->learning.get());
     // The standard row is the general model on its own; every other row adds it as the
     // general source, as the TextHandler does.
     if (kind != Kind::Standard && setup.standard) {
@@ -206,6 +209,8 @@ int main(int argc, char **argv) {
     opt("learn", "Learn each test sentence after it was typed (online learning).");
     opt("general-weight", "Weight of the standard model in the quadrobot engine.", "W", "0.2");
     opt("discount", "Kneser-Ney discount D of the quadrobot engine.", "D", "0.75");
+    opt("learning-share", "Least share of the learned counts in the domain estimate.", "S",
+        "0.2");
     opt("repeat", "Offer words again that were passed over for the same word.");
     opt("table", "Emit table 5.6, 5.7 or all (every cell trained on --corpus).", "TABLE");
     parser.process(app);
@@ -231,6 +236,7 @@ int main(int argc, char **argv) {
     setup.learn = parser.isSet(QStringLiteral("learn"));
     setup.params.generalWeight = parser.value(QStringLiteral("general-weight")).toDouble();
     setup.params.discount = parser.value(QStringLiteral("discount")).toDouble();
+    setup.params.learningShare = parser.value(QStringLiteral("learning-share")).toDouble();
     setup.params.repeatSuggestions = parser.isSet(QStringLiteral("repeat"));
     setup.standardPath = parser.value(QStringLiteral("standard"));
     // Table 5.7 goes up to cardinality 5; the standard model has 3 orders anyway.

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QByteArray>
+#include <QFile>
+#include <QString>
+
+#include <string>
+#include <vector>
+
+namespace quadrobot::textpred::test {
+
+inline void writeFile(const QString &path, const QByteArray &bytes) {
+    QFile f(path);
+    if (f.open(QIODevice::WriteOnly))
+        f.write(bytes);
+}
+
+inline QString sourcePath(const char *relative) {
+    return QStringLiteral(QUADROBOT_SOURCE_DIR "/") + QString::fromLatin1(relative);
+}
+
+inline std::vector<std::string> words(std::initializer_list<const char *> list) {
+    std::vector<std::string> out;
+    for (const char *w : list)
+        out.emplace_back(w);
+    return out;
+}
+
+} // namespace quadrobot::textpred::test
