@@ -12,3 +12,15 @@ find_package(simdjson REQUIRED)
 # backend (the kernel's /dev/hidraw*, no libusb detaching of the mouse driver needed).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(hidapi REQUIRED IMPORTED_TARGET hidapi-hidraw)
+
+# text prediction (plugins/texthandler): Presage has no CMake or pkg-config file in Debian 12,
+# so it becomes an imported target here; SQLite through CMake's own FindSQLite3.
+find_package(SQLite3 REQUIRED)
+find_path(PRESAGE_INCLUDE_DIR presage.h REQUIRED)
+find_library(PRESAGE_LIBRARY presage REQUIRED)
+add_library(Presage::presage UNKNOWN IMPORTED)
+set_target_properties(Presage::presage PROPERTIES
+    IMPORTED_LOCATION "${PRESAGE_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${PRESAGE_INCLUDE_DIR}")
+set(QUADROBOT_PRESAGE_STANDARD_MODEL "/usr/share/presage/database_en.db" CACHE FILEPATH
+    "Presage's standard English n-gram model (libpresage-data)")
