@@ -96,10 +96,10 @@ TEST_P(CyclopsDisparityRange, UsesBoxCentreDisparity) {
 
 INSTANTIATE_TEST_SUITE_P(
     Boundaries, CyclopsDisparityRange,
-    ::testing::Values(RangeCase{100, 97, CyclopsRejection::DisparityOutOfRange},  // d = 3
-                      RangeCase{100, 96, CyclopsRejection::Accepted},             // d = 4
-                      RangeCase{100, 37, CyclopsRejection::Accepted},             // d = 63
-                      RangeCase{100, 36, CyclopsRejection::DisparityOutOfRange},  // d = 64
+    ::testing::Values(RangeCase{100, 97, CyclopsRejection::DisparityOutOfRange},    // d = 3
+                      RangeCase{100, 96, CyclopsRejection::Accepted},               // d = 4
+                      RangeCase{100, 37, CyclopsRejection::Accepted},               // d = 63
+                      RangeCase{100, 36, CyclopsRejection::DisparityOutOfRange},    // d = 64
                       RangeCase{100, 110, CyclopsRejection::DisparityOutOfRange})); // d < 0
 
 TEST(CyclopsMatching, RejectsBoxesThatShareNoRows) {
@@ -150,12 +150,12 @@ TEST_P(CyclopsSadThreshold, ScalesMaximumByFillRatio) {
     EXPECT_DOUBLE_EQ(sad, 2500.0 * std::abs(c.rightValue - 100));
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Thresholds, CyclopsSadThreshold,
-    ::testing::Values(SadCase{148, 1.0, CyclopsRejection::Accepted},          // 120000
-                      SadCase{149, 1.0, CyclopsRejection::SadAboveThreshold}, // 122500
-                      SadCase{124, 0.5, CyclopsRejection::Accepted},          // 60000
-                      SadCase{125, 0.5, CyclopsRejection::SadAboveThreshold}));
+INSTANTIATE_TEST_SUITE_P(Thresholds, CyclopsSadThreshold,
+                         ::testing::Values(SadCase{148, 1.0, CyclopsRejection::Accepted}, // 120000
+                                           SadCase{149, 1.0,
+                                                   CyclopsRejection::SadAboveThreshold},  // 122500
+                                           SadCase{124, 0.5, CyclopsRejection::Accepted}, // 60000
+                                           SadCase{125, 0.5, CyclopsRejection::SadAboveThreshold}));
 
 TEST(CyclopsMatching, KeepsTheMinimalSadCandidate) {
     CyclopsParams p;
@@ -188,12 +188,12 @@ TEST(CyclopsMatching, MutualBestDropsTheWorseClaimOnOneRightRegion) {
 
 TEST(CyclopsHoleFilling, InterpolatesSmoothGapsAndFillsOcclusionsWithBackground) {
     cv::Mat d = (cv::Mat_<float>(3, 6) << 2, kInf, 3, kInf, kInf, kInf, //
-                 1, kInf, kInf, 4, kInf, kInf,                         //
+                 1, kInf, kInf, 4, kInf, kInf,                          //
                  5, kInf, kInf, kInf, kInf, 5);
     cv::Mat rowsOnly = d.clone();
     fillDisparityHoles(rowsOnly, 3, 2.0f);
     const cv::Mat expected = (cv::Mat_<float>(3, 6) << 2, 2.5f, 3, kInf, kInf, kInf, //
-                              1, 1, 1, 4, kInf, kInf,                               //
+                              1, 1, 1, 4, kInf, kInf,                                //
                               5, kInf, kInf, kInf, kInf, 5);
     // Row 2's gap (4) is longer than maxGap; then columns fill column 3..5 where both ends
     // are known: column 3 gets (3 + 4) from its neighbours above and below? No: a column
@@ -203,8 +203,7 @@ TEST(CyclopsHoleFilling, InterpolatesSmoothGapsAndFillsOcclusionsWithBackground)
             const float e = expected.at<float>(y, x);
             const float v = rowsOnly.at<float>(y, x);
             if (std::isinf(e))
-                EXPECT_TRUE(std::isinf(v) || x == 1 || x == 2 || x == 3 || x == 4)
-                    << y << "," << x;
+                EXPECT_TRUE(std::isinf(v) || x == 1 || x == 2 || x == 3 || x == 4) << y << "," << x;
             else
                 EXPECT_FLOAT_EQ(v, e) << y << "," << x;
         }
@@ -277,10 +276,10 @@ TEST(CyclopsSyntheticSharedLevels, StraddlingRegionsHurtThesisRangeNotStripRange
         makeSyntheticPair(cv::Size(320, 200), 8, 24, cv::Rect(100, 60, 120, 80), true);
     auto thesis = createStereoAlgorithm("cyclops-thesis", 48);
     auto tuned = createStereoAlgorithm("cyclops", 48);
-    const auto mThesis = evaluateDisparity(thesis->compute(pair.left, pair.right),
-                                           pair.disparity, cv::Mat());
-    const auto mTuned = evaluateDisparity(tuned->compute(pair.left, pair.right),
-                                          pair.disparity, cv::Mat());
+    const auto mThesis =
+        evaluateDisparity(thesis->compute(pair.left, pair.right), pair.disparity, cv::Mat());
+    const auto mTuned =
+        evaluateDisparity(tuned->compute(pair.left, pair.right), pair.disparity, cv::Mat());
     EXPECT_GT(mThesis.badPercent, 5.0);
     EXPECT_LT(mThesis.badPercent, 15.0);
     EXPECT_LT(mTuned.badPercent, 2.0);
@@ -339,8 +338,8 @@ struct RealCase {
 class CyclopsMiddlebury : public ::testing::TestWithParam<RealCase> {};
 
 TEST_P(CyclopsMiddlebury, TeddyQuarterSizeStaysWithinBounds) {
-    const StereoScene scene = loadStereoScene(std::string(QUADROBOT_SHARED_DATA_DIR) +
-                                              "/middlebury2014/trainingQ/Teddy");
+    const StereoScene scene =
+        loadStereoScene(std::string(QUADROBOT_SHARED_DATA_DIR) + "/middlebury2014/trainingQ/Teddy");
     const RealCase c = GetParam();
     auto algorithm = createStereoAlgorithm(c.spec, scene.numDisparities);
     const cv::Mat d = algorithm->compute(scene.left, scene.right);

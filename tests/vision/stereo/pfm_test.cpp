@@ -18,9 +18,10 @@ namespace {
 class PfmTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        m_dir = fs::temp_directory_path() /
-                ("quadrobot_pfm_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                 "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        m_dir =
+            fs::temp_directory_path() /
+            ("quadrobot_pfm_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+             "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::create_directories(m_dir);
     }
     void TearDown() override { fs::remove_all(m_dir); }
@@ -66,8 +67,8 @@ TEST_P(PfmByteOrder, DecodesHandWrittenFileBottomRowFirst) {
     std::string body;
     for (float v : {3.0f, 4.0f, 1.5f, -2.25f})
         body += floatBytes(v, little);
-    const fs::path file = write("a.pfm", std::string("Pf\n2 2\n") + (little ? "-1.0" : "1.0") +
-                                             "\n" + body);
+    const fs::path file =
+        write("a.pfm", std::string("Pf\n2 2\n") + (little ? "-1.0" : "1.0") + "\n" + body);
     const cv::Mat m = readPfm(file);
     ASSERT_EQ(m.type(), CV_32FC1);
     ASSERT_EQ(m.size(), cv::Size(2, 2));
@@ -101,7 +102,9 @@ TEST_F(PfmTest, ReadsColourMaps) {
     EXPECT_EQ(back.at<cv::Vec3f>(1, 2), cv::Vec3f(1.0f, 2.0f, 3.0f));
 }
 
-TEST_F(PfmTest, RejectsMissingFile) { expectThrowsNaming(m_dir / "none.pfm", "cannot open"); }
+TEST_F(PfmTest, RejectsMissingFile) {
+    expectThrowsNaming(m_dir / "none.pfm", "cannot open");
+}
 
 TEST_F(PfmTest, RejectsWrongMagic) {
     expectThrowsNaming(write("m.pfm", "P6\n2 2\n255\n"), "not a PFM");

@@ -209,7 +209,8 @@ TEST_F(ChessboardStereo, DepthSourceGivesAnOrganisedCloudAtTheBoardsDistance) {
     const auto r = rect.rectifyRightPoints(s_result->rightCorners[0]);
     std::vector<double> boardZ;
     for (std::size_t i = 0; i < l.size(); ++i)
-        boardZ.push_back(rect.focalLength() * rect.baseline() / static_cast<double>(l[i].x - r[i].x));
+        boardZ.push_back(rect.focalLength() * rect.baseline() /
+                         static_cast<double>(l[i].x - r[i].x));
     std::sort(boardZ.begin(), boardZ.end());
     const cv::Rect box = cv::boundingRect(l) & cv::Rect(0, 0, left.cols, left.rows);
     std::vector<float> cloudZ;

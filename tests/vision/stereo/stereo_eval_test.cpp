@@ -35,11 +35,10 @@ TEST(StereoEvalTool, ReportsTheBrokenSceneByFileAndEvaluatesTheOthers) {
     std::ofstream(root / "Broken" / "calib.txt") << "cam0=[1 0 0; 0 1 0; 0 0 1]\n"
                                                     "cam1=[1 0 0; 0 1 0; 0 0 1]\nbaseline=1\n";
     const fs::path tool = fs::path(QUADROBOT_BINARY_DIR) / "bin" / "stereo_eval";
-    const std::string command = "'" + tool.string() + "' --data '" + root.string() +
-                                "' --algorithms bm,sgbm --no-memory --repeat 1 --csv '" +
-                                (root / "out.csv").string() + "' > '" +
-                                (root / "stdout.txt").string() + "' 2> '" +
-                                (root / "stderr.txt").string() + "'";
+    const std::string command =
+        "'" + tool.string() + "' --data '" + root.string() +
+        "' --algorithms bm,sgbm --no-memory --repeat 1 --csv '" + (root / "out.csv").string() +
+        "' > '" + (root / "stdout.txt").string() + "' 2> '" + (root / "stderr.txt").string() + "'";
     const int status = std::system(command.c_str());
     EXPECT_NE(status, 0); // a failed scene makes the run fail...
     const std::string err = readText(root / "stderr.txt");

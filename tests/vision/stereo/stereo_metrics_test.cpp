@@ -58,7 +58,7 @@ TEST(DisparityMetrics, ClipsAndRoundsLikeMiddleburyEvaldisp) {
 TEST(DisparityMetrics, RejectsMismatchedSizes) {
     EXPECT_THROW(evaluateDisparity(cv::Mat(2, 2, CV_32F), cv::Mat(2, 3, CV_32F), cv::Mat()),
                  std::invalid_argument);
-    EXPECT_THROW(evaluateDisparity(cv::Mat(2, 2, CV_32F), cv::Mat(2, 2, CV_32F),
-                                   cv::Mat(3, 3, CV_8U)),
-                 std::invalid_argument);
+    EXPECT_THROW(
+        evaluateDisparity(cv::Mat(2, 2, CV_32F), cv::Mat(2, 2, CV_32F), cv::Mat(3, 3, CV_8U)),
+        std::invalid_argument);
 }

@@ -35,8 +35,8 @@ inline cv::Mat blobTexture(cv::Size size, unsigned seed, double blur, int base) 
     return bgr;
 }
 
-inline SyntheticPair makeSyntheticPair(cv::Size size, int background, int foreground,
-                                       cv::Rect box, bool sharedLevels = false) {
+inline SyntheticPair makeSyntheticPair(cv::Size size, int background, int foreground, cv::Rect box,
+                                       bool sharedLevels = false) {
     const int margin = foreground + 1;
     const cv::Mat far = blobTexture(cv::Size(size.width + margin, size.height), 7, 4.0, 8);
     const cv::Mat near =
@@ -50,11 +50,10 @@ inline SyntheticPair makeSyntheticPair(cv::Size size, int background, int foregr
     for (int y = 0; y < size.height; ++y)
         for (int x = 0; x < size.width; ++x) {
             const bool inBox = box.contains(cv::Point(x, y));
-            pair.left.at<cv::Vec3b>(y, x) =
-                inBox ? near.at<cv::Vec3b>(y - box.y, x - box.x + margin)
-                      : far.at<cv::Vec3b>(y, x + margin - background);
-            pair.disparity.at<float>(y, x) =
-                static_cast<float>(inBox ? foreground : background);
+            pair.left.at<cv::Vec3b>(y, x) = inBox
+                                                ? near.at<cv::Vec3b>(y - box.y, x - box.x + margin)
+                                                : far.at<cv::Vec3b>(y, x + margin - background);
+            pair.disparity.at<float>(y, x) = static_cast<float>(inBox ? foreground : background);
             const int xl = x + foreground; // right pixel x sees the box if xl is in it
             const bool seesBox = box.contains(cv::Point(xl, y));
             pair.right.at<cv::Vec3b>(y, x) =

@@ -37,9 +37,13 @@ constexpr int kCensusAggregation = 5;
 // pixel is ambiguous and left invalid (the same role as SGBM's uniquenessRatio 10%).
 constexpr float kCensusUniqueness = 0.9f;
 
-int roundUpTo16(int value) { return std::max(16, (value + 15) / 16 * 16); }
+int roundUpTo16(int value) {
+    return std::max(16, (value + 15) / 16 * 16);
+}
 
-double boxCentreX(const cv::Rect &box) { return box.x + box.width / 2.0; }
+double boxCentreX(const cv::Rect &box) {
+    return box.x + box.width / 2.0;
+}
 
 cv::Mat census5x5(const cv::Mat &grey) {
     cv::Mat padded;
@@ -49,8 +53,8 @@ cv::Mat census5x5(const cv::Mat &grey) {
     for (int y = 0; y < grey.rows; ++y) {
         std::uint32_t *out = reinterpret_cast<std::uint32_t *>(codes.ptr<int>(y));
         for (int x = 0; x < grey.cols; ++x) {
-            const std::uint8_t centre = padded.at<std::uint8_t>(y + kCensusRadius,
-                                                                x + kCensusRadius);
+            const std::uint8_t centre =
+                padded.at<std::uint8_t>(y + kCensusRadius, x + kCensusRadius);
             std::uint32_t code = 0;
             for (int dy = 0; dy <= 2 * kCensusRadius; ++dy) {
                 const std::uint8_t *row = padded.ptr<std::uint8_t>(y + dy) + x;
@@ -70,31 +74,30 @@ cv::Mat census5x5(const cv::Mat &grey) {
 struct RoiWindow {
     int top = 0;
     int bottom = 0;
-    int left = 0;  // first column of the left crop
-    int right = 0; // one past the last column
+    int left = 0;    // first column of the left crop
+    int right = 0;   // one past the last column
     int roiLeft = 0; // first column of the box plus margin
     int disparityLow = 0;
     int disparityCount = 16;
 };
 
-RoiWindow roiWindow(const CyclopsRegion &region, const CyclopsMatch &match,
-                    const CyclopsParams &p, cv::Size imageSize) {
+RoiWindow roiWindow(const CyclopsRegion &region, const CyclopsMatch &match, const CyclopsParams &p,
+                    cv::Size imageSize) {
     RoiWindow w;
     if (p.edgeRange) {
         const int low = std::min(match.leftEdgeDisparity, match.rightEdgeDisparity);
         const int high = std::max(match.leftEdgeDisparity, match.rightEdgeDisparity);
         w.disparityCount = roundUpTo16(high - low + p.searchRadius);
-        w.disparityLow = std::max(p.minDisparity,
-                                  (low + high) / 2 - w.disparityCount / 2);
+        w.disparityLow = std::max(p.minDisparity, (low + high) / 2 - w.disparityCount / 2);
     } else {
         w.disparityCount = roundUpTo16(2 * p.searchRadius);
         w.disparityLow = std::max(p.minDisparity, static_cast<int>(std::floor(match.disparity)) -
                                                       w.disparityCount / 2);
     }
-    const cv::Rect roi = cv::Rect(region.box.x - p.roiMargin, region.box.y - p.roiMargin,
-                                  region.box.width + 2 * p.roiMargin,
-                                  region.box.height + 2 * p.roiMargin) &
-                         cv::Rect(0, 0, imageSize.width, imageSize.height);
+    const cv::Rect roi =
+        cv::Rect(region.box.x - p.roiMargin, region.box.y - p.roiMargin,
+                 region.box.width + 2 * p.roiMargin, region.box.height + 2 * p.roiMargin) &
+        cv::Rect(0, 0, imageSize.width, imageSize.height);
     w.top = roi.y;
     w.bottom = roi.y + roi.height;
     w.right = roi.x + roi.width;
@@ -113,8 +116,8 @@ void normalizeRegion(const cv::Mat &image, CyclopsRegion &region, int size) {
     const int channels = image.channels();
     for (const cv::Point &p : region.points) {
         const std::uint8_t *src = image.ptr<std::uint8_t>(p.y) + p.x * channels;
-        std::uint8_t *dst = temporary.ptr<std::uint8_t>(p.y - region.box.y) +
-                            (p.x - region.box.x) * channels;
+        std::uint8_t *dst =
+            temporary.ptr<std::uint8_t>(p.y - region.box.y) + (p.x - region.box.x) * channels;
         std::copy(src, src + channels, dst);
     }
     // Bilinear (cv::resize's default): the thesis names no filter, and both views go
@@ -183,7 +186,11 @@ std::vector<CyclopsMatch> matchRegions(const std::vector<CyclopsRegion> &left,
                 continue;
             if (sad < best.sad) {
                 const cv::Rect &rb = right[static_cast<std::size_t>(j)].box;
-                best = {i, j, sad, boxCentreX(l.box) - boxCentreX(rb), l.box.x - rb.x,
+                best = {i,
+                        j,
+                        sad,
+                        boxCentreX(l.box) - boxCentreX(rb),
+                        l.box.x - rb.x,
                         l.box.x + l.box.width - rb.x - rb.width};
             }
         }
@@ -264,8 +271,7 @@ void detectSubImage(const cv::Mat &image, int y0, int height, int index, const C
 
 // Eq. 4.12: horizontal sub-images of height h_sub, optionally overlapping; calls
 // visit(y0, height, index) for each.
-template <typename Visit>
-void forEachSubImage(int rows, const CyclopsParams &p, Visit visit) {
+template <typename Visit> void forEachSubImage(int rows, const CyclopsParams &p, Visit visit) {
     const int step = p.subImageHeight - p.subImageOverlap;
     for (int y0 = 0, index = 0; y0 < rows; y0 += step, ++index) {
         const int height = std::min(p.subImageHeight, rows - y0);
@@ -443,17 +449,17 @@ cv::Mat Cyclops::compute(const cv::Mat &left, const cv::Mat &right) {
         for (const CyclopsMatch &m : matches) {
             const CyclopsRegion &region = leftRegions[static_cast<std::size_t>(m.left)];
             const RoiWindow w = roiWindow(region, m, p, left.size());
-            if (p.edgeRange && std::abs(m.leftEdgeDisparity - m.rightEdgeDisparity) >
-                                   p.maxEdgeDisagreement)
+            if (p.edgeRange &&
+                std::abs(m.leftEdgeDisparity - m.rightEdgeDisparity) > p.maxEdgeDisagreement)
                 continue;
             if (w.right - w.left <= w.disparityCount || isCovered(region, m.disparity))
                 continue;
             sgbm->setNumDisparities(w.disparityCount);
             const int highest = 16 * (w.disparityCount - 1 - p.rangeBorderReject);
             const cv::Mat l = leftWork(cv::Range(w.top, w.bottom), cv::Range(w.left, w.right));
-            const cv::Mat r = rightWork(cv::Range(w.top, w.bottom),
-                                        cv::Range(w.left - w.disparityLow,
-                                                  w.right - w.disparityLow));
+            const cv::Mat r =
+                rightWork(cv::Range(w.top, w.bottom),
+                          cv::Range(w.left - w.disparityLow, w.right - w.disparityLow));
             sgbm->compute(l, r, roiDisparity);
             for (const cv::Point &pt : region.points) {
                 if (pt.x < w.left || pt.y < w.top || pt.y >= w.bottom)
@@ -489,8 +495,8 @@ cv::Mat Cyclops::compute(const cv::Mat &left, const cv::Mat &right) {
         cv::Mat raw;
         for (const CyclopsMatch &m : matches) {
             const CyclopsRegion &region = leftRegions[static_cast<std::size_t>(m.left)];
-            if (p.edgeRange && std::abs(m.leftEdgeDisparity - m.rightEdgeDisparity) >
-                                   p.maxEdgeDisagreement)
+            if (p.edgeRange &&
+                std::abs(m.leftEdgeDisparity - m.rightEdgeDisparity) > p.maxEdgeDisagreement)
                 continue;
             if (isCovered(region, m.disparity))
                 continue;
@@ -506,16 +512,17 @@ cv::Mat Cyclops::compute(const cv::Mat &left, const cv::Mat &right) {
                 const int d = w.disparityLow + k;
                 raw.create(rows, cols, CV_32F);
                 for (int y = 0; y < rows; ++y) {
-                    const auto *cl = reinterpret_cast<const std::uint32_t *>(
-                        leftCensus.ptr<int>(w.top + y));
-                    const auto *cr = reinterpret_cast<const std::uint32_t *>(
-                        rightCensus.ptr<int>(w.top + y));
+                    const auto *cl =
+                        reinterpret_cast<const std::uint32_t *>(leftCensus.ptr<int>(w.top + y));
+                    const auto *cr =
+                        reinterpret_cast<const std::uint32_t *>(rightCensus.ptr<int>(w.top + y));
                     float *out = raw.ptr<float>(y);
                     for (int x = 0; x < cols; ++x) {
                         const int xl = w.left + x;
                         // Outside the right image: the worst Hamming distance.
-                        out[x] = xl - d < 0 ? 24.0f
-                                            : static_cast<float>(std::popcount(cl[xl] ^ cr[xl - d]));
+                        out[x] = xl - d < 0
+                                     ? 24.0f
+                                     : static_cast<float>(std::popcount(cl[xl] ^ cr[xl - d]));
                     }
                 }
                 cv::blur(raw, costs[static_cast<std::size_t>(k)],
@@ -536,8 +543,8 @@ cv::Mat Cyclops::compute(const cv::Mat &left, const cv::Mat &right) {
                 float second = std::numeric_limits<float>::max();
                 for (int k = 0; k < w.disparityCount; ++k)
                     if (std::abs(k - bestK) > 1)
-                        second = std::min(second,
-                                          costs[static_cast<std::size_t>(k)].at<float>(y, x));
+                        second =
+                            std::min(second, costs[static_cast<std::size_t>(k)].at<float>(y, x));
                 // A winner on the range border may be a better disparity outside the range.
                 if (bestK < border || bestK > w.disparityCount - 1 - border ||
                     best > kCensusUniqueness * second)
@@ -594,8 +601,8 @@ void Cyclops::computeStrips(const cv::Mat &left, const cv::Mat &right,
     std::vector<std::vector<int>> stripHighs(static_cast<std::size_t>(subImages));
     for (const CyclopsMatch &m : matches) {
         const CyclopsRegion &region = regions[static_cast<std::size_t>(m.left)];
-        if (p.edgeRange && std::abs(m.leftEdgeDisparity - m.rightEdgeDisparity) >
-                               p.maxEdgeDisagreement)
+        if (p.edgeRange &&
+            std::abs(m.leftEdgeDisparity - m.rightEdgeDisparity) > p.maxEdgeDisagreement)
             continue;
         const RoiWindow w = roiWindow(region, m, p, left.size());
         stripLows[static_cast<std::size_t>(region.subImage)].push_back(w.disparityLow);

@@ -77,7 +77,9 @@ double parseNumber(const std::string &text, const fs::path &file, const std::str
     fail(file, "malformed value of '" + key + "': '" + text + "'");
 }
 
-int roundUpTo16(int value) { return (value + 15) / 16 * 16; }
+int roundUpTo16(int value) {
+    return (value + 15) / 16 * 16;
+}
 
 StereoScene loadMiddlebury2014(const fs::path &dir) {
     StereoScene scene;
@@ -200,14 +202,14 @@ StereoScene loadStereoScene(const fs::path &dir) {
     else
         fail(dir, "not a stereo scene folder (no im0.png, imL.png or aloeL.jpg)");
     if (scene.left.size() != scene.right.size())
-        fail(dir, "left and right images differ in size (" + std::to_string(scene.left.cols) +
-                      "x" + std::to_string(scene.left.rows) + " vs " +
-                      std::to_string(scene.right.cols) + "x" + std::to_string(scene.right.rows) +
-                      ")");
+        fail(dir, "left and right images differ in size (" + std::to_string(scene.left.cols) + "x" +
+                      std::to_string(scene.left.rows) + " vs " + std::to_string(scene.right.cols) +
+                      "x" + std::to_string(scene.right.rows) + ")");
     return scene;
 }
 
-std::vector<fs::path> findStereoScenes(const fs::path &root, const std::vector<std::string> &names) {
+std::vector<fs::path> findStereoScenes(const fs::path &root,
+                                       const std::vector<std::string> &names) {
     std::vector<fs::path> scenes;
     if (isStereoSceneDir(root)) {
         scenes.push_back(root);

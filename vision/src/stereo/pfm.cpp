@@ -60,8 +60,7 @@ cv::Mat readPfm(const std::filesystem::path &file) {
         if (used != scaleText.size())
             throw std::invalid_argument("scale");
     } catch (const std::exception &) {
-        fail(file, "malformed PFM header '" + widthText + " " + heightText + " " + scaleText +
-                       "'");
+        fail(file, "malformed PFM header '" + widthText + " " + heightText + " " + scaleText + "'");
     }
     if (width <= 0 || height <= 0 || width > kMaxPfmDimension || height > kMaxPfmDimension)
         fail(file, "implausible PFM size " + widthText + "x" + heightText);

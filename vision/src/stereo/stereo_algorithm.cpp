@@ -154,8 +154,8 @@ CyclopsParams parseCyclopsOptions(const std::string &options, CyclopsParams p) {
         else if (key == "matcher" && value == "strip")
             p.finalMatcher = CyclopsFinalMatcher::SgbmStrip;
         else if (key == "fill" && (value == "none" || value == "scanline"))
-            p.holeFilling = value == "none" ? CyclopsHoleFilling::None
-                                            : CyclopsHoleFilling::Scanline;
+            p.holeFilling =
+                value == "none" ? CyclopsHoleFilling::None : CyclopsHoleFilling::Scanline;
         else
             throw std::invalid_argument("unknown Cyclops option '" + item + "'");
     }
@@ -165,14 +165,14 @@ CyclopsParams parseCyclopsOptions(const std::string &options, CyclopsParams p) {
 CyclopsParams tunedCyclopsParams() {
     // Each choice measured on trainingQ against the thesis configuration (docs/stereo.md).
     CyclopsParams p;
-    p.frontEndLevels = 1;        // MSER/normalise/match at half size: ~4x cheaper front end
-    p.normalizedSize = 25;       // 25x25 I_f suffices once regions are half size
-    p.mutualBest = true;         // halves the wrong region matches
-    p.edgeRange = true;          // occlusion-cut regions keep one correct edge
-    p.rangeBorderReject = 1;     // values at the range ends are mostly out-of-range truths
+    p.frontEndLevels = 1;    // MSER/normalise/match at half size: ~4x cheaper front end
+    p.normalizedSize = 25;   // 25x25 I_f suffices once regions are half size
+    p.mutualBest = true;     // halves the wrong region matches
+    p.edgeRange = true;      // occlusion-cut regions keep one correct edge
+    p.rangeBorderReject = 1; // values at the range ends are mostly out-of-range truths
     p.finalMatcher = CyclopsFinalMatcher::SgbmStrip;
-    p.sgbmThreeWay = true;       // 3-path SGBM: as accurate here (bad 12.9 vs 14.4%), faster
-    p.subImageHeight = 70;       // fewer, taller strips: fewer SGBM calls, fewer seams
+    p.sgbmThreeWay = true; // 3-path SGBM: as accurate here (bad 12.9 vs 14.4%), faster
+    p.subImageHeight = 70; // fewer, taller strips: fewer SGBM calls, fewer seams
     return p;
 }
 

@@ -141,7 +141,7 @@ StereoCalibration readStereoCalibration(const fs::path &file) {
     in["R"] >> c.R;
     in["T"] >> c.T;
     in["rms"] >> c.rmsError;
-    const char *missing = c.imageSize.area() <= 0 ? "image_width/image_height"
+    const char *missing = c.imageSize.area() <= 0                    ? "image_width/image_height"
                           : c.cameraMatrix1.size() != cv::Size(3, 3) ? "M1"
                           : c.cameraMatrix2.size() != cv::Size(3, 3) ? "M2"
                           : c.R.size() != cv::Size(3, 3)             ? "R"
@@ -149,8 +149,8 @@ StereoCalibration readStereoCalibration(const fs::path &file) {
                                                                      : nullptr;
     if (missing)
         fail(file, std::string("missing or malformed '") + missing + "'");
-    for (cv::Mat *m : {&c.cameraMatrix1, &c.distCoeffs1, &c.cameraMatrix2, &c.distCoeffs2, &c.R,
-                       &c.T})
+    for (cv::Mat *m :
+         {&c.cameraMatrix1, &c.distCoeffs1, &c.cameraMatrix2, &c.distCoeffs2, &c.R, &c.T})
         if (!m->empty())
             m->convertTo(*m, CV_64F);
     c.T = c.T.reshape(1, 3);
@@ -195,20 +195,22 @@ StereoRectifier::StereoRectifier(const StereoCalibration &c, double alpha)
         m_R2 = cv::Mat::eye(3, 3, CV_64F);
         m_P1 = (cv::Mat_<double>(3, 4) << f, 0, cx0, 0, 0, f, cy, 0, 0, 0, 1, 0);
         m_P2 = (cv::Mat_<double>(3, 4) << f, 0, cx1, f * tx, 0, f, cy, 0, 0, 0, 1, 0);
-        m_Q = (cv::Mat_<double>(4, 4) << 1, 0, 0, -cx0, 0, 1, 0, -cy, 0, 0, 0, f, 0, 0,
-               -1.0 / tx, (cx0 - cx1) / tx);
+        m_Q = (cv::Mat_<double>(4, 4) << 1, 0, 0, -cx0, 0, 1, 0, -cy, 0, 0, 0, f, 0, 0, -1.0 / tx,
+               (cx0 - cx1) / tx);
         return;
     }
-    cv::stereoRectify(c.cameraMatrix1, c.distCoeffs1, c.cameraMatrix2, c.distCoeffs2,
-                      c.imageSize, c.R, c.T, m_R1, m_R2, m_P1, m_P2, m_Q,
-                      cv::CALIB_ZERO_DISPARITY, alpha, c.imageSize);
+    cv::stereoRectify(c.cameraMatrix1, c.distCoeffs1, c.cameraMatrix2, c.distCoeffs2, c.imageSize,
+                      c.R, c.T, m_R1, m_R2, m_P1, m_P2, m_Q, cv::CALIB_ZERO_DISPARITY, alpha,
+                      c.imageSize);
     cv::initUndistortRectifyMap(c.cameraMatrix1, c.distCoeffs1, m_R1, m_P1, c.imageSize, CV_32FC1,
                                 m_map1x, m_map1y);
     cv::initUndistortRectifyMap(c.cameraMatrix2, c.distCoeffs2, m_R2, m_P2, c.imageSize, CV_32FC1,
                                 m_map2x, m_map2y);
 }
 
-double StereoRectifier::baseline() const { return -m_P2.at<double>(0, 3) / focalLength(); }
+double StereoRectifier::baseline() const {
+    return -m_P2.at<double>(0, 3) / focalLength();
+}
 
 void StereoRectifier::rectify(const cv::Mat &left, const cv::Mat &right, cv::Mat &leftOut,
                               cv::Mat &rightOut) const {

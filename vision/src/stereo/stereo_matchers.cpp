@@ -6,19 +6,19 @@
 namespace quadrobot::vision {
 namespace {
 
-int roundUpTo16(int value) { return std::max(16, (value + 15) / 16 * 16); }
+int roundUpTo16(int value) {
+    return std::max(16, (value + 15) / 16 * 16);
+}
 
 } // namespace
 
 cv::Ptr<cv::StereoSGBM> createSgbm(const SgbmParams &params, int channels) {
     const int area = params.blockSize * params.blockSize;
-    return cv::StereoSGBM::create(params.minDisparity, roundUpTo16(params.numDisparities),
-                                  params.blockSize, 8 * channels * area, 32 * channels * area,
-                                  params.disp12MaxDiff, params.preFilterCap,
-                                  params.uniquenessRatio, params.speckleWindowSize,
-                                  params.speckleRange,
-                                  params.fullDp ? cv::StereoSGBM::MODE_HH
-                                                : cv::StereoSGBM::MODE_SGBM);
+    return cv::StereoSGBM::create(
+        params.minDisparity, roundUpTo16(params.numDisparities), params.blockSize,
+        8 * channels * area, 32 * channels * area, params.disp12MaxDiff, params.preFilterCap,
+        params.uniquenessRatio, params.speckleWindowSize, params.speckleRange,
+        params.fullDp ? cv::StereoSGBM::MODE_HH : cv::StereoSGBM::MODE_SGBM);
 }
 
 cv::Ptr<cv::StereoBM> createBm(int numDisparities) {

@@ -27,8 +27,8 @@ double median(std::vector<double> v) {
 } // namespace
 
 int main(int argc, char **argv) {
-    std::string scenePath = std::string(QUADROBOT_DEFAULT_DATA) +
-                            "/middlebury2014/trainingQ/Vintage";
+    std::string scenePath =
+        std::string(QUADROBOT_DEFAULT_DATA) + "/middlebury2014/trainingQ/Vintage";
     std::vector<std::string> specs{"cyclops-thesis", "cyclops"};
     int repeat = 10;
     for (int i = 1; i + 1 < argc; i += 2) {
@@ -59,8 +59,8 @@ int main(int argc, char **argv) {
         std::cerr << "error: " << e.what() << '\n';
         return 1;
     }
-    std::cout << "scene " << scene.name << " " << scene.left.cols << "x" << scene.left.rows
-              << ", " << repeat << " runs, 1 thread\n\n"
+    std::cout << "scene " << scene.name << " " << scene.left.cols << "x" << scene.left.rows << ", "
+              << repeat << " runs, 1 thread\n\n"
               << "| stage | thesis % (Vintage F, TK1) |";
     for (const auto &s : specs)
         std::cout << ' ' << s << " ms | % |";
@@ -69,8 +69,8 @@ int main(int argc, char **argv) {
         std::cout << "---|---|";
     std::cout << '\n';
 
-    const char *names[] = {"MSER detection", "Normalization", "Matching",
-                           "Disparity computation", "Hole filling", "total"};
+    const char *names[] = {"MSER detection",        "Normalization", "Matching",
+                           "Disparity computation", "Hole filling",  "total"};
     const double thesis[] = {50.18, 5.18, 0.81, 43.83, 0.0, 100.0};
     std::vector<std::vector<double>> columns;
     for (const auto &spec : specs) {
@@ -89,8 +89,8 @@ int main(int argc, char **argv) {
                 std::cerr << "error: " << spec << " is not a Cyclops configuration\n";
                 return 2;
             }
-            const double v[] = {t->mser, t->normalization, t->matching, t->disparity,
-                                t->holeFilling, t->total()};
+            const double v[] = {t->mser,      t->normalization, t->matching,
+                                t->disparity, t->holeFilling,   t->total()};
             for (int k = 0; k < 6; ++k)
                 samples[static_cast<std::size_t>(k)].push_back(v[k] * 1000.0);
         }

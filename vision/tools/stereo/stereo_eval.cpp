@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // stereo_eval: Middlebury evaluation of Cyclops against OpenCV SGBM/BM (thesis 5.5, issue 8).
 // Time per image excludes I/O and is the fastest of --repeat runs in this process, the
-// algorithms interleaved run by run, so the SGBM anchor sees the same machine load. Peak memory comes from a child process per scene
-// and algorithm (this program re-executed with --memory-probe), as the VmHWM increment over
-// the same process's high-water mark right after loading the images.
+// algorithms interleaved run by run, so the SGBM anchor sees the same machine load. Peak memory
+// comes from a child process per scene and algorithm (this program re-executed with
+// --memory-probe), as the VmHWM increment over the same process's high-water mark right after
+// loading the images.
 #include "quadrobot/vision/middlebury.h"
 #include "quadrobot/vision/pfm.h"
 #include "quadrobot/vision/stereo_algorithm.h"
@@ -229,12 +230,12 @@ int main(int argc, char **argv) {
                 try {
                     const auto start = std::chrono::steady_clock::now();
                     job.disparity = job.algorithm->compute(scene.left, scene.right);
-                    job.times.push_back(std::chrono::duration<double>(
-                                            std::chrono::steady_clock::now() - start)
-                                            .count());
+                    job.times.push_back(
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                            .count());
                 } catch (const std::exception &e) {
-                    std::cerr << "error: " << dir.string() << " with " << job.row.algorithm
-                              << ": " << e.what() << '\n';
+                    std::cerr << "error: " << dir.string() << " with " << job.row.algorithm << ": "
+                              << e.what() << '\n';
                     ++failures;
                     job.failed = true;
                     continue;
@@ -288,8 +289,8 @@ int main(int argc, char **argv) {
         std::cout << "| " << r.scene << " | " << r.algorithm << " | " << fixed(r.seconds, 4)
                   << " | " << speedup(r) << " | " << fixed(r.metrics.badPercent, 2) << " | "
                   << fixed(r.metrics.invalidPercent, 2) << " | "
-                  << fixed(r.metrics.totalBadPercent, 2) << " | "
-                  << fixed(r.metrics.avgBadError, 2) << " | " << memoryText(r.memory) << " |\n";
+                  << fixed(r.metrics.totalBadPercent, 2) << " | " << fixed(r.metrics.avgBadError, 2)
+                  << " | " << memoryText(r.memory) << " |\n";
     for (const std::string &spec : o.algorithms) {
         Row mean;
         int n = 0;
@@ -366,11 +367,10 @@ int main(int argc, char **argv) {
     std::ostringstream csv;
     for (const Row &r : rows)
         csv << r.scene << ',' << r.algorithm << ',' << fixed(r.seconds, 6) << ','
-            << fixed(r.medianSeconds, 6) << ','
-            << fixed(r.metrics.badPercent, 3) << ',' << fixed(r.metrics.invalidPercent, 3) << ','
-            << fixed(r.metrics.totalBadPercent, 3) << ',' << fixed(r.metrics.avgBadError, 3)
-            << ',' << r.metrics.evaluated << ',' << r.memory.baselineKib << ','
-            << r.memory.peakKib << '\n';
+            << fixed(r.medianSeconds, 6) << ',' << fixed(r.metrics.badPercent, 3) << ','
+            << fixed(r.metrics.invalidPercent, 3) << ',' << fixed(r.metrics.totalBadPercent, 3)
+            << ',' << fixed(r.metrics.avgBadError, 3) << ',' << r.metrics.evaluated << ','
+            << r.memory.baselineKib << ',' << r.memory.peakKib << '\n';
     std::cout << '\n' << header << '\n' << csv.str();
     if (!o.csv.empty()) {
         std::ofstream out(o.csv);

@@ -18,7 +18,6 @@ enum class CyclopsFinalMatcher {
     SgbmStrip,
 };
 
-
 /// Post-processing of unmatched pixels (the thesis's suggested improvement, 5.5.2).
 enum class CyclopsHoleFilling {
     None,     ///< thesis: pixels outside matched regions stay invalid
@@ -28,14 +27,16 @@ enum class CyclopsHoleFilling {
 /// Parameters of Cyclops. Defaults are the thesis configuration (5.5.1) unless stated.
 struct CyclopsParams {
     // --- Stage 1: MSER extraction on horizontal sub-images (thesis 4.3.1, eq. 4.12)
-    int subImageHeight = 50;   ///< h_sub, pixels (thesis 5.5.1)
-    int subImageOverlap = 0;   ///< rows shared by consecutive sub-images (thesis: 0)
-    bool useColour = false;    ///< detect (MSCR) and compare regions on BGR instead of grey
-    bool detectBright = true;  ///< MSER+ : regions on the intensity image
-    bool detectDark = false;   ///< MSER- : regions on the inverted image (thesis option)
-    int mserDelta = 5;         ///< OpenCV default stability step, grey levels
-    int mserMinArea = 30;      ///< pixels; below this a region cannot carry a 3x3 SGBM block
-    int mserMaxArea = 14400;   ///< pixels; OpenCV default (a 50-row strip bounds it anyway)
+    int subImageHeight = 50;        ///< h_sub, pixels (thesis 5.5.1)
+    int subImageOverlap = 0;        ///< rows shared by consecutive sub-images (thesis: 0)
+    bool useColour = false;         ///< detect (MSCR) and compare regions on BGR instead of grey
+    bool detectBright = true;       ///< MSER+ : regions on the intensity image
+    bool detectDark = false;        ///< MSER- : regions on the inverted image (thesis option)
+    int mserDelta = 5;              ///< OpenCV default stability step, grey levels
+    /// Pixels. Half OpenCV's default 60, for quarter-size images (the thesis gives none;
+    /// 60 measured the same bad/invalid % on trainingQ, so the value is not critical).
+    int mserMinArea = 30;
+    int mserMaxArea = 14400;        ///< pixels; OpenCV default (a 50-row strip bounds it anyway)
     double mserMaxVariation = 0.25; ///< OpenCV default
     double mserMinDiversity = 0.2;  ///< OpenCV default
 
@@ -45,11 +46,11 @@ struct CyclopsParams {
     int frontEndLevels = 0;
 
     // --- Stage 2: normalisation (thesis 4.3.2)
-    int normalizedSize = 50;   ///< I_f is normalizedSize x normalizedSize pixels (thesis 50)
+    int normalizedSize = 50; ///< I_f is normalizedSize x normalizedSize pixels (thesis 50)
 
     // --- Stage 3: matching (thesis 4.3.3)
-    int minDisparity = 0;      ///< pixels
-    int numDisparities = 64;   ///< bounding-box-centre disparity must be < min + num, pixels
+    int minDisparity = 0;            ///< pixels
+    int numDisparities = 64;         ///< bounding-box-centre disparity must be < min + num, pixels
     double minVerticalOverlap = 0.9; ///< row intersection / taller box height (thesis 0.9)
     /// Maximal SAD between two 50x50 normalised grey images for a fully filled region
     /// (thesis 120000 = mean 48 grey levels per pixel); scaled by the region's fill ratio,
@@ -61,8 +62,8 @@ struct CyclopsParams {
 
     // --- Stage 4: disparity inside matched ROIs (thesis 4.3.4)
     CyclopsFinalMatcher finalMatcher = CyclopsFinalMatcher::Sgbm;
-    int searchRadius = 8;      ///< range is [estimate - r, estimate + r), pixels (2r = 16)
-    int roiMargin = 0;         ///< extra pixels around the left box (thesis 0; its 5.5.2 idea)
+    int searchRadius = 8; ///< range is [estimate - r, estimate + r), pixels (2r = 16)
+    int roiMargin = 0;    ///< extra pixels around the left box (thesis 0; its 5.5.2 idea)
     /// Search from the smaller to the larger of the left-edge and right-edge box disparities
     /// (+- searchRadius/2) instead of +- searchRadius around the centre estimate: a region cut
     /// by an occlusion or the image border keeps one edge right (not in the thesis).
@@ -70,7 +71,7 @@ struct CyclopsParams {
     /// With edgeRange, matches whose two edge disparities differ by more than this are
     /// dropped: the regions are shaped too differently to be one surface. Pixels.
     int maxEdgeDisagreement = 32;
-    int sgbmBlockSize = 3;     ///< pixels, as the full-image SGBM reference
+    int sgbmBlockSize = 3; ///< pixels, as the full-image SGBM reference
     /// Final-stage SGBM in OpenCV's MODE_SGBM_3WAY (3 paths, vectorised) instead of the
     /// thesis's 5-path MODE_SGBM.
     bool sgbmThreeWay = false;
@@ -90,7 +91,7 @@ struct CyclopsParams {
 
     // --- Stage 5: hole filling (not in the thesis)
     CyclopsHoleFilling holeFilling = CyclopsHoleFilling::None;
-    int maxFillGap = 32;       ///< longest horizontal run of invalid pixels filled, pixels
+    int maxFillGap = 32; ///< longest horizontal run of invalid pixels filled, pixels
     /// Gap ends closer than this are interpolated; farther apart means an occlusion, which
     /// is filled with the farther (smaller) disparity. Pixels.
     float fillSlopeTolerance = 2.0f;
@@ -125,11 +126,11 @@ struct CyclopsRegion {
 /// Why a left/right pair of regions is not a match (thesis 4.3.3 checks, in order).
 enum class CyclopsRejection {
     Accepted,
-    OtherSubImage,       ///< found in different sub-images
-    DisparityOutOfRange, ///< box-centre disparity outside [min, min + num)
-    NoVerticalOverlap,   ///< boxes do not intersect along the rows
+    OtherSubImage,        ///< found in different sub-images
+    DisparityOutOfRange,  ///< box-centre disparity outside [min, min + num)
+    NoVerticalOverlap,    ///< boxes do not intersect along the rows
     SmallVerticalOverlap, ///< intersection below minVerticalOverlap
-    SadAboveThreshold,   ///< SAD of the normalised images above the fill-scaled maximum
+    SadAboveThreshold,    ///< SAD of the normalised images above the fill-scaled maximum
 };
 
 /// A matched pair: indices into the left and right region lists.
@@ -137,7 +138,7 @@ struct CyclopsMatch {
     int left = 0;
     int right = 0;
     double sad = 0.0;
-    double disparity = 0.0; ///< box-centre estimate, pixels
+    double disparity = 0.0;     ///< box-centre estimate, pixels
     int leftEdgeDisparity = 0;  ///< left-box x minus right-box x, pixels
     int rightEdgeDisparity = 0; ///< difference of the boxes' right ends, pixels
 };
@@ -185,8 +186,8 @@ public:
 private:
     void computeStrips(const cv::Mat &left, const cv::Mat &right,
                        const std::vector<CyclopsRegion> &regions,
-                       const std::vector<CyclopsMatch> &matches, int stripHeight,
-                       int stripStep, cv::Mat &disparity) const;
+                       const std::vector<CyclopsMatch> &matches, int stripHeight, int stripStep,
+                       cv::Mat &disparity) const;
 
     Params m_params;
     CyclopsStageTimes m_times;

@@ -18,8 +18,8 @@ struct MiddleburyCalib {
     double baseline = 0.0;                 ///< millimetres
     int width = 0;
     int height = 0;
-    int ndisp = 0;        ///< tight upper bound of the disparities at this resolution
-    bool isint = false;   ///< ground truth is integer; estimates are rounded before evaluation
+    int ndisp = 0;      ///< tight upper bound of the disparities at this resolution
+    bool isint = false; ///< ground truth is integer; estimates are rounded before evaluation
 };
 
 /// Parses calib.txt. Throws std::runtime_error naming the file when it cannot be read, a
@@ -32,10 +32,10 @@ MiddleburyCalib readMiddleburyCalib(const std::filesystem::path &file);
 /// Aloe pair (aloeL.jpg aloeR.jpg aloeGT.png, full size, GT value = disparity).
 struct StereoScene {
     std::string name;
-    cv::Mat left;        ///< CV_8UC3 BGR
-    cv::Mat right;       ///< CV_8UC3 BGR, same size as left
-    cv::Mat groundTruth; ///< CV_32F left-view disparity, +inf where unknown
-    cv::Mat mask;        ///< CV_8U, 255 = evaluate (non-occluded with known GT)
+    cv::Mat left;           ///< CV_8UC3 BGR
+    cv::Mat right;          ///< CV_8UC3 BGR, same size as left
+    cv::Mat groundTruth;    ///< CV_32F left-view disparity, +inf where unknown
+    cv::Mat mask;           ///< CV_8U, 255 = evaluate (non-occluded with known GT)
     int numDisparities = 0; ///< disparity search range [0, numDisparities), pixels
     bool integerGroundTruth = false;
     std::optional<MiddleburyCalib> calib; ///< only for the 2014 layout

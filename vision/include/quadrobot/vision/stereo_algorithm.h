@@ -25,7 +25,8 @@ public:
 /// Parses a Cyclops option list "key=value:key=value" on top of `params`. Keys: h (sub-image
 /// height), overlap, colour (0/1), bright (0/1), dark (0/1), delta, minarea, maxarea, size
 /// (I_f side), overlapmin (vertical overlap), maxsad, matcher (sgbm|census|strip), radius,
-/// margin, levels, tiles, threeway (0/1), wholeroi (0/1), edges (0/1), edgediff, block, border, skip, mutual (0/1), fill (none|scanline), gap, slope. Throws std::invalid_argument naming the
+/// margin, levels, tiles, threeway (0/1), wholeroi (0/1), edges (0/1), edgediff, block, border,
+/// skip, mutual (0/1), fill (none|scanline), gap, slope. Throws std::invalid_argument naming the
 /// bad key or value.
 CyclopsParams parseCyclopsOptions(const std::string &options, CyclopsParams params = {});
 
@@ -33,8 +34,7 @@ CyclopsParams parseCyclopsOptions(const std::string &options, CyclopsParams para
 /// "cyclops" (this project's tuned defaults, docs/stereo.md), each Cyclops spec optionally
 /// followed by ":options" as for parseCyclopsOptions. `numDisparities` is the scene's range
 /// in pixels. Throws std::invalid_argument for an unknown spec.
-std::unique_ptr<StereoAlgorithm> createStereoAlgorithm(const std::string &spec,
-                                                       int numDisparities);
+std::unique_ptr<StereoAlgorithm> createStereoAlgorithm(const std::string &spec, int numDisparities);
 
 /// The tuned Cyclops configuration that "cyclops" stands for.
 CyclopsParams tunedCyclopsParams();

@@ -70,9 +70,9 @@ public:
     std::vector<cv::Point2f> rectifyLeftPoints(const std::vector<cv::Point2f> &points) const;
     std::vector<cv::Point2f> rectifyRightPoints(const std::vector<cv::Point2f> &points) const;
 
-    const cv::Mat &Q() const { return m_Q; }         ///< 4x4 CV_64F, [X Y Z W] = Q [x y d 1]
+    const cv::Mat &Q() const { return m_Q; } ///< 4x4 CV_64F, [X Y Z W] = Q [x y d 1]
     double focalLength() const { return m_P1.at<double>(0, 0); } ///< rectified, pixels
-    double baseline() const;                          ///< metres
+    double baseline() const;                                     ///< metres
 
 private:
     StereoCalibration m_calibration;

@@ -9,15 +9,15 @@ namespace quadrobot::vision {
 /// OpenCV semi-global block matching configured as the thesis compared against (5.5.1):
 /// the Middlebury/OpenCV-sample parameter set with full DP off.
 struct SgbmParams {
-    int minDisparity = 0;       ///< pixels
-    int numDisparities = 64;    ///< pixels; rounded up to a multiple of 16 (SGBM requirement)
-    int blockSize = 3;          ///< pixels; 3 as in the issue's reference run
-    int disp12MaxDiff = 1;      ///< left-right check tolerance, pixels
-    int preFilterCap = 63;      ///< OpenCV sample value (the maximum SGBM accepts)
-    int uniquenessRatio = 10;   ///< percent; OpenCV sample value
+    int minDisparity = 0;        ///< pixels
+    int numDisparities = 64;     ///< pixels; rounded up to a multiple of 16 (SGBM requirement)
+    int blockSize = 3;           ///< pixels; 3 as in the issue's reference run
+    int disp12MaxDiff = 1;       ///< left-right check tolerance, pixels
+    int preFilterCap = 63;       ///< OpenCV sample value (the maximum SGBM accepts)
+    int uniquenessRatio = 10;    ///< percent; OpenCV sample value
     int speckleWindowSize = 100; ///< pixels; OpenCV sample value
-    int speckleRange = 32;      ///< disparity units x16; OpenCV sample value
-    bool fullDp = false;        ///< thesis 5.5.1: the faster 5-direction mode
+    int speckleRange = 32;       ///< disparity units x16; OpenCV sample value
+    bool fullDp = false;         ///< thesis 5.5.1: the faster 5-direction mode
 };
 
 /// P1 = 8 * channels * blockSize^2 and P2 = 32 * channels * blockSize^2: the smoothness

@@ -24,9 +24,9 @@ struct DisparityMetricsParams {
 
 /// Quality of one disparity map against ground truth (issue 8 convention, thesis table 5.5).
 struct DisparityMetrics {
-    int evaluated = 0;  ///< pixels with mask == 255 and finite ground truth
-    int valid = 0;      ///< evaluated pixels where the algorithm produced a finite value
-    int bad = 0;        ///< valid pixels with |error| > badThreshold
+    int evaluated = 0;            ///< pixels with mask == 255 and finite ground truth
+    int valid = 0;                ///< evaluated pixels where the algorithm produced a finite value
+    int bad = 0;                  ///< valid pixels with |error| > badThreshold
     double badPercent = 0.0;      ///< 100 * bad / valid (0 when nothing is valid)
     double invalidPercent = 0.0;  ///< 100 * (evaluated - valid) / evaluated
     double totalBadPercent = 0.0; ///< 100 * (bad + evaluated - valid) / evaluated
