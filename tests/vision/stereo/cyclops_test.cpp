@@ -259,12 +259,18 @@ TEST_P(CyclopsSynthetic, RecoversBothPlanesExactly) {
 
 INSTANTIATE_TEST_SUITE_P(
     Configurations, CyclopsSynthetic,
-    ::testing::Values(SyntheticCase{"Thesis", "cyclops-thesis", 2.0, 25.0},
-                      SyntheticCase{"Tuned", "cyclops", 2.0, 10.0},
-                      SyntheticCase{"Census", "cyclops-thesis:matcher=census:edges=1", 6.0, 25.0},
-                      SyntheticCase{"RoiFill", "cyclops-thesis:wholeroi=1:margin=4:fill=scanline",
-                                    2.0, 8.0},
-                      SyntheticCase{"Overlap", "cyclops-thesis:overlap=10:dark=1", 2.0, 10.0}),
+    ::testing::Values(
+        SyntheticCase{"Thesis", "cyclops-thesis", 2.0, 25.0},
+        SyntheticCase{"Tuned", "cyclops", 2.0, 10.0},
+        SyntheticCase{"Census", "cyclops-thesis:matcher=census:edges=1", 6.0, 25.0},
+        SyntheticCase{"RoiFill", "cyclops-thesis:wholeroi=1:margin=4:fill=scanline", 2.0, 8.0},
+        SyntheticCase{"Overlap", "cyclops-thesis:overlap=10:dark=1", 2.0, 10.0},
+        SyntheticCase{"Colour", "cyclops-thesis:colour=1", 1.0, 25.0},
+        SyntheticCase{"HalfSizeFrontEnd", "cyclops-thesis:levels=1", 2.0, 20.0},
+        SyntheticCase{"HalfSizeCensus", "cyclops-thesis:levels=1:matcher=census", 6.0, 20.0},
+        SyntheticCase{"Tiles", "cyclops:tiles=3", 2.0, 12.0},
+        SyntheticCase{"SkipMutualBorderEdges", "cyclops-thesis:skip=0.9:mutual=1:border=1:edges=1",
+                      2.0, 25.0}),
     [](const auto &paramInfo) { return paramInfo.param.name; });
 
 // When box and background share grey levels, MSERs straddle the depth edge and take the
