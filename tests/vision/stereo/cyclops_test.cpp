@@ -303,6 +303,16 @@ TEST(Cyclops, RejectsMismatchedOrEmptyImages) {
     EXPECT_THROW(Cyclops{bad}, std::invalid_argument);
 }
 
+TEST(Cyclops, ToleratesALastSubImageTooThinForMser) {
+    // 141 rows: the thesis's 20-row strips leave a 1-row last strip; at a quarter size
+    // (levels=2, 36 rows, 17-row strips) the last strip has 2 rows. MSER needs 3.
+    const auto pair = makeSyntheticPair(cv::Size(320, 141), 8, 24, cv::Rect(100, 40, 120, 60));
+    for (const char *spec : {"cyclops", "cyclops:levels=2", "cyclops-thesis:h=20"}) {
+        auto algorithm = createStereoAlgorithm(spec, 48);
+        EXPECT_NO_THROW(algorithm->compute(pair.left, pair.right)) << spec;
+    }
+}
+
 TEST(Cyclops, ReportsStageTimesAndCounts) {
     const auto pair = makeSyntheticPair(cv::Size(320, 200), 8, 24, cv::Rect(100, 60, 120, 80));
     CyclopsParams p;

@@ -241,6 +241,9 @@ cv::Ptr<cv::MSER> createMser(const CyclopsParams &p) {
 // Stage 1 on sub-image `index` (rows [y0, y0 + height)), appending to `regions`.
 void detectSubImage(const cv::Mat &image, int y0, int height, int index, const CyclopsParams &p,
                     cv::MSER &mser, std::vector<CyclopsRegion> &regions) {
+    // OpenCV's MSER rejects images under 3x3; such a last sliver of rows has no regions.
+    if (height < 3 || image.cols < 3)
+        return;
     std::vector<std::vector<cv::Point>> points;
     std::vector<cv::Rect> boxes;
     auto collect = [&](const cv::Mat &strip) {
