@@ -63,8 +63,8 @@ void CascadeExposureController::configure(const ExposureLimits &limits,
     m_lastError.reset();
     m_lastHct.clear();
     m_lastGainError.reset();
-    m_lastShutterDemand.reset();
-    m_prevShutterDemand.reset();
+    m_lastDemandEv.reset();
+    m_prevDemandEv.reset();
 }
 
 double CascadeExposureController::scheduledShutterGain(double hct, double shutter,
@@ -131,11 +131,11 @@ ExposureSettings CascadeExposureController::process(const FrameStats &stats) {
     double gainIncrement = m_params.gain.ki * period * gainError;
     if (m_lastGainError)
         gainIncrement += m_params.gain.kp * (gainError - *m_lastGainError);
-    if (m_lastShutterDemand && m_prevShutterDemand)
-        gainIncrement += m_params.gain.kd / period *
-                         (demandEv - 2.0 * *m_lastShutterDemand + *m_prevShutterDemand);
-    m_prevShutterDemand = m_lastShutterDemand;
-    m_lastShutterDemand = demandEv;
+    if (m_lastDemandEv && m_prevDemandEv)
+        gainIncrement +=
+            m_params.gain.kd / period * (demandEv - 2.0 * *m_lastDemandEv + *m_prevDemandEv);
+    m_prevDemandEv = m_lastDemandEv;
+    m_lastDemandEv = demandEv;
     m_lastGainError = gainError;
 
     const double currentGainEv = std::log2(gain);

@@ -85,9 +85,9 @@ public:
         /// inverse slope at 0 dB is 1.9e-5 s/level, loop gain 1.3, a small overshoot as in
         /// fig. 5.11); the 250 cd/m² scene's slope is 16x lower, so there it is 16x too slow.
         double kgs = 2.5e-5;
-        /// T_ss of eq. 4.9, seconds: 20 ms keeps motion blur of a hand moving 0.5 m/s at 1 m
-        /// under ~1 cm with the 8 mm lens of thesis 5.4.2 yet still lets indoor scenes
-        /// (~250 cd/m²) expose at 0 dB.
+        /// T_ss of eq. 4.9, seconds. 20 ms: a hand moving at 0.5 m/s travels 1 cm during the
+        /// exposure (little blur for tabletop vision), and indoor scenes (~250 cd/m²) still
+        /// expose at 0 dB, so gain (noise) is only added in dim rooms.
         double shutterTarget = 0.020;
         /// Gain loop on e_g = log2(u_ss / T_ss) (EV), output in EV of gain. ki = 2 /s: a 0.5 s
         /// hand-over, 3x slower than the shutter loop so the loops do not fight (thesis
@@ -124,11 +124,11 @@ private:
     double m_shutter = 0.0; // u_ss, s (last commanded, clamped)
     double m_gainEv = 0.0;  // u_g in EV (log2 of linear gain)
     std::optional<double> m_lastTimestamp;
-    std::optional<double> m_lastError;         // e_ss(k-1)
-    std::deque<double> m_lastHct;              // H_ct(k-1), H_ct(k-2) for derivative on measurement
-    std::optional<double> m_lastGainError;     // e_g(k-1)
-    std::optional<double> m_lastShutterDemand; // u_ss*(k-1), for the gain loop's derivative
-    std::optional<double> m_prevShutterDemand; // u_ss*(k-2)
+    std::optional<double> m_lastError;     // e_ss(k-1)
+    std::deque<double> m_lastHct;          // H_ct(k-1), H_ct(k-2) for derivative on measurement
+    std::optional<double> m_lastGainError; // e_g(k-1)
+    std::optional<double> m_lastDemandEv;  // log2 u_ss*(k-1), for the gain derivative
+    std::optional<double> m_prevDemandEv;  // log2 u_ss*(k-2)
 };
 
 /// Single-loop baseline: one PID from e = H_ct - H_target to total exposure shutter x gain,
