@@ -58,6 +58,10 @@ private:
 };
 
 /// Glue between a camera and a controller: grab, measure H_ct under the mask, process, apply.
+/// The frame's settings are taken as the camera's current() before the grab, i.e. settings
+/// are assumed to reach the sensor by the next frame; a camera with a deeper pipeline should
+/// report per-frame metadata through current() (the controller works from it, so it does
+/// not double-correct; see the sensor-latency tests).
 class ExposureLoop {
 public:
     /// `mask`: CV_8UC1 ROI for the measurement (thesis 4.2.2), empty = whole image.
