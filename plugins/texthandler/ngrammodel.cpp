@@ -99,8 +99,10 @@ void NgramModel::addNgram(const std::vector<std::string> &ngram, std::int64_t co
     if (n == 1) {
         m_unigramTotal += count;
         m_topDirty = true;
-        if (isNew)
+        if (isNew) {
             m_vocabulary.insert(ngram.back());
+            m_prefixCache.clear();
+        }
     }
     // Kneser-Ney: a new n-gram "a b c" gives its suffix "b c" one more distinct predecessor.
     if (n >= 2 && isNew) {
@@ -280,11 +282,34 @@ double NgramModel::probability(const std::string &word, const std::vector<std::s
 }
 
 void NgramModel::candidates(const std::vector<std::string> &context, const std::string &prefix,
-                            std::size_t topWords, std::vector<std::string> *out) const {
+                            std::size_t topWords, std::vector<std::string> *out,
+                            std::size_t maxPrefixMatches) const {
     if (!prefix.empty()) {
-        for (auto it = m_vocabulary.lower_bound(prefix);
-             it != m_vocabulary.end() && it->compare(0, prefix.size(), prefix) == 0; ++it)
-            out->push_back(*it);
+        if (maxPrefixMatches == 0) {
+            for (auto it = m_vocabulary.lower_bound(prefix);
+                 it != m_vocabulary.end() && it->compare(0, prefix.size(), prefix) == 0; ++it)
+                out->push_back(*it);
+            return;
+        }
+        if (m_prefixCacheCap != maxPrefixMatches) {
+            m_prefixCache.clear();
+            m_prefixCacheCap = maxPrefixMatches;
+        }
+        auto cached = m_prefixCache.find(prefix);
+        if (cached == m_prefixCache.end()) {
+            std::vector<std::pair<std::int64_t, const std::string *>> matches;
+            for (auto it = m_vocabulary.lower_bound(prefix);
+                 it != m_vocabulary.end() && it->compare(0, prefix.size(), prefix) == 0; ++it)
+                matches.emplace_back(-m_counts[0].at(*it), &*it);
+            const std::size_t keep = std::min(maxPrefixMatches, matches.size());
+            std::partial_sort(matches.begin(), matches.begin() + static_cast<long>(keep),
+                              matches.end());
+            std::vector<std::string> words;
+            for (std::size_t i = 0; i < keep; ++i)
+                words.push_back(*matches[i].second);
+            cached = m_prefixCache.emplace(prefix, std::move(words)).first;
+        }
+        out->insert(out->end(), cached->second.begin(), cached->second.end());
         return;
     }
     if (m_topDirty || m_topWords.size() < std::min(topWords, m_counts[0].size())) {

@@ -61,10 +61,12 @@ public:
     double probability(const std::string &word, const std::vector<std::string> &context,
                        double discount) const;
 
-    /// Words worth scoring: with a \a prefix, every known word starting with it; without
-    /// one, the words seen after any suffix of \a context plus the \a topWords most frequent.
+    /// Words worth scoring: with a \a prefix, every known word starting with it (only the
+    /// \a maxPrefixMatches most frequent of them if that is not 0); without one, the words
+    /// seen after any suffix of \a context plus the \a topWords most frequent.
     void candidates(const std::vector<std::string> &context, const std::string &prefix,
-                    std::size_t topWords, std::vector<std::string> *out) const;
+                    std::size_t topWords, std::vector<std::string> *out,
+                    std::size_t maxPrefixMatches = 0) const;
 
     /// Calls f(ngram, count) for every n-gram of \a order.
     template <typename F> void forEach(int order, F &&f) const;
@@ -92,6 +94,9 @@ private:
     std::int64_t m_unigramTotal = 0;
     mutable std::vector<std::string> m_topWords;
     mutable bool m_topDirty = true;
+    // Most frequent words per prefix for capped candidate lists; cleared on a new word.
+    mutable std::unordered_map<std::string, std::vector<std::string>> m_prefixCache;
+    mutable std::size_t m_prefixCacheCap = 0;
 };
 
 /// Joins words with the separator used in NgramModel keys.

@@ -69,7 +69,8 @@ std::vector<std::string> NgramPredictor::predict(const Sentence &context,
     // The general model proposes words only once a letter narrows them down: without one,
     // its literature-book favourites ("the", "of") would crowd out the domain's words.
     if (m_general && (!prefix.empty() || !m_domain))
-        m_general->candidates(context, prefix, m_params.topWords, &candidates);
+        m_general->candidates(context, prefix, m_params.topWords, &candidates,
+                              m_params.generalCandidates);
     std::sort(candidates.begin(), candidates.end());
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
 

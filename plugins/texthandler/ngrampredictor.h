@@ -38,6 +38,11 @@ public:
         /// the shipped model drown what this user keeps typing (thesis 2.3.2). 0.2 was best
         /// of 0/0.1/0.2/0.3/0.5 with --learn on 5 folds (30.4% vs 30.5% pooled by size).
         double learningShare = 0.2;
+        /// Words of the general model scored per typed prefix, the most frequent ones. The
+        /// first letter matches some 700 standard-model words; scoring them all was the
+        /// slowest keystroke (2 ms CPU at p99). 50, 100 and all gave the same 5-fold TPOC
+        /// (30.90%); 100 keeps a margin. 0: all.
+        std::size_t generalCandidates = 100;
         /// Offer a word again after it was shown and passed over for the same word.
         bool repeatSuggestions = false;
     };

@@ -211,6 +211,7 @@ int main(int argc, char **argv) {
     opt("discount", "Kneser-Ney discount D of the quadrobot engine.", "D", "0.75");
     opt("learning-share", "Least share of the learned counts in the domain estimate.", "S",
         "0.2");
+    opt("general-candidates", "Standard-model words scored per prefix (0: all).", "K", "100");
     opt("repeat", "Offer words again that were passed over for the same word.");
     opt("table", "Emit table 5.6, 5.7 or all (every cell trained on --corpus).", "TABLE");
     parser.process(app);
@@ -237,6 +238,8 @@ int main(int argc, char **argv) {
     setup.params.generalWeight = parser.value(QStringLiteral("general-weight")).toDouble();
     setup.params.discount = parser.value(QStringLiteral("discount")).toDouble();
     setup.params.learningShare = parser.value(QStringLiteral("learning-share")).toDouble();
+    setup.params.generalCandidates =
+        parser.value(QStringLiteral("general-candidates")).toULongLong();
     setup.params.repeatSuggestions = parser.isSet(QStringLiteral("repeat"));
     setup.standardPath = parser.value(QStringLiteral("standard"));
     // Table 5.7 goes up to cardinality 5; the standard model has 3 orders anyway.
