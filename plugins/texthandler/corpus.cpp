@@ -7,9 +7,13 @@
 namespace quadrobot::textpred {
 namespace {
 
-bool isWordChar(QChar c) { return c.isLetterOrNumber() || c.isMark(); }
+bool isWordChar(QChar c) {
+    return c.isLetterOrNumber() || c.isMark();
+}
 
-bool isApostrophe(QChar c) { return c == QLatin1Char('\'') || c == QChar(0x2019); }
+bool isApostrophe(QChar c) {
+    return c == QLatin1Char('\'') || c == QChar(0x2019);
+}
 
 bool isSentenceEnd(QChar c) {
     return c == QLatin1Char('\n') || c == QLatin1Char('.') || c == QLatin1Char('!') ||
@@ -22,7 +26,9 @@ QString toQString(const std::string &utf8) {
     return QString::fromUtf8(utf8.data(), static_cast<qsizetype>(utf8.size()));
 }
 
-std::string toUtf8(const QString &text) { return text.toUtf8().toStdString(); }
+std::string toUtf8(const QString &text) {
+    return text.toUtf8().toStdString();
+}
 
 Sentence tokenize(const QString &text) {
     Sentence words;

@@ -23,8 +23,8 @@ Summary summarize(const std::vector<WordOutcome> &outcomes) {
         s.characters += o.length;
         weighted += o.poc() * static_cast<double>(o.length);
         plain += static_cast<double>(o.length + 1);
-        keystrokes += o.predicted ? static_cast<double>(o.typed + 1)
-                                  : static_cast<double>(o.length + 1);
+        keystrokes +=
+            o.predicted ? static_cast<double>(o.typed + 1) : static_cast<double>(o.length + 1);
     }
     if (s.words == 0 || s.characters == 0)
         return s;
@@ -57,8 +57,8 @@ std::vector<WordOutcome> evaluate(const std::vector<Sentence> &sentences, WordPr
             o.length = utf8Length(word);
             o.typed = o.length;
             for (std::size_t typed = 0; typed < o.length; ++typed) {
-                const auto p = predictor.predict(context, utf8Prefix(word, typed),
-                                                 options.predictions);
+                const auto p =
+                    predictor.predict(context, utf8Prefix(word, typed), options.predictions);
                 if (std::find(p.begin(), p.end(), word) != p.end()) {
                     o.typed = typed;
                     o.predicted = true;

@@ -46,9 +46,9 @@ bool LearningStore::learn(const std::vector<Sentence> &sentences, QString *error
         std::string placeholders;
         for (int i = 0; i <= n; ++i)
             placeholders += i == 0 ? "?" : ", ?";
-        sql::Statement upsert(m_db, "INSERT INTO " + sql::tableName(n) + " (" +
-                                        sql::columnList(n) + ", count) VALUES (" + placeholders +
-                                        ") ON CONFLICT(" + sql::columnList(n) +
+        sql::Statement upsert(m_db, "INSERT INTO " + sql::tableName(n) + " (" + sql::columnList(n) +
+                                        ", count) VALUES (" + placeholders + ") ON CONFLICT(" +
+                                        sql::columnList(n) +
                                         ") DO UPDATE SET count = count + excluded.count");
         if (!upsert.ok()) {
             ok = false;

@@ -109,7 +109,8 @@ void NgramModel::addNgram(const std::vector<std::string> &ngram, std::int64_t co
         const auto lower = static_cast<std::size_t>(n - 2);
         const std::string suffix = joinKey(ngram, 1, ngram.size());
         std::int64_t &cont = m_continuation[lower][suffix];
-        ContinuationStats &cctx = m_continuationContexts[lower][joinKey(ngram, 1, ngram.size() - 1)];
+        ContinuationStats &cctx =
+            m_continuationContexts[lower][joinKey(ngram, 1, ngram.size() - 1)];
         if (cont == 0)
             ++cctx.types;
         ++cont;
@@ -119,9 +120,8 @@ void NgramModel::addNgram(const std::vector<std::string> &ngram, std::int64_t co
 
 void NgramModel::merge(const NgramModel &other) {
     for (int n = 1; n <= std::min(m_cardinality, other.m_cardinality); ++n)
-        other.forEach(n, [this](const std::vector<std::string> &g, std::int64_t c) {
-            addNgram(g, c);
-        });
+        other.forEach(
+            n, [this](const std::vector<std::string> &g, std::int64_t c) { addNgram(g, c); });
 }
 
 std::int64_t NgramModel::count(const std::vector<std::string> &ngram) const {
@@ -149,8 +149,8 @@ std::optional<NgramModel> NgramModel::load(const QString &path, QString *error,
         sql::Statement probe(db, "SELECT name FROM sqlite_master WHERE type='table' AND name='" +
                                      sql::tableName(found + 1) + "'");
         if (!probe.ok()) {
-            *error = QStringLiteral("%1 is not an SQLite n-gram model: %2")
-                         .arg(path, db.lastError());
+            *error =
+                QStringLiteral("%1 is not an SQLite n-gram model: %2").arg(path, db.lastError());
             return std::nullopt;
         }
         if (probe.step() != SQLITE_ROW)
@@ -163,8 +163,8 @@ std::optional<NgramModel> NgramModel::load(const QString &path, QString *error,
     }
     NgramModel model(found);
     for (int n = 1; n <= found; ++n) {
-        sql::Statement select(db, "SELECT " + sql::columnList(n) + ", count FROM " +
-                                      sql::tableName(n));
+        sql::Statement select(db,
+                              "SELECT " + sql::columnList(n) + ", count FROM " + sql::tableName(n));
         if (!select.ok()) {
             *error = QStringLiteral("%1: table %2 has not Presage's columns: %3")
                          .arg(path, QString::fromStdString(sql::tableName(n)), db.lastError());
@@ -197,9 +197,8 @@ bool NgramModel::save(const QString &path, QString *error) const {
         std::string placeholders;
         for (int i = 0; i <= n; ++i)
             placeholders += i == 0 ? "?" : ", ?";
-        sql::Statement insert(db, "INSERT INTO " + sql::tableName(n) + " (" +
-                                      sql::columnList(n) + ", count) VALUES (" + placeholders +
-                                      ")");
+        sql::Statement insert(db, "INSERT INTO " + sql::tableName(n) + " (" + sql::columnList(n) +
+                                      ", count) VALUES (" + placeholders + ")");
         if (!insert.ok()) {
             *error = db.lastError();
             return false;

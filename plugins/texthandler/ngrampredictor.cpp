@@ -5,17 +5,18 @@
 
 namespace quadrobot::textpred {
 
-NgramPredictor::NgramPredictor() : NgramPredictor(Params{}) {}
+NgramPredictor::NgramPredictor()
+    : NgramPredictor(Params{}) {}
 
-NgramPredictor::NgramPredictor(Params params) : m_params(params) {}
+NgramPredictor::NgramPredictor(Params params)
+    : m_params(params) {}
 
 void NgramPredictor::resetShown() {
     m_shown.clear();
     m_haveLast = false;
 }
 
-double NgramPredictor::score(const std::string &word,
-                             const std::vector<std::string> &domainContext,
+double NgramPredictor::score(const std::string &word, const std::vector<std::string> &domainContext,
                              const std::vector<std::string> &generalContext) const {
     const double wg = m_general ? m_params.generalWeight : 0.0;
     double p = 0.0;
@@ -34,12 +35,13 @@ double NgramPredictor::score(const std::string &word,
         p += (1.0 - wg) * pd;
     }
     if (m_general)
-        p += (m_domain ? wg : 1.0) * m_general->probability(word, generalContext, m_params.discount);
+        p +=
+            (m_domain ? wg : 1.0) * m_general->probability(word, generalContext, m_params.discount);
     return p;
 }
 
-std::vector<std::string> NgramPredictor::predict(const Sentence &context,
-                                                 const std::string &prefix, std::size_t count) {
+std::vector<std::string> NgramPredictor::predict(const Sentence &context, const std::string &prefix,
+                                                 std::size_t count) {
     // Same word as last call, one more letter typed: what was offered before and not taken
     // is not the word (the user would have chosen it), so it makes room for others.
     if (m_haveLast && context == m_lastContext && prefix == m_lastPrefix)

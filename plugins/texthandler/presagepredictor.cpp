@@ -63,7 +63,8 @@ std::string PresagePredictor::deltas(int cardinality) {
 }
 
 PresagePredictor::PresagePredictor(const QString &modelPath, int cardinality, bool learn)
-    : m_callback(std::make_unique<Callback>()), m_learn(learn) {
+    : m_callback(std::make_unique<Callback>())
+    , m_learn(learn) {
     if (!QFileInfo::exists(modelPath)) {
         m_error = QStringLiteral("model file %1 does not exist").arg(modelPath);
         return;
@@ -89,8 +90,7 @@ PresagePredictor::PresagePredictor(const QString &modelPath, int cardinality, bo
 PresagePredictor::~PresagePredictor() = default;
 
 std::vector<std::string> PresagePredictor::predict(const Sentence &context,
-                                                   const std::string &prefix,
-                                                   std::size_t count) {
+                                                   const std::string &prefix, std::size_t count) {
     if (!m_presage)
         return {};
     std::string past;

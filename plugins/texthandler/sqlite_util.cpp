@@ -5,7 +5,9 @@
 
 namespace quadrobot::textpred::sql {
 
-Database::~Database() { close(); }
+Database::~Database() {
+    close();
+}
 
 bool Database::open(const QString &path, bool create, bool readOnly, QString *error) {
     close();
@@ -53,18 +55,21 @@ Statement::Statement(const Database &db, const std::string &sql) {
     }
 }
 
-Statement::~Statement() { sqlite3_finalize(m_stmt); }
+Statement::~Statement() {
+    sqlite3_finalize(m_stmt);
+}
 
 void Statement::bindText(int index, const std::string &text) {
-    sqlite3_bind_text(m_stmt, index, text.data(), static_cast<int>(text.size()),
-                      SQLITE_TRANSIENT);
+    sqlite3_bind_text(m_stmt, index, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT);
 }
 
 void Statement::bindInt(int index, sqlite3_int64 value) {
     sqlite3_bind_int64(m_stmt, index, value);
 }
 
-int Statement::step() { return sqlite3_step(m_stmt); }
+int Statement::step() {
+    return sqlite3_step(m_stmt);
+}
 
 void Statement::reset() {
     sqlite3_reset(m_stmt);
@@ -81,7 +86,9 @@ sqlite3_int64 Statement::integer(int column) const {
     return sqlite3_column_int64(m_stmt, column);
 }
 
-std::string tableName(int n) { return "_" + std::to_string(n) + "_gram"; }
+std::string tableName(int n) {
+    return "_" + std::to_string(n) + "_gram";
+}
 
 std::string columnList(int n) {
     std::string columns;
@@ -96,9 +103,8 @@ bool createTables(Database &db, int cardinality, QString *error) {
         std::string columnsTyped;
         for (int i = n - 1; i >= 1; --i)
             columnsTyped += "word_" + std::to_string(i) + " TEXT, ";
-        const std::string sql = "CREATE TABLE IF NOT EXISTS " + tableName(n) + " (" +
-                                columnsTyped + "word TEXT, count INTEGER, UNIQUE(" +
-                                columnList(n) + ") );";
+        const std::string sql = "CREATE TABLE IF NOT EXISTS " + tableName(n) + " (" + columnsTyped +
+                                "word TEXT, count INTEGER, UNIQUE(" + columnList(n) + ") );";
         if (!db.exec(sql.c_str(), error))
             return false;
     }

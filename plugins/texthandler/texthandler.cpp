@@ -13,9 +13,13 @@
 namespace quadrobot::textpred {
 namespace {
 
-std::shared_ptr<spdlog::logger> logger() { return log::get("plugins.texthandler"); }
+std::shared_ptr<spdlog::logger> logger() {
+    return log::get("plugins.texthandler");
+}
 
-bool isWordChar(QChar c) { return c.isLetterOrNumber() || c.isMark() || c == QLatin1Char('\''); }
+bool isWordChar(QChar c) {
+    return c.isLetterOrNumber() || c.isMark() || c == QLatin1Char('\'');
+}
 
 bool isSentenceEnd(QChar c) {
     return c == QLatin1Char('.') || c == QLatin1Char('!') || c == QLatin1Char('?') ||
@@ -28,8 +32,8 @@ QString defaultModelDir() {
         return QString::fromLocal8Bit(env);
     // Installed layout first (bin/../share/quadrobot/models), then the source tree, so the
     // build tree runs without installing.
-    const QString installed = QCoreApplication::applicationDirPath() +
-                              QStringLiteral("/../share/quadrobot/models");
+    const QString installed =
+        QCoreApplication::applicationDirPath() + QStringLiteral("/../share/quadrobot/models");
     if (QFileInfo(installed).isDir())
         return installed;
     return QStringLiteral(QUADROBOT_SOURCE_MODEL_DIR);
@@ -73,7 +77,8 @@ QString TextHandlerConfig::learningPath() const {
 }
 
 TextHandler::TextHandler(TextHandlerConfig config, QObject *parent)
-    : ITextHandler(parent), m_config(std::move(config)) {
+    : ITextHandler(parent)
+    , m_config(std::move(config)) {
     if (!m_config.standardModel.isEmpty()) {
         QString error;
         m_general = NgramModel::load(m_config.standardModel, &error, m_config.cardinality);

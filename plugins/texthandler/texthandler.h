@@ -20,12 +20,12 @@ namespace quadrobot::textpred {
 /// Configuration of a TextHandler (the plugin parameters of texthandler.json).
 struct TextHandlerConfig {
     QString engine = QStringLiteral("quadrobot"); ///< "quadrobot" or "presage"
-    QString modelDir;                              ///< folder with <topic>.db models
-    QString topic = QStringLiteral("medical");     ///< which topic model is active
+    QString modelDir;                             ///< folder with <topic>.db models
+    QString topic = QStringLiteral("medical");    ///< which topic model is active
     QString standardModel = QStringLiteral("/usr/share/presage/database_en.db");
     QString wordList = QStringLiteral("/usr/share/dict/words"); ///< "" for none
-    int predictions = 3;  ///< words offered at a time
-    int cardinality = 3;  ///< n-gram order used
+    int predictions = 3;                                        ///< words offered at a time
+    int cardinality = 3;                                        ///< n-gram order used
     bool learning = true; ///< learn() stores what the user typed
     QString learningDir;  ///< per-user folder; the store is <learningDir>/<topic>.db
 

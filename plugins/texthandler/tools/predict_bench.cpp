@@ -21,8 +21,8 @@ int main(int argc, char **argv) {
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Per-keystroke prediction latency."));
     parser.addHelpOption();
-    parser.addOption({QStringLiteral("corpus"), QStringLiteral("Text to type."),
-                      QStringLiteral("FILE")});
+    parser.addOption(
+        {QStringLiteral("corpus"), QStringLiteral("Text to type."), QStringLiteral("FILE")});
     parser.addOption({QStringLiteral("model-dir"), QStringLiteral("Folder of topic models."),
                       QStringLiteral("DIR")});
     parser.addOption({QStringLiteral("topic"), QStringLiteral("Topic model."),

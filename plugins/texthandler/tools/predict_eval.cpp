@@ -37,10 +37,14 @@ enum class Kind { Standard, Adapted, Specialized, File };
 
 const char *kindName(Kind k) {
     switch (k) {
-    case Kind::Standard: return "standard";
-    case Kind::Adapted: return "adapted";
-    case Kind::Specialized: return "specialized";
-    case Kind::File: return "file";
+    case Kind::Standard:
+        return "standard";
+    case Kind::Adapted:
+        return "adapted";
+    case Kind::Specialized:
+        return "specialized";
+    case Kind::File:
+        return "file";
     }
     return "?";
 }
@@ -79,8 +83,8 @@ public:
     std::unique_ptr<WordPredictor> inner;
 };
 
-std::unique_ptr<WordPredictor> makePredictor(const std::string &engine, Kind kind,
-                                             NgramModel model, Setup &setup, int cardinality) {
+std::unique_ptr<WordPredictor> makePredictor(const std::string &engine, Kind kind, NgramModel model,
+                                             Setup &setup, int cardinality) {
     auto owner = std::make_unique<OwningPredictor>();
     if (engine == "presage") {
         QString path = setup.standardPath;
@@ -122,8 +126,8 @@ struct Cell {
 };
 
 Summary run(const std::string &engine, Kind kind, const std::vector<Sentence> &corpus,
-            const std::optional<NgramModel> &fileModel, int predictions, int cardinality,
-            int folds, Setup &setup) {
+            const std::optional<NgramModel> &fileModel, int predictions, int cardinality, int folds,
+            Setup &setup) {
     EvaluationOptions options;
     options.predictions = static_cast<std::size_t>(predictions);
     options.cardinality = cardinality;
@@ -138,8 +142,8 @@ Summary run(const std::string &engine, Kind kind, const std::vector<Sentence> &c
             },
             options);
     } else {
-        NgramModel model = kind == Kind::File ? *fileModel
-                                              : buildModel(kind, corpus, cardinality, setup);
+        NgramModel model =
+            kind == Kind::File ? *fileModel : buildModel(kind, corpus, cardinality, setup);
         auto predictor = makePredictor(engine, kind, std::move(model), setup, cardinality);
         outcomes = evaluate(corpus, *predictor, options);
     }
@@ -198,8 +202,7 @@ int main(int argc, char **argv) {
     opt("corpus", "Test corpus; also the training corpus for --folds and --table.", "FILE");
     opt("predictions", "Words offered at a time.", "N", "3");
     opt("cardinality", "N-gram order; context is up to N-1 preceding words.", "N", "3");
-    opt("folds", "Train on K-1 folds, test on the held-out one (0: test on training).", "K",
-        "0");
+    opt("folds", "Train on K-1 folds, test on the held-out one (0: test on training).", "K", "0");
     opt("engine", "quadrobot, presage or both.", "ENGINE", "quadrobot");
     opt("kind", "With --folds or without --model: standard, adapted or specialized.", "KIND",
         "specialized");
@@ -209,14 +212,15 @@ int main(int argc, char **argv) {
     opt("learn", "Learn each test sentence after it was typed (online learning).");
     opt("general-weight", "Weight of the standard model in the quadrobot engine.", "W", "0.2");
     opt("discount", "Kneser-Ney discount D of the quadrobot engine.", "D", "0.75");
-    opt("learning-share", "Least share of the learned counts in the domain estimate.", "S",
-        "0.2");
+    opt("learning-share", "Least share of the learned counts in the domain estimate.", "S", "0.2");
     opt("general-candidates", "Standard-model words scored per prefix (0: all).", "K", "100");
     opt("repeat", "Offer words again that were passed over for the same word.");
     opt("table", "Emit table 5.6, 5.7 or all (every cell trained on --corpus).", "TABLE");
     parser.process(app);
 
-    auto intValue = [&](const char *name) { return parser.value(QString::fromLatin1(name)).toInt(); };
+    auto intValue = [&](const char *name) {
+        return parser.value(QString::fromLatin1(name)).toInt();
+    };
     const int predictions = intValue("predictions");
     const int cardinality = intValue("cardinality");
     const int folds = intValue("folds");
@@ -275,8 +279,9 @@ int main(int argc, char **argv) {
                     for (Kind k : {Kind::Standard, Kind::Adapted, Kind::Specialized})
                         cells[{p, kindName(k)}] =
                             run(e, k, *corpus, std::nullopt, p, 3, folds, setup);
-                printTable(("Table 5.6 (" + e + ", cardinality 3, folds " +
-                            std::to_string(folds) + "): model type impact").c_str(),
+                printTable(("Table 5.6 (" + e + ", cardinality 3, folds " + std::to_string(folds) +
+                            "): model type impact")
+                               .c_str(),
                            "predictions", {2, 3, 4, 5, 6}, {"standard", "adapted", "specialized"},
                            cells);
             }
@@ -287,7 +292,8 @@ int main(int argc, char **argv) {
                         cells[{n, std::to_string(p)}] =
                             run(e, Kind::Specialized, *corpus, std::nullopt, p, n, folds, setup);
                 printTable(("Table 5.7 (" + e + ", specialized, folds " + std::to_string(folds) +
-                            "): cardinality impact; columns = predictions").c_str(),
+                            "): cardinality impact; columns = predictions")
+                               .c_str(),
                            "cardinality", {1, 2, 3, 4, 5}, {"2", "3", "4", "5", "6"}, cells);
             }
         }
@@ -308,9 +314,10 @@ int main(int argc, char **argv) {
             std::fprintf(stderr, "quadrobot-predict-eval: %s\n", qPrintable(error));
             return 1;
         }
-        kind = QFileInfo(path).canonicalFilePath() == QFileInfo(setup.standardPath).canonicalFilePath()
-                   ? Kind::Standard
-                   : Kind::File;
+        kind =
+            QFileInfo(path).canonicalFilePath() == QFileInfo(setup.standardPath).canonicalFilePath()
+                ? Kind::Standard
+                : Kind::File;
     }
     for (const auto &e : engines)
         run(e, kind, *corpus, fileModel, predictions, cardinality, folds, setup);

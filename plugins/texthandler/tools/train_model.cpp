@@ -22,8 +22,8 @@ int main(int argc, char **argv) {
                       QStringLiteral("FILE")});
     parser.addOption({QStringLiteral("cardinality"), QStringLiteral("N-gram order (1-8)."),
                       QStringLiteral("N"), QStringLiteral("3")});
-    parser.addOption({QStringLiteral("out"), QStringLiteral("Model file to write."),
-                      QStringLiteral("MODEL")});
+    parser.addOption(
+        {QStringLiteral("out"), QStringLiteral("Model file to write."), QStringLiteral("MODEL")});
     parser.addOption({QStringLiteral("base"),
                       QStringLiteral("Model whose counts are added (adapted model)."),
                       QStringLiteral("MODEL")});
@@ -56,8 +56,8 @@ int main(int argc, char **argv) {
     }
     if (parser.isSet(QStringLiteral("base"))) {
         QString error;
-        const auto base = NgramModel::load(parser.value(QStringLiteral("base")), &error,
-                                           cardinality);
+        const auto base =
+            NgramModel::load(parser.value(QStringLiteral("base")), &error, cardinality);
         if (!base) {
             std::fprintf(stderr, "quadrobot-train-model: %s\n", qPrintable(error));
             return 1;

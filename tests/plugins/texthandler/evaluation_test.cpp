@@ -30,8 +30,7 @@ public:
         key += "|" + prefix;
         asked.push_back(key);
         auto it = script.find(key);
-        std::vector<std::string> out = it == script.end() ? std::vector<std::string>{}
-                                                          : it->second;
+        std::vector<std::string> out = it == script.end() ? std::vector<std::string>{} : it->second;
         if (out.size() > count)
             out.resize(count);
         return out;

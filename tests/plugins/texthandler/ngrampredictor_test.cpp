@@ -106,8 +106,7 @@ TEST_F(NgramPredictorTest, LearningMakesANewWordPredictable) {
 
 TEST(NgramPredictorOnCorpus, BeatsPlainMaximumLikelihoodOnTheMedicalCorpus) {
     QString error;
-    const auto corpus =
-        readCorpus(test::sourcePath("config/corpora/medical.txt"), &error);
+    const auto corpus = readCorpus(test::sourcePath("config/corpora/medical.txt"), &error);
     ASSERT_TRUE(corpus) << error.toStdString();
     NgramModel model(3);
     for (const auto &s : *corpus)

@@ -40,9 +40,10 @@ protected:
 
 TEST_F(Trainer, SpecializedRoundTrip) {
     test::writeFile(path("c.txt"), "sudden weakness in limbs\nWeakness in legs\nskauda galvą\n");
-    const ToolRun r = run(QUADROBOT_TRAIN_TOOL, {QStringLiteral("--corpus"), path("c.txt"),
-                                            QStringLiteral("--cardinality"), QStringLiteral("3"),
-                                            QStringLiteral("--out"), path("m.db")});
+    const ToolRun r =
+        run(QUADROBOT_TRAIN_TOOL,
+            {QStringLiteral("--corpus"), path("c.txt"), QStringLiteral("--cardinality"),
+             QStringLiteral("3"), QStringLiteral("--out"), path("m.db")});
     ASSERT_EQ(r.code, 0) << r.err.toStdString();
     EXPECT_TRUE(r.out.contains(QStringLiteral("specialized")));
     QString error;
@@ -63,10 +64,11 @@ TEST_F(Trainer, AdaptedAddsTheBaseCounts) {
                                             common)
                   .code,
               0);
-    const ToolRun r = run(QUADROBOT_TRAIN_TOOL,
-                      QStringList{QStringLiteral("--corpus"), path("c.txt"), QStringLiteral("--out"),
-                                  path("adapted.db"), QStringLiteral("--base"), path("base.db")} +
-                          common);
+    const ToolRun r =
+        run(QUADROBOT_TRAIN_TOOL,
+            QStringList{QStringLiteral("--corpus"), path("c.txt"), QStringLiteral("--out"),
+                        path("adapted.db"), QStringLiteral("--base"), path("base.db")} +
+                common);
     ASSERT_EQ(r.code, 0) << r.err.toStdString();
     EXPECT_TRUE(r.out.contains(QStringLiteral("adapted")));
     QString error;
@@ -79,10 +81,12 @@ TEST_F(Trainer, AdaptedAddsTheBaseCounts) {
 
 TEST_F(Trainer, RefusesEmptyAndBinaryCorpora) {
     test::writeFile(path("empty.txt"), "");
-    test::writeFile(path("bin.dat"), QByteArray("\x7f" "ELF\0\0\0\x02", 8));
+    test::writeFile(path("bin.dat"), QByteArray("\x7f"
+                                                "ELF\0\0\0\x02",
+                                                8));
     for (const char *bad : {"empty.txt", "bin.dat"}) {
         const ToolRun r = run(QUADROBOT_TRAIN_TOOL, {QStringLiteral("--corpus"), path(bad),
-                                                QStringLiteral("--out"), path("x.db")});
+                                                     QStringLiteral("--out"), path("x.db")});
         EXPECT_EQ(r.code, 1) << bad;
         EXPECT_TRUE(r.err.contains(QStringLiteral("refusing"))) << r.err.toStdString();
         EXPECT_FALSE(QFile::exists(path("x.db")));
@@ -113,12 +117,12 @@ TEST_F(Trainer, EvalPrintsOneTpocLinePerConfiguration) {
                                          QStringLiteral("--out"), path("m.db")})
                   .code,
               0);
-    const ToolRun r = run(QUADROBOT_EVAL_TOOL,
-                      {QStringLiteral("--model"), path("m.db"), QStringLiteral("--corpus"),
-                       path("c.txt"), QStringLiteral("--predictions"), QStringLiteral("2"),
-                       QStringLiteral("--cardinality"), QStringLiteral("2"),
-                       QStringLiteral("--engine"), QStringLiteral("both"),
-                       QStringLiteral("--word-list"), QString()});
+    const ToolRun r =
+        run(QUADROBOT_EVAL_TOOL,
+            {QStringLiteral("--model"), path("m.db"), QStringLiteral("--corpus"), path("c.txt"),
+             QStringLiteral("--predictions"), QStringLiteral("2"), QStringLiteral("--cardinality"),
+             QStringLiteral("2"), QStringLiteral("--engine"), QStringLiteral("both"),
+             QStringLiteral("--word-list"), QString()});
     ASSERT_EQ(r.code, 0) << r.err.toStdString();
     const auto lines = r.out.trimmed().split(QLatin1Char('\n'));
     ASSERT_EQ(lines.size(), 2) << r.out.toStdString();
