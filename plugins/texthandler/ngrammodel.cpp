@@ -99,15 +99,18 @@ void NgramModel::addNgram(const std::vector<std::string> &ngram, std::int64_t co
     if (n == 1) {
         m_unigramTotal += count;
         m_topDirty = true;
-        if (isNew)
+        if (isNew) {
             m_vocabulary.insert(ngram.back());
+            m_prefixCache.clear();
+        }
     }
     // Kneser-Ney: a new n-gram "a b c" gives its suffix "b c" one more distinct predecessor.
     if (n >= 2 && isNew) {
         const auto lower = static_cast<std::size_t>(n - 2);
         const std::string suffix = joinKey(ngram, 1, ngram.size());
         std::int64_t &cont = m_continuation[lower][suffix];
-        ContinuationStats &cctx = m_continuationContexts[lower][joinKey(ngram, 1, ngram.size() - 1)];
+        ContinuationStats &cctx =
+            m_continuationContexts[lower][joinKey(ngram, 1, ngram.size() - 1)];
         if (cont == 0)
             ++cctx.types;
         ++cont;
@@ -117,9 +120,8 @@ void NgramModel::addNgram(const std::vector<std::string> &ngram, std::int64_t co
 
 void NgramModel::merge(const NgramModel &other) {
     for (int n = 1; n <= std::min(m_cardinality, other.m_cardinality); ++n)
-        other.forEach(n, [this](const std::vector<std::string> &g, std::int64_t c) {
-            addNgram(g, c);
-        });
+        other.forEach(
+            n, [this](const std::vector<std::string> &g, std::int64_t c) { addNgram(g, c); });
 }
 
 std::int64_t NgramModel::count(const std::vector<std::string> &ngram) const {
@@ -147,8 +149,8 @@ std::optional<NgramModel> NgramModel::load(const QString &path, QString *error,
         sql::Statement probe(db, "SELECT name FROM sqlite_master WHERE type='table' AND name='" +
                                      sql::tableName(found + 1) + "'");
         if (!probe.ok()) {
-            *error = QStringLiteral("%1 is not an SQLite n-gram model: %2")
-                         .arg(path, db.lastError());
+            *error =
+                QStringLiteral("%1 is not an SQLite n-gram model: %2").arg(path, db.lastError());
             return std::nullopt;
         }
         if (probe.step() != SQLITE_ROW)
@@ -161,8 +163,8 @@ std::optional<NgramModel> NgramModel::load(const QString &path, QString *error,
     }
     NgramModel model(found);
     for (int n = 1; n <= found; ++n) {
-        sql::Statement select(db, "SELECT " + sql::columnList(n) + ", count FROM " +
-                                      sql::tableName(n));
+        sql::Statement select(db,
+                              "SELECT " + sql::columnList(n) + ", count FROM " + sql::tableName(n));
         if (!select.ok()) {
             *error = QStringLiteral("%1: table %2 has not Presage's columns: %3")
                          .arg(path, QString::fromStdString(sql::tableName(n)), db.lastError());
@@ -195,9 +197,8 @@ bool NgramModel::save(const QString &path, QString *error) const {
         std::string placeholders;
         for (int i = 0; i <= n; ++i)
             placeholders += i == 0 ? "?" : ", ?";
-        sql::Statement insert(db, "INSERT INTO " + sql::tableName(n) + " (" +
-                                      sql::columnList(n) + ", count) VALUES (" + placeholders +
-                                      ")");
+        sql::Statement insert(db, "INSERT INTO " + sql::tableName(n) + " (" + sql::columnList(n) +
+                                      ", count) VALUES (" + placeholders + ")");
         if (!insert.ok()) {
             *error = db.lastError();
             return false;
@@ -280,11 +281,34 @@ double NgramModel::probability(const std::string &word, const std::vector<std::s
 }
 
 void NgramModel::candidates(const std::vector<std::string> &context, const std::string &prefix,
-                            std::size_t topWords, std::vector<std::string> *out) const {
+                            std::size_t topWords, std::vector<std::string> *out,
+                            std::size_t maxPrefixMatches) const {
     if (!prefix.empty()) {
-        for (auto it = m_vocabulary.lower_bound(prefix);
-             it != m_vocabulary.end() && it->compare(0, prefix.size(), prefix) == 0; ++it)
-            out->push_back(*it);
+        if (maxPrefixMatches == 0) {
+            for (auto it = m_vocabulary.lower_bound(prefix);
+                 it != m_vocabulary.end() && it->compare(0, prefix.size(), prefix) == 0; ++it)
+                out->push_back(*it);
+            return;
+        }
+        if (m_prefixCacheCap != maxPrefixMatches) {
+            m_prefixCache.clear();
+            m_prefixCacheCap = maxPrefixMatches;
+        }
+        auto cached = m_prefixCache.find(prefix);
+        if (cached == m_prefixCache.end()) {
+            std::vector<std::pair<std::int64_t, const std::string *>> matches;
+            for (auto it = m_vocabulary.lower_bound(prefix);
+                 it != m_vocabulary.end() && it->compare(0, prefix.size(), prefix) == 0; ++it)
+                matches.emplace_back(-m_counts[0].at(*it), &*it);
+            const std::size_t keep = std::min(maxPrefixMatches, matches.size());
+            std::partial_sort(matches.begin(), matches.begin() + static_cast<long>(keep),
+                              matches.end());
+            std::vector<std::string> words;
+            for (std::size_t i = 0; i < keep; ++i)
+                words.push_back(*matches[i].second);
+            cached = m_prefixCache.emplace(prefix, std::move(words)).first;
+        }
+        out->insert(out->end(), cached->second.begin(), cached->second.end());
         return;
     }
     if (m_topDirty || m_topWords.size() < std::min(topWords, m_counts[0].size())) {
