@@ -7,6 +7,7 @@ add_library(eyetribe_core STATIC
     src/gazefilter.h src/gazefilter.cpp
     src/trackerclient.h src/trackerclient.cpp
     src/calibration.h src/calibration.cpp
+    src/calibrationcontroller.h src/calibrationcontroller.cpp
     src/eyetribehandler.h src/eyetribehandler.cpp)
 set_target_properties(eyetribe_core PROPERTIES AUTOMOC ON)
 target_include_directories(eyetribe_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -16,3 +17,6 @@ target_link_libraries(eyetribe_core
 
 quadrobot_add_plugin(eyetribe SOURCES eyetribe_plugin.h eyetribe_plugin.cpp eyetribe.json
     LIBS eyetribe_core)
+
+# The calibration view is plain QML that binds to a CalibrationController.
+install(FILES qml/EyeTribeCalibration.qml DESTINATION "${CMAKE_INSTALL_DATADIR}/quadrobot/qml")

@@ -26,8 +26,10 @@ TrackerClient::TrackerClient(Params params, QObject *parent)
     m_heartbeatTimer.setTimerType(Qt::PreciseTimer);
     connect(&m_heartbeatTimer, &QTimer::timeout, this, [this] {
         checkHeartbeat();
-        if (m_socket.state() == QAbstractSocket::ConnectedState)
+        if (m_socket.state() == QAbstractSocket::ConnectedState) {
             m_socket.write(api::heartbeat());
+            ++m_unansweredBeats;
+        }
     });
     m_reconnectTimer.setSingleShot(true);
     connect(&m_reconnectTimer, &QTimer::timeout, this, &TrackerClient::connectNow);
@@ -84,6 +86,7 @@ void TrackerClient::onConnected() {
     m_socket.write(api::setPush());
     m_socket.write(api::get(kInfoValues));
     m_sinceHeartbeatReply.start();
+    m_unansweredBeats = 0;
     m_heartbeatTimer.start(m_heartbeatMs);
 }
 
@@ -105,6 +108,7 @@ void TrackerClient::onReadyRead() {
 void TrackerClient::onMessage(const TrackerReply &reply) {
     // Any message proves the server alive; heartbeat replies are just the guaranteed ones.
     m_sinceHeartbeatReply.restart();
+    m_unansweredBeats = 0;
     const int code = reply.statusCode;
     if (code == api::kCalibrationChange) {
         send(api::get({QStringLiteral("iscalibrated"), QStringLiteral("iscalibrating")}));
@@ -176,8 +180,16 @@ void TrackerClient::onTrackerValues(const QJsonObject &values) {
 void TrackerClient::checkHeartbeat() {
     if (m_socket.state() != QAbstractSocket::ConnectedState)
         return;
+    // If our own thread was busy (a screen loading), replies may be waiting unread: read
+    // them before blaming the server.
+    if (m_socket.bytesAvailable() > 0)
+        onReadyRead();
+    if (m_socket.state() != QAbstractSocket::ConnectedState)
+        return;
+    // Stale needs both: the time, and that many heartbeats actually sent without an
+    // answer. A late timer (blocked event loop) alone must not drop a healthy server.
     const qint64 silent = m_sinceHeartbeatReply.elapsed();
-    if (silent > qint64(kStaleBeats) * m_heartbeatMs)
+    if (silent > qint64(kStaleBeats) * m_heartbeatMs && m_unansweredBeats >= kStaleBeats)
         drop(QStringLiteral("no reply from the server for %1 ms").arg(silent));
 }
 

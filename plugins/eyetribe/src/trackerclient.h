@@ -81,6 +81,7 @@ private:
     QTimer m_connectTimeout;
     QElapsedTimer m_sinceHeartbeatReply;
     int m_heartbeatMs = kDefaultHeartbeatMs;
+    int m_unansweredBeats = 0; ///< heartbeats sent since the server last said anything
     bool m_running = false;
     bool m_ready = false;
     bool m_everReady = false;

@@ -20,9 +20,11 @@ MindWaveHandler::MindWaveHandler(Params params, QObject *parent)
     m_dataWatchdog.setInterval(m_params.dataTimeoutMs);
     connect(&m_dataWatchdog, &QTimer::timeout, this, [this] {
         m_link.close();
-        scheduleReconnect(DeviceHealth::Lost,
-                          QStringLiteral("MindWave headset: no data for %1 s — reconnecting")
-                              .arg(m_params.dataTimeoutMs / 1000.0, 0, 'g', 3));
+        // Lost only if there was a headset to lose; silence from the start (headset off,
+        // wrong baud rate) is "unavailable" so the user is not told something broke.
+        const DeviceHealth h = m_headsetSeen ? DeviceHealth::Lost : DeviceHealth::Unavailable;
+        scheduleReconnect(h, QStringLiteral("MindWave headset: no data for %1 s — reconnecting")
+                                 .arg(m_params.dataTimeoutMs / 1000.0, 0, 'g', 3));
     });
     m_dongleRetryTimer.setSingleShot(true);
     connect(&m_dongleRetryTimer, &QTimer::timeout, this,

@@ -11,3 +11,6 @@ foreach(t IN ITEMS eyetribe_handler_test eyetribe_calibration_test eyetribe_plug
     set_target_properties(${t} PROPERTIES AUTOMOC ON)
 endforeach()
 add_dependencies(eyetribe_plugin_test eyetribe)
+quadrobot_add_gtest(eyetribe_calibrationview_test SOURCES calibrationview_test.cpp
+    faketrackerserver.h LIBS eyetribe_core device_test_support Qt6::Network Qt6::Quick Qt6::Qml)
+set_target_properties(eyetribe_calibrationview_test PROPERTIES AUTOMOC ON)

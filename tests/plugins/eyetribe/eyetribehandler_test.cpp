@@ -7,6 +7,7 @@
 #include "qtapp.h"
 
 #include <QFile>
+#include <QThread>
 #include <QTextStream>
 
 #include <gtest/gtest.h>
@@ -287,4 +288,15 @@ TEST_F(EyeTribeHandlerTest, RecordedSessionReplay) {
     EXPECT_GT(blinks, 0);
     std::printf("recorded session: %d tracked frames, %d in the window, %d blinks selected\n",
                 tracked, inWindow, blinks);
+}
+
+TEST_F(EyeTribeHandlerTest, BlockedEventLoopIsNotMistakenForAStaleServer) {
+    m_server.heartbeatIntervalMs = 100;
+    auto h = connectedHandler();
+    spin(100);
+    // Our thread busy for 8 heartbeat intervals (a heavy screen loading): the server kept
+    // answering, its replies are waiting in the socket.
+    QThread::msleep(800);
+    spin(300);
+    EXPECT_EQ(h->health(), DeviceHealth::Connected) << h->healthMessage().toStdString();
 }

@@ -289,3 +289,10 @@ TEST_F(MindWaveHandlerTest, HealthChangesReachTheEventStream) {
     EXPECT_EQ(events[events.size() - 2].value(QStringLiteral("health")).toString(),
               QStringLiteral("connected"));
 }
+
+TEST_F(MindWaveHandlerTest, SilenceFromTheStartIsUnavailableNotLost) {
+    MindWaveHandler handler(fastParams(m_pty.slavePath()));
+    handler.start();
+    ASSERT_TRUE(waitUntil([&] { return handler.health() == DeviceHealth::Unavailable; }, 3000));
+    EXPECT_TRUE(handler.healthMessage().startsWith("MindWave headset: no data for 0.6 s"));
+}
