@@ -10,7 +10,8 @@ IControlHandler *MindWaveFactory::createHandler(const QString &instanceId,
     MindWaveHandler::Params p;
     p.port = params.value(QStringLiteral("port"), p.port).toString();
     p.baud = params.value(QStringLiteral("baud"), p.baud).toInt();
-    const QString dongle = params.value(QStringLiteral("dongle"), QStringLiteral("auto")).toString();
+    const QString dongle =
+        params.value(QStringLiteral("dongle"), QStringLiteral("auto")).toString();
     p.dongle = dongle == QLatin1String("on")    ? MindWaveHandler::DongleMode::On
                : dongle == QLatin1String("off") ? MindWaveHandler::DongleMode::Off
                                                 : MindWaveHandler::DongleMode::Auto;

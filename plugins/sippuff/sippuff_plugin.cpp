@@ -6,8 +6,8 @@
 
 namespace quadrobot::sippuff {
 
-IControlHandler *SipPuffFactory::createHandler(const QString &instanceId,
-                                               const QVariantMap &params, QString *error) {
+IControlHandler *SipPuffFactory::createHandler(const QString &instanceId, const QVariantMap &params,
+                                               QString *error) {
     QString why;
     const auto p = sipPuffParamsFromConfig(params, &why);
     if (!p) {

@@ -6,8 +6,9 @@
 namespace quadrobot::devicekit {
 
 Backoff::Backoff(int initialMs, int maximumMs)
-    : m_initialMs(std::max(1, initialMs)), m_maximumMs(std::max(m_initialMs, maximumMs)),
-      m_nextMs(m_initialMs) {}
+    : m_initialMs(std::max(1, initialMs))
+    , m_maximumMs(std::max(m_initialMs, maximumMs))
+    , m_nextMs(m_initialMs) {}
 
 int Backoff::nextDelayMs() {
     const int delay = m_nextMs;

@@ -12,15 +12,19 @@ constexpr int kMinimumPoints = 7; // API "Request start": fewer are refused
 } // namespace
 
 CalibrationRun::CalibrationRun(TrackerClient &client, Params params, QObject *parent)
-    : QObject(parent), m_client(client), m_params(params) {
+    : QObject(parent)
+    , m_client(client)
+    , m_params(params) {
     m_timer.setSingleShot(true);
     m_timer.setTimerType(Qt::PreciseTimer);
     connect(&m_client, &TrackerClient::replyReceived, this, &CalibrationRun::onReply);
-    connect(&m_client, &TrackerClient::requestFailed, this,
-            [this](const QString &category, const QString &request, int code, const QString &m) {
-                if (m_running && category == QLatin1String("calibration"))
-                    fail(QStringLiteral("calibration %1 refused (%2 %3)").arg(request).arg(code).arg(m));
-            });
+    connect(
+        &m_client, &TrackerClient::requestFailed, this,
+        [this](const QString &category, const QString &request, int code, const QString &m) {
+            if (m_running && category == QLatin1String("calibration"))
+                fail(
+                    QStringLiteral("calibration %1 refused (%2 %3)").arg(request).arg(code).arg(m));
+        });
     connect(&m_client, &TrackerClient::disconnected, this, [this](const QString &reason, int) {
         if (m_running)
             fail(QStringLiteral("calibration interrupted: %1").arg(reason));
@@ -29,8 +33,8 @@ CalibrationRun::CalibrationRun(TrackerClient &client, Params params, QObject *pa
         if (m_step == Step::Settling) {
             const QPointF p = m_points[std::size_t(m_index)];
             m_step = Step::Sampling;
-            m_client.send(api::calibrationPointStart(int(std::lround(p.x())),
-                                                     int(std::lround(p.y()))));
+            m_client.send(
+                api::calibrationPointStart(int(std::lround(p.x())), int(std::lround(p.y()))));
         } else if (m_step == Step::Sampling) {
             m_step = Step::Ending;
             m_client.send(api::calibrationPointEnd());

@@ -3,9 +3,10 @@
 
 namespace quadrobot::eyetribe {
 
-CalibrationController::CalibrationController(TrackerClient &client,
-                                             CalibrationRun::Params params, QObject *parent)
-    : QObject(parent), m_run(client, params) {
+CalibrationController::CalibrationController(TrackerClient &client, CalibrationRun::Params params,
+                                             QObject *parent)
+    : QObject(parent)
+    , m_run(client, params) {
     connect(&m_run, &CalibrationRun::pointShown, this, [this](int index, QPointF p) {
         m_index = index;
         m_point = p - m_origin;

@@ -7,9 +7,12 @@
 namespace quadrobot::eyetribe {
 
 EyeTribeHandler::EyeTribeHandler(Params params, QObject *parent)
-    : IControlHandler(parent), m_params(std::move(params)), m_client(m_params.server),
-      m_mapper(m_params.smoothing), m_blink(m_params.blinkMinMs, m_params.blinkMaxMs),
-      m_log(log::get("plugins.eyetribe")) {
+    : IControlHandler(parent)
+    , m_params(std::move(params))
+    , m_client(m_params.server)
+    , m_mapper(m_params.smoothing)
+    , m_blink(m_params.blinkMinMs, m_params.blinkMaxMs)
+    , m_log(log::get("plugins.eyetribe")) {
     connect(&m_client, &TrackerClient::ready, this, [this] {
         m_log->info("connected to the EyeTribe server at {}", m_client.endpoint().toStdString());
         updateHealth();

@@ -14,7 +14,8 @@ namespace quadrobot::eyetribe {
 class GazeMapper {
 public:
     /// \a smoothing in [0, 1): weight of the previous point (0 = the server's avg as is).
-    explicit GazeMapper(double smoothing = 0.0) : m_smoothing(smoothing) {}
+    explicit GazeMapper(double smoothing = 0.0)
+        : m_smoothing(smoothing) {}
 
     /// The window the screens are drawn in, in screen pixels. Empty: no mapping (window
     /// coordinates = screen coordinates).
@@ -38,7 +39,9 @@ private:
 /// tracker's own frame clock (ms).
 class BlinkDetector {
 public:
-    BlinkDetector(int minMs, int maxMs) : m_minMs(minMs), m_maxMs(maxMs) {}
+    BlinkDetector(int minMs, int maxMs)
+        : m_minMs(minMs)
+        , m_maxMs(maxMs) {}
 
     /// Feeds one frame; returns the blink duration (ms) when this frame ends a blink.
     std::optional<qint64> process(qint64 timeMs, bool tracked);

@@ -6,23 +6,23 @@
 namespace quadrobot::eyetribe {
 
 namespace {
-const QStringList kInfoValues{QStringLiteral("push"),        QStringLiteral("heartbeatinterval"),
-                              QStringLiteral("version"),     QStringLiteral("trackerstate"),
-                              QStringLiteral("framerate"),   QStringLiteral("iscalibrated"),
+const QStringList kInfoValues{QStringLiteral("push"),          QStringLiteral("heartbeatinterval"),
+                              QStringLiteral("version"),       QStringLiteral("trackerstate"),
+                              QStringLiteral("framerate"),     QStringLiteral("iscalibrated"),
                               QStringLiteral("iscalibrating"), QStringLiteral("screenresw"),
                               QStringLiteral("screenresh")};
 } // namespace
 
 TrackerClient::TrackerClient(Params params, QObject *parent)
-    : QObject(parent), m_params(std::move(params)),
-      m_backoff(m_params.backoffInitialMs, m_params.backoffMaximumMs) {
+    : QObject(parent)
+    , m_params(std::move(params))
+    , m_backoff(m_params.backoffInitialMs, m_params.backoffMaximumMs) {
     connect(&m_socket, &QTcpSocket::connected, this, &TrackerClient::onConnected);
     connect(&m_socket, &QTcpSocket::readyRead, this, &TrackerClient::onReadyRead);
     connect(&m_socket, &QTcpSocket::disconnected, this,
             [this] { drop(QStringLiteral("the server closed the connection")); });
-    connect(&m_socket, &QTcpSocket::errorOccurred, this, [this](QAbstractSocket::SocketError) {
-        drop(m_socket.errorString());
-    });
+    connect(&m_socket, &QTcpSocket::errorOccurred, this,
+            [this](QAbstractSocket::SocketError) { drop(m_socket.errorString()); });
     m_heartbeatTimer.setTimerType(Qt::PreciseTimer);
     connect(&m_heartbeatTimer, &QTimer::timeout, this, [this] {
         checkHeartbeat();
@@ -39,7 +39,9 @@ TrackerClient::TrackerClient(Params params, QObject *parent)
             [this] { drop(QStringLiteral("no answer from %1").arg(endpoint())); });
 }
 
-TrackerClient::~TrackerClient() { stop(); }
+TrackerClient::~TrackerClient() {
+    stop();
+}
 
 QString TrackerClient::endpoint() const {
     return QStringLiteral("%1:%2").arg(m_params.host).arg(m_params.port);
@@ -95,8 +97,9 @@ void TrackerClient::onReadyRead() {
         QString error;
         const auto reply = TrackerReply::parse(json, &error);
         if (!reply) {
-            log::get("plugins.eyetribe")->warn("unreadable message ({}): {}", error.toStdString(),
-                                               json.left(120).toStdString());
+            log::get("plugins.eyetribe")
+                ->warn("unreadable message ({}): {}", error.toStdString(),
+                       json.left(120).toStdString());
             continue;
         }
         onMessage(*reply);

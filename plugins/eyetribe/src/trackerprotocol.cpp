@@ -41,7 +41,9 @@ QByteArray setPush() {
                   QJsonObject{{QStringLiteral("push"), true}, {QStringLiteral("version"), 1}}}});
 }
 
-QByteArray heartbeat() { return line({{QStringLiteral("category"), QStringLiteral("heartbeat")}}); }
+QByteArray heartbeat() {
+    return line({{QStringLiteral("category"), QStringLiteral("heartbeat")}});
+}
 
 QByteArray get(const QStringList &values) {
     return line({{QStringLiteral("category"), QStringLiteral("tracker")},
@@ -63,9 +65,15 @@ QByteArray calibrationStart(int pointCount) {
 QByteArray calibrationPointStart(int x, int y) {
     return calibration("pointstart", {{QStringLiteral("x"), x}, {QStringLiteral("y"), y}});
 }
-QByteArray calibrationPointEnd() { return calibration("pointend"); }
-QByteArray calibrationAbort() { return calibration("abort"); }
-QByteArray calibrationClear() { return calibration("clear"); }
+QByteArray calibrationPointEnd() {
+    return calibration("pointend");
+}
+QByteArray calibrationAbort() {
+    return calibration("abort");
+}
+QByteArray calibrationClear() {
+    return calibration("clear");
+}
 
 } // namespace api
 
@@ -172,7 +180,8 @@ std::optional<CalibrationResult> CalibrationResult::fromJson(const QJsonObject &
         pt.state = p.value(QStringLiteral("state")).toInt();
         pt.target = point(p.value(QStringLiteral("cp")));
         pt.meanEstimate = point(p.value(QStringLiteral("mecp")));
-        pt.accuracyDegrees = p.value(QStringLiteral("acd")).toObject().value(QStringLiteral("ad")).toDouble();
+        pt.accuracyDegrees =
+            p.value(QStringLiteral("acd")).toObject().value(QStringLiteral("ad")).toDouble();
         pt.meanErrorPixels =
             p.value(QStringLiteral("mepix")).toObject().value(QStringLiteral("mep")).toDouble();
         r.points.push_back(pt);

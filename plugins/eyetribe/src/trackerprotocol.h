@@ -17,12 +17,12 @@ namespace quadrobot::eyetribe {
 namespace api {
 inline constexpr quint16 kDefaultPort = 6555;
 inline constexpr int kStatusOk = 200;
-inline constexpr int kCalibrationChange = 800; ///< connected clients should re-read calibration
-inline constexpr int kDisplayChange = 801;     ///< active screen changed
+inline constexpr int kCalibrationChange = 800;  ///< connected clients should re-read calibration
+inline constexpr int kDisplayChange = 801;      ///< active screen changed
 inline constexpr int kTrackerStateChange = 802; ///< device state changed: re-read trackerstate
 
 /// Frame state bits (API "Frame Object").
-inline constexpr int kStateGaze = 0x1;     ///< calibrated, on-screen gaze coordinates valid
+inline constexpr int kStateGaze = 0x1; ///< calibrated, on-screen gaze coordinates valid
 inline constexpr int kStateEyes = 0x2;
 inline constexpr int kStatePresence = 0x4;
 inline constexpr int kStateFail = 0x8;
@@ -88,8 +88,8 @@ struct GazeFrame {
     int state = 0;
     bool fixated = false;
     QPointF raw;
-    QPointF avg; ///< the server's smoothed gaze point
-    QPointF leftPupil;  ///< normalized 0..1 pupil centre
+    QPointF avg;       ///< the server's smoothed gaze point
+    QPointF leftPupil; ///< normalized 0..1 pupil centre
     QPointF rightPupil;
     double leftPupilSize = 0;
     double rightPupilSize = 0;

@@ -30,8 +30,8 @@ std::optional<CommandType> MindWaveCommandLogic::process(const ThinkGearPacket &
     if (packet.meditation)
         updateArming(m_meditation, *packet.meditation, m_params.meditationThreshold);
 
-    const bool attentionFires = packet.attention && m_attention.armed &&
-                                *packet.attention >= m_params.attentionThreshold;
+    const bool attentionFires =
+        packet.attention && m_attention.armed && *packet.attention >= m_params.attentionThreshold;
     const bool meditationFires = packet.meditation && m_meditation.armed &&
                                  *packet.meditation >= m_params.meditationThreshold;
     if (!attentionFires && !meditationFires)

@@ -25,7 +25,6 @@ struct MindWaveCommandParams {
     int refractoryMs = 2000;
 };
 
-
 /// Turns eSense levels into GUI commands (thesis 3.5.2): attention above its threshold
 /// selects the current item, meditation above its threshold moves forward. Free of any
 /// device or clock: the caller passes the time of each packet.
@@ -33,7 +32,8 @@ class MindWaveCommandLogic {
 public:
     using Params = MindWaveCommandParams;
 
-    explicit MindWaveCommandLogic(Params params = {}) : m_params(params) {}
+    explicit MindWaveCommandLogic(Params params = {})
+        : m_params(params) {}
     const Params &params() const { return m_params; }
 
     /// Processes one packet received at \a nowMs (monotonic milliseconds). Returns the

@@ -11,9 +11,11 @@ constexpr int kNoContact = 200; // ThinkGear: poor signal 200 = sensor off the s
 } // namespace
 
 MindWaveHandler::MindWaveHandler(Params params, QObject *parent)
-    : IControlHandler(parent), m_params(std::move(params)), m_logic(m_params.commands),
-      m_backoff(m_params.backoffInitialMs, m_params.backoffMaximumMs),
-      m_log(log::get("plugins.mindwave")) {
+    : IControlHandler(parent)
+    , m_params(std::move(params))
+    , m_logic(m_params.commands)
+    , m_backoff(m_params.backoffInitialMs, m_params.backoffMaximumMs)
+    , m_log(log::get("plugins.mindwave")) {
     m_reconnectTimer.setSingleShot(true);
     connect(&m_reconnectTimer, &QTimer::timeout, this, &MindWaveHandler::tryOpen);
     m_dataWatchdog.setSingleShot(true);
@@ -33,9 +35,9 @@ MindWaveHandler::MindWaveHandler(Params params, QObject *parent)
             [this](const QByteArray &bytes) { handleBytes(bytes); });
     connect(&m_link, &SerialLink::failed, this, [this](const QString &reason) {
         m_dataWatchdog.stop();
-        scheduleReconnect(DeviceHealth::Lost,
-                          QStringLiteral("MindWave: %1 lost (%2) — reconnecting")
-                              .arg(m_params.port, reason));
+        scheduleReconnect(
+            DeviceHealth::Lost,
+            QStringLiteral("MindWave: %1 lost (%2) — reconnecting").arg(m_params.port, reason));
     });
     m_clock.start();
 }
@@ -72,8 +74,8 @@ void MindWaveHandler::tryOpen() {
     QString error;
     if (!m_link.open(m_params.port, m_params.baud, &error)) {
         const DeviceHealth h = m_headsetSeen ? DeviceHealth::Lost : DeviceHealth::Unavailable;
-        scheduleReconnect(h, QStringLiteral("MindWave: cannot open %1 (%2)").arg(m_params.port,
-                                                                               error));
+        scheduleReconnect(
+            h, QStringLiteral("MindWave: cannot open %1 (%2)").arg(m_params.port, error));
         return;
     }
     m_log->info("opened {} at {} baud{}", m_params.port.toStdString(), m_params.baud,

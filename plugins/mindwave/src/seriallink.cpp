@@ -5,7 +5,9 @@
 
 namespace quadrobot::mindwave {
 
-SerialLink::SerialLink(QObject *parent) : QObject(parent), m_port(new QSerialPort(this)) {
+SerialLink::SerialLink(QObject *parent)
+    : QObject(parent)
+    , m_port(new QSerialPort(this)) {
     connect(m_port, &QSerialPort::readyRead, this, &SerialLink::onReadyRead);
     connect(m_port, &QSerialPort::errorOccurred, this, [this](QSerialPort::SerialPortError e) {
         // Timeouts are not failures here (we never wait); everything else on an open port
@@ -44,7 +46,9 @@ void SerialLink::close() {
         m_port->close();
 }
 
-bool SerialLink::isOpen() const { return m_port->isOpen(); }
+bool SerialLink::isOpen() const {
+    return m_port->isOpen();
+}
 
 bool SerialLink::write(const QByteArray &bytes) {
     if (!m_port->isOpen())

@@ -74,8 +74,8 @@ std::optional<ThinkGearPacket> ThinkGearParser::decodePayload(const std::uint8_t
             if (valueLength == 2) {
                 // Big-endian two's complement (ThinkGear spec: "first byte is the high
                 // byte"); several ports get this backwards and see noise.
-                packet.raw.push_back(static_cast<std::int16_t>(
-                    static_cast<std::uint16_t>((v[0] << 8) | v[1])));
+                packet.raw.push_back(
+                    static_cast<std::int16_t>(static_cast<std::uint16_t>((v[0] << 8) | v[1])));
             } else {
                 ++packet.unknownRows;
             }

@@ -37,12 +37,12 @@ struct ThinkGearPacket {
 
 /// Running totals since construction (or reset()).
 struct ThinkGearStats {
-    std::uint64_t bytes = 0;          ///< bytes fed
-    std::uint64_t packets = 0;        ///< checksum-valid packets returned
-    std::uint64_t checksumErrors = 0; ///< complete packets dropped for a wrong checksum
-    std::uint64_t malformed = 0;      ///< valid checksum but rows overrunning the payload
+    std::uint64_t bytes = 0;           ///< bytes fed
+    std::uint64_t packets = 0;         ///< checksum-valid packets returned
+    std::uint64_t checksumErrors = 0;  ///< complete packets dropped for a wrong checksum
+    std::uint64_t malformed = 0;       ///< valid checksum but rows overrunning the payload
     std::uint64_t oversizeLengths = 0; ///< PLENGTH > 169: resynchronised
-    std::uint64_t skippedBytes = 0;   ///< bytes discarded while looking for SYNC SYNC
+    std::uint64_t skippedBytes = 0;    ///< bytes discarded while looking for SYNC SYNC
 };
 
 /// Incremental parser of the NeuroSky ThinkGear serial stream

@@ -9,7 +9,9 @@ namespace quadrobot::sippuff {
 
 namespace {
 
-QString fromWide(const wchar_t *s) { return s ? QString::fromWCharArray(s) : QString(); }
+QString fromWide(const wchar_t *s) {
+    return s ? QString::fromWCharArray(s) : QString();
+}
 
 /// hidapi's global state: hid_init() once per process, never torn down while a plugin
 /// instance could still use it (hid_exit() in one instance would break the others).
@@ -20,7 +22,8 @@ void ensureHidInit() {
 
 class HidapiConnection : public IHidConnection {
 public:
-    explicit HidapiConnection(hid_device *device) : m_device(device) {}
+    explicit HidapiConnection(hid_device *device)
+        : m_device(device) {}
     ~HidapiConnection() override { hid_close(m_device); }
 
     int read(QByteArray *report, int timeoutMs) override {
@@ -82,6 +85,8 @@ public:
 
 } // namespace
 
-std::unique_ptr<IHidBackend> createHidapiBackend() { return std::make_unique<HidapiBackend>(); }
+std::unique_ptr<IHidBackend> createHidapiBackend() {
+    return std::make_unique<HidapiBackend>();
+}
 
 } // namespace quadrobot::sippuff

@@ -14,10 +14,13 @@ std::int64_t monotonicMs() {
 
 HidReader::HidReader(std::shared_ptr<IHidBackend> backend, HidDeviceMatch match,
                      int backoffInitialMs, int backoffMaximumMs)
-    : m_backend(std::move(backend)), m_match(std::move(match)),
-      m_backoff(backoffInitialMs, backoffMaximumMs) {}
+    : m_backend(std::move(backend))
+    , m_match(std::move(match))
+    , m_backoff(backoffInitialMs, backoffMaximumMs) {}
 
-HidReader::~HidReader() { stop(); }
+HidReader::~HidReader() {
+    stop();
+}
 
 void HidReader::start() {
     if (m_thread)

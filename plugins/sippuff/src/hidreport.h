@@ -14,8 +14,8 @@ namespace quadrobot::sippuff {
 /// mouse (thesis 5.1.2): in a mouse report the first byte holds the buttons, bit 0 left,
 /// bit 1 right; the Breeze sends sip as the left and puff as the right button.
 struct HidButtonLayout {
-    int buttonByte = 0;          ///< byte offset of the button bits (1 if a report id leads)
-    std::uint8_t sipMask = 0x01; ///< left button
+    int buttonByte = 0;           ///< byte offset of the button bits (1 if a report id leads)
+    std::uint8_t sipMask = 0x01;  ///< left button
     std::uint8_t puffMask = 0x02; ///< right button
 };
 
@@ -27,7 +27,8 @@ struct BreathEdge {
 /// Turns a stream of HID input reports into sip/puff press and release edges.
 class HidReportDecoder {
 public:
-    explicit HidReportDecoder(HidButtonLayout layout = {}) : m_layout(layout) {}
+    explicit HidReportDecoder(HidButtonLayout layout = {})
+        : m_layout(layout) {}
 
     /// Decodes one report; returns the edges relative to the previous report (a report that
     /// only moves the pointer gives none). Reports too short for the layout are counted and

@@ -47,7 +47,8 @@ std::optional<SipPuffHandler::Params> sipPuffParamsFromConfig(const QVariantMap 
             return std::nullopt;
         p.table = *table;
     }
-    p.timing.acceptanceMs = params.value(QStringLiteral("acceptance"), p.timing.acceptanceMs).toInt();
+    p.timing.acceptanceMs =
+        params.value(QStringLiteral("acceptance"), p.timing.acceptanceMs).toInt();
     p.timing.debounceMs = params.value(QStringLiteral("debounce"), p.timing.debounceMs).toInt();
     p.timing.quietMs = params.value(QStringLiteral("quietTime"), p.timing.quietMs).toInt();
     return p;

@@ -6,11 +6,13 @@
 
 namespace quadrobot::sippuff {
 
-SipPuffHandler::SipPuffHandler(Params params, std::shared_ptr<IHidBackend> backend,
-                               QObject *parent)
-    : IControlHandler(parent), m_params(std::move(params)), m_backend(std::move(backend)),
-      m_reader(m_backend, m_params.match, m_params.backoffInitialMs, m_params.backoffMaximumMs),
-      m_decoder(m_params.layout), m_log(log::get("plugins.sippuff")) {
+SipPuffHandler::SipPuffHandler(Params params, std::shared_ptr<IHidBackend> backend, QObject *parent)
+    : IControlHandler(parent)
+    , m_params(std::move(params))
+    , m_backend(std::move(backend))
+    , m_reader(m_backend, m_params.match, m_params.backoffInitialMs, m_params.backoffMaximumMs)
+    , m_decoder(m_params.layout)
+    , m_log(log::get("plugins.sippuff")) {
     m_machine.emplace(m_params.table, m_params.timing);
     m_quietTimer.setSingleShot(true);
     m_quietTimer.setTimerType(Qt::PreciseTimer); // the quiet time is the user's rhythm
@@ -21,46 +23,59 @@ SipPuffHandler::SipPuffHandler(Params params, std::shared_ptr<IHidBackend> backe
     // Queued: the reader emits from its worker thread, the state machine lives here.
     connect(&m_reader, &HidReader::reportReceived, this, &SipPuffHandler::handleReport,
             Qt::QueuedConnection);
-    connect(&m_reader, &HidReader::opened, this, [this](const QString &device) {
-        m_lastCandidates.clear();
-        changeHealth(DeviceHealth::Connected, QStringLiteral("Sip/Puff: connected (%1)").arg(device));
-    }, Qt::QueuedConnection);
-    connect(&m_reader, &HidReader::notFound, this,
-            [this](const QString &wanted, const QStringList &candidates, int retryMs) {
-                // The list goes to the log once per change, so the therapist can copy the
-                // right vendor/product id from it without the log filling up every retry.
-                if (candidates != m_lastCandidates) {
-                    m_lastCandidates = candidates;
-                    m_log->warn("no HID device matches {}; {} candidate(s):", wanted.toStdString(),
-                                candidates.size());
-                    for (const auto &c : candidates)
-                        m_log->warn("  candidate: {}", c.toStdString());
-                }
-                changeHealth(DeviceHealth::Unavailable,
-                             QStringLiteral("Sip/Puff: device %1 not found — plug it in "
-                                            "(candidates are listed in the log); retrying in %2 s")
-                                 .arg(wanted)
-                                 .arg(retryMs / 1000.0));
-            }, Qt::QueuedConnection);
-    connect(&m_reader, &HidReader::openFailed, this,
-            [this](const QString &device, const QString &error, int retryMs) {
-                changeHealth(DeviceHealth::Unavailable,
-                             QStringLiteral("Sip/Puff: cannot open %1 (%2); retrying in %3 s")
-                                 .arg(device, error)
-                                 .arg(retryMs / 1000.0));
-            }, Qt::QueuedConnection);
-    connect(&m_reader, &HidReader::lost, this, [this](const QString &, int retryMs) {
-        // A button held at the moment of unplugging will never report its release.
-        m_decoder.reset();
-        m_machine.emplace(m_params.table, m_params.timing);
-        m_quietTimer.stop();
-        changeHealth(DeviceHealth::Lost,
-                     QStringLiteral("Sip/Puff: device unplugged — reconnecting in %1 s")
-                         .arg(retryMs / 1000.0));
-    }, Qt::QueuedConnection);
+    connect(
+        &m_reader, &HidReader::opened, this,
+        [this](const QString &device) {
+            m_lastCandidates.clear();
+            changeHealth(DeviceHealth::Connected,
+                         QStringLiteral("Sip/Puff: connected (%1)").arg(device));
+        },
+        Qt::QueuedConnection);
+    connect(
+        &m_reader, &HidReader::notFound, this,
+        [this](const QString &wanted, const QStringList &candidates, int retryMs) {
+            // The list goes to the log once per change, so the therapist can copy the
+            // right vendor/product id from it without the log filling up every retry.
+            if (candidates != m_lastCandidates) {
+                m_lastCandidates = candidates;
+                m_log->warn("no HID device matches {}; {} candidate(s):", wanted.toStdString(),
+                            candidates.size());
+                for (const auto &c : candidates)
+                    m_log->warn("  candidate: {}", c.toStdString());
+            }
+            changeHealth(DeviceHealth::Unavailable,
+                         QStringLiteral("Sip/Puff: device %1 not found — plug it in "
+                                        "(candidates are listed in the log); retrying in %2 s")
+                             .arg(wanted)
+                             .arg(retryMs / 1000.0));
+        },
+        Qt::QueuedConnection);
+    connect(
+        &m_reader, &HidReader::openFailed, this,
+        [this](const QString &device, const QString &error, int retryMs) {
+            changeHealth(DeviceHealth::Unavailable,
+                         QStringLiteral("Sip/Puff: cannot open %1 (%2); retrying in %3 s")
+                             .arg(device, error)
+                             .arg(retryMs / 1000.0));
+        },
+        Qt::QueuedConnection);
+    connect(
+        &m_reader, &HidReader::lost, this,
+        [this](const QString &, int retryMs) {
+            // A button held at the moment of unplugging will never report its release.
+            m_decoder.reset();
+            m_machine.emplace(m_params.table, m_params.timing);
+            m_quietTimer.stop();
+            changeHealth(DeviceHealth::Lost,
+                         QStringLiteral("Sip/Puff: device unplugged — reconnecting in %1 s")
+                             .arg(retryMs / 1000.0));
+        },
+        Qt::QueuedConnection);
 }
 
-SipPuffHandler::~SipPuffHandler() { stop(); }
+SipPuffHandler::~SipPuffHandler() {
+    stop();
+}
 
 void SipPuffHandler::start() {
     m_log->info("looking for {}; commands {}", m_params.match.describe().toStdString(),
@@ -70,7 +85,9 @@ void SipPuffHandler::start() {
     m_reader.start();
 }
 
-void SipPuffHandler::stop() { m_reader.stop(); }
+void SipPuffHandler::stop() {
+    m_reader.stop();
+}
 
 void SipPuffHandler::changeHealth(DeviceHealth health, const QString &message) {
     if (health == this->health() && message == healthMessage())

@@ -29,8 +29,7 @@ public:
         int backoffMaximumMs = devicekit::Backoff::kMaximumMs;
     };
 
-    SipPuffHandler(Params params, std::shared_ptr<IHidBackend> backend,
-                   QObject *parent = nullptr);
+    SipPuffHandler(Params params, std::shared_ptr<IHidBackend> backend, QObject *parent = nullptr);
     ~SipPuffHandler() override;
 
     void start() override;

@@ -15,8 +15,9 @@ CommandTable CommandTable::defaults() {
 }
 
 std::optional<CommandTable> CommandTable::parse(const QString &text, QString *error) {
-    static const QRegularExpression kEntry(QStringLiteral("^\\s*(sip|puff)(\\d+)\\s*=\\s*(\\w+)\\s*$"),
-                                           QRegularExpression::CaseInsensitiveOption);
+    static const QRegularExpression kEntry(
+        QStringLiteral("^\\s*(sip|puff)(\\d+)\\s*=\\s*(\\w+)\\s*$"),
+        QRegularExpression::CaseInsensitiveOption);
     CommandTable t;
     const QStringList entries = text.split(QLatin1Char(','), Qt::SkipEmptyParts);
     for (const QString &entry : entries) {
@@ -78,7 +79,8 @@ QString CommandTable::toString() const {
 }
 
 SipPuffStateMachine::SipPuffStateMachine(CommandTable table, SipPuffTiming timing)
-    : m_table(std::move(table)), m_timing(timing) {}
+    : m_table(std::move(table))
+    , m_timing(timing) {}
 
 std::vector<CommandType> SipPuffStateMachine::press(Breath breath, std::int64_t nowMs) {
     std::vector<CommandType> out = advance(nowMs);
@@ -113,8 +115,7 @@ std::vector<CommandType> SipPuffStateMachine::release(Breath breath, std::int64_
     return out;
 }
 
-void SipPuffStateMachine::accept(Breath breath, std::int64_t nowMs,
-                                 std::vector<CommandType> &out) {
+void SipPuffStateMachine::accept(Breath breath, std::int64_t nowMs, std::vector<CommandType> &out) {
     const State wanted = breath == Breath::Sip ? State::SipState : State::PuffState;
     if (m_state != wanted) {
         // Fig. 3.5: the other event leaves SipState/PuffState through onExit.

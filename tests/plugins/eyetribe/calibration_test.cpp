@@ -37,7 +37,9 @@ protected:
     std::unique_ptr<TrackerClient> m_client;
 };
 
-CalibrationRun::Params fast() { return {20, 30}; }
+CalibrationRun::Params fast() {
+    return {20, 30};
+}
 
 } // namespace
 
@@ -53,7 +55,8 @@ TEST_F(CalibrationTest, NinePointRunFollowsTheProtocolAndReportsQuality) {
     CalibrationRun run(*m_client, fast());
     std::vector<int> shown;
     std::optional<CalibrationResult> result;
-    QObject::connect(&run, &CalibrationRun::pointShown, [&](int i, QPointF) { shown.push_back(i); });
+    QObject::connect(&run, &CalibrationRun::pointShown,
+                     [&](int i, QPointF) { shown.push_back(i); });
     QObject::connect(&run, &CalibrationRun::finished,
                      [&](const CalibrationResult &r) { result = r; });
     const auto points = CalibrationRun::gridPoints(3, 3, 1920, 1080);

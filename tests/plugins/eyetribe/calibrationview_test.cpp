@@ -70,8 +70,7 @@ TEST(EyeTribeCalibrationView, ShowsEachPointAndTheResult) {
     ASSERT_TRUE(waitUntil([&] { return !controller.quality().isEmpty(); }, 10000));
     EXPECT_TRUE(controller.succeeded());
     EXPECT_FALSE(dot->isVisible());
-    EXPECT_EQ(message->property("text").toString(),
-              QString::fromUtf8("Calibration good (0.62°)"));
+    EXPECT_EQ(message->property("text").toString(), QString::fromUtf8("Calibration good (0.62°)"));
     // Pointstart asked for the screen positions, not the window ones.
     int pointstarts = 0;
     for (const auto &r : server.requests) {

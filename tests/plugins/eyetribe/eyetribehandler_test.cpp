@@ -7,8 +7,8 @@
 #include "qtapp.h"
 
 #include <QFile>
-#include <QThread>
 #include <QTextStream>
+#include <QThread>
 
 #include <gtest/gtest.h>
 
@@ -96,9 +96,9 @@ TEST_F(EyeTribeHandlerTest, TrackedFramesMoveTheCursorInWindowCoordinates) {
 
 TEST_F(EyeTribeHandlerTest, LostFramesNeverMoveTheCursor) {
     auto h = connectedHandler();
-    m_server.sendFrame(1000, 16, 0, 0);  // tracking lost, zeros
-    m_server.sendFrame(1033, 4, 0, 0);   // presence only
-    m_server.sendFrame(1066, 8, 0, 0);   // tracking failed
+    m_server.sendFrame(1000, 16, 0, 0); // tracking lost, zeros
+    m_server.sendFrame(1033, 4, 0, 0);  // presence only
+    m_server.sendFrame(1066, 8, 0, 0);  // tracking failed
     m_server.sendFrame(1100, 7, 640, 400);
     ASSERT_TRUE(waitUntil([&] { return !m_cursor.empty(); }));
     spin(50);
@@ -246,7 +246,8 @@ TEST_F(EyeTribeHandlerTest, RecordedSessionReplay) {
             continue; // the recording client polled faster than 30 Hz: repeated frames
         const int state = c[col("state")].toInt();
         const double x = c[col("avg_x")].toDouble(), y = c[col("avg_y")].toDouble();
-        frames.push_back(FakeTrackerServer::frameMessage(FakeTrackerServer::frame(time, state, x, y)));
+        frames.push_back(
+            FakeTrackerServer::frameMessage(FakeTrackerServer::frame(time, state, x, y)));
         // The expected blinks, counted straight from the recording.
         if (state & 1) {
             ++tracked;

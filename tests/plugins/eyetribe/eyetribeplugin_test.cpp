@@ -29,9 +29,9 @@ TEST(EyeTribePlugin, LoadsAndConnectsThroughTheFactory) {
     EXPECT_EQ(schema->find(QStringLiteral("port"))->defaultValue.toInt(), 6555);
     auto *factory = qobject_cast<IControlHandlerFactory *>(loader.instance());
     ASSERT_NE(factory, nullptr) << loader.errorString().toStdString();
-    const auto resolved = schema->resolve(
-        {{QStringLiteral("host"), QStringLiteral("127.0.0.1")},
-         {QStringLiteral("port"), QString::number(server.port())}});
+    const auto resolved =
+        schema->resolve({{QStringLiteral("host"), QStringLiteral("127.0.0.1")},
+                         {QStringLiteral("port"), QString::number(server.port())}});
     ASSERT_TRUE(resolved.errors.isEmpty()) << resolved.errors.join(", ").toStdString();
     std::unique_ptr<IControlHandler> handler(
         factory->createHandler(QStringLiteral("eyes"), resolved.values, &error));

@@ -72,16 +72,25 @@ public:
 
     /// A pushed frame as the server sends it in push mode.
     static QJsonObject frameMessage(const QJsonObject &frame) {
-        return {{"category", "tracker"}, {"request", "get"}, {"statuscode", 200},
+        return {{"category", "tracker"},
+                {"request", "get"},
+                {"statuscode", 200},
                 {"values", QJsonObject{{"frame", frame}}}};
     }
     static QJsonObject frame(qint64 timeMs, int state, double x, double y) {
         const QJsonObject p{{"x", x}, {"y", y}};
-        const QJsonObject eye{{"avg", p}, {"raw", p}, {"psize", 17.5},
+        const QJsonObject eye{{"avg", p},
+                              {"raw", p},
+                              {"psize", 17.5},
                               {"pcenter", QJsonObject{{"x", 0.5}, {"y", 0.5}}}};
-        return {{"avg", p}, {"raw", p}, {"fix", false}, {"state", state},
-                {"time", double(timeMs)}, {"timestamp", "2019-12-18 11:28:46.000"},
-                {"lefteye", eye}, {"righteye", eye}};
+        return {{"avg", p},
+                {"raw", p},
+                {"fix", false},
+                {"state", state},
+                {"time", double(timeMs)},
+                {"timestamp", "2019-12-18 11:28:46.000"},
+                {"lefteye", eye},
+                {"righteye", eye}};
     }
     void sendFrame(qint64 timeMs, int state, double x, double y) {
         broadcast(frameMessage(frame(timeMs, state, x, y)));
@@ -131,8 +140,11 @@ private:
             if (setStatusCode == 200)
                 reply(s, {{"category", "tracker"}, {"request", "set"}, {"statuscode", 200}});
             else
-                reply(s, {{"category", "tracker"}, {"request", "set"}, {"statuscode", setStatusCode},
-                          {"values", QJsonObject{{"statusmessage", "set failed, internal error"}}}});
+                reply(s,
+                      {{"category", "tracker"},
+                       {"request", "set"},
+                       {"statuscode", setStatusCode},
+                       {"values", QJsonObject{{"statusmessage", "set failed, internal error"}}}});
             return;
         }
         if (category == "tracker" && request == "get") {
@@ -158,7 +170,9 @@ private:
                 else if (k == "screenresh")
                     values[k] = 1080;
             }
-            reply(s, {{"category", "tracker"}, {"request", "get"}, {"statuscode", 200},
+            reply(s, {{"category", "tracker"},
+                      {"request", "get"},
+                      {"statuscode", 200},
                       {"values", values}});
             return;
         }
@@ -168,9 +182,11 @@ private:
                 m_calibDone = 0;
                 m_calibTargets = QJsonArray();
                 if (calibrationStartStatus != 200) {
-                    reply(s, {{"category", "calibration"}, {"request", "start"},
-                              {"statuscode", calibrationStartStatus},
-                              {"values", QJsonObject{{"statusmessage", "calibration not possible"}}}});
+                    reply(s,
+                          {{"category", "calibration"},
+                           {"request", "start"},
+                           {"statuscode", calibrationStartStatus},
+                           {"values", QJsonObject{{"statusmessage", "calibration not possible"}}}});
                     return;
                 }
             } else if (request == "pointstart") {
@@ -185,15 +201,21 @@ private:
                             {"cp", xy},
                             {"mecp", QJsonObject{{"x", xy["x"].toDouble() + 3},
                                                  {"y", xy["y"].toDouble() - 2}}},
-                            {"acd", QJsonObject{{"ad", calibrationDegrees}, {"adl", 0.6}, {"adr", 0.7}}},
+                            {"acd",
+                             QJsonObject{{"ad", calibrationDegrees}, {"adl", 0.6}, {"adr", 0.7}}},
                             {"mepix", QJsonObject{{"mep", 21.0}, {"mepl", 20.0}, {"mepr", 22.0}}},
                             {"asdp", QJsonObject{{"asd", 9.0}, {"asdl", 8.0}, {"asdr", 10.0}}}});
                     }
                     isCalibrated = true;
-                    reply(s, {{"category", "calibration"}, {"request", "pointend"}, {"statuscode", 200},
-                              {"values", QJsonObject{{"calibresult", QJsonObject{
-                                  {"result", true}, {"deg", calibrationDegrees},
-                                  {"degl", 0.6}, {"degr", 0.7}, {"calibpoints", points}}}}}});
+                    reply(s, {{"category", "calibration"},
+                              {"request", "pointend"},
+                              {"statuscode", 200},
+                              {"values", QJsonObject{{"calibresult",
+                                                      QJsonObject{{"result", true},
+                                                                  {"deg", calibrationDegrees},
+                                                                  {"degl", 0.6},
+                                                                  {"degr", 0.7},
+                                                                  {"calibpoints", points}}}}}});
                     return;
                 }
             }

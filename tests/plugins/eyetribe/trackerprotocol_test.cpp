@@ -17,7 +17,8 @@ QJsonObject json(const QByteArray &line) {
 
 // A real logged frame line (data/devices/eyetribe/NOTES.md): tracking lost, all zeros.
 const QByteArray kLostFrame =
-    R"({"category":"tracker","request":"get","statuscode":200,"values":{"frame":{"avg":{"x":0.0,"y":0.0},)"
+    R"({"category":"tracker","request":"get","statuscode":200,"values":{"frame":)"
+    R"({"avg":{"x":0.0,"y":0.0},)"
     R"("fix":false,"lefteye":{"avg":{"x":3.0,"y":0.0},"pcenter":{"x":0.0,"y":0.0},"psize":0.0,)"
     R"("raw":{"x":0.0,"y":0.0}},"raw":{"x":0.0,"y":0.0},"righteye":{"avg":{"x":0.0,"y":0.0},)"
     R"("pcenter":{"x":0.0,"y":0.0},"psize":0.0,"raw":{"x":0.0,"y":0.0}},"state":16,)"
@@ -44,18 +45,24 @@ TEST(TrackerApi, RequestsMatchTheApiReference) {
 
 TEST(JsonStreamSplitter, SplitsLinesBackToBackAndTornObjects) {
     JsonStreamSplitter s;
-    auto out = s.feed(R"({"a":1})" "\n" R"({"b":{"c":2}}{"d":3})" "\n" R"({"e":)");
+    auto out = s.feed(R"({"a":1})"
+                      "\n"
+                      R"({"b":{"c":2}}{"d":3})"
+                      "\n"
+                      R"({"e":)");
     ASSERT_EQ(out.size(), 3u);
     EXPECT_EQ(out[1], R"({"b":{"c":2}})");
     EXPECT_EQ(out[2], R"({"d":3})");
-    out = s.feed(R"("x"})" "\n");
+    out = s.feed(R"("x"})"
+                 "\n");
     ASSERT_EQ(out.size(), 1u);
     EXPECT_EQ(out[0], R"({"e":"x"})");
 }
 
 TEST(JsonStreamSplitter, BracesInsideStringsDoNotSplit) {
     JsonStreamSplitter s;
-    const auto out = s.feed(R"({"statusmessage":"bad } value \" {"})" "\n");
+    const auto out = s.feed(R"({"statusmessage":"bad } value \" {"})"
+                            "\n");
     ASSERT_EQ(out.size(), 1u);
     EXPECT_EQ(QJsonDocument::fromJson(out[0]).object()["statusmessage"].toString(),
               R"(bad } value " {)");
@@ -63,7 +70,8 @@ TEST(JsonStreamSplitter, BracesInsideStringsDoNotSplit) {
 
 TEST(JsonStreamSplitter, GarbageBetweenObjectsIsDiscarded) {
     JsonStreamSplitter s;
-    const auto out = s.feed("xx]" R"({"a":1})");
+    const auto out = s.feed("xx]"
+                            R"({"a":1})");
     ASSERT_EQ(out.size(), 1u);
     EXPECT_EQ(s.discarded(), 3);
 }
@@ -83,9 +91,10 @@ TEST(TrackerReply, ParsesTheRealLostFrame) {
 
 TEST(TrackerReply, ParsesErrorWithStatusMessage) {
     QString error;
-    const auto r = TrackerReply::parse(
-        R"({"category":"tracker","request":"set","statuscode":400,"values":{"statusmessage":"puss, not such value exists"}})",
-        &error);
+    const auto r =
+        TrackerReply::parse(R"({"category":"tracker","request":"set","statuscode":400,)"
+                            R"("values":{"statusmessage":"puss, not such value exists"}})",
+                            &error);
     ASSERT_TRUE(r);
     EXPECT_EQ(r->statusCode, 400);
     EXPECT_EQ(r->statusMessage(), "puss, not such value exists");
@@ -94,10 +103,13 @@ TEST(TrackerReply, ParsesErrorWithStatusMessage) {
 }
 
 TEST(CalibrationResult, ReadsPointsAndRatesQualityLikeEyeTribeUi) {
-    const QJsonObject o = QJsonDocument::fromJson(
-        R"({"result":true,"deg":0.62,"degl":0.6,"degr":0.7,"calibpoints":[{"state":2,"cp":{"x":10,"y":20},)"
-        R"("mecp":{"x":12,"y":19},"acd":{"ad":0.5,"adl":0.4,"adr":0.6},"mepix":{"mep":15,"mepl":14,"mepr":16},)"
-        R"("asdp":{"asd":5,"asdl":4,"asdr":6}}]})").object();
+    const QJsonObject o =
+        QJsonDocument::fromJson(
+            R"({"result":true,"deg":0.62,"degl":0.6,"degr":0.7,"calibpoints":[{"state":2,)"
+            R"("cp":{"x":10,"y":20},"mecp":{"x":12,"y":19},"acd":{"ad":0.5,"adl":0.4,"adr":0.6},)"
+            R"("mepix":{"mep":15,"mepl":14,"mepr":16},)"
+            R"("asdp":{"asd":5,"asdl":4,"asdr":6}}]})")
+            .object();
     const auto r = CalibrationResult::fromJson(o);
     ASSERT_TRUE(r);
     EXPECT_TRUE(r->success);

@@ -174,7 +174,8 @@ TEST(MindWaveCommandLogicFuzz, RandomBytesNeverProduceCommands) {
         // Reads of varying size, like a serial port under load.
         for (qsizetype i = 0; i < noise.size();) {
             const qsizetype n = 1 + byte(rng) % 200;
-            for (const auto &packet : parser.feed(QByteArrayView(noise).sliced(i, std::min(n, noise.size() - i))))
+            for (const auto &packet :
+                 parser.feed(QByteArrayView(noise).sliced(i, std::min(n, noise.size() - i))))
                 commands += logic.process(packet, t += 10) ? 1 : 0;
             i += n;
         }

@@ -33,15 +33,12 @@ struct Recorder {
     std::vector<std::pair<DeviceHealth, QString>> health;
 
     explicit Recorder(IControlHandler *h) {
-        QObject::connect(h, &IControlHandler::moveForward, [this] {
-            commands.push_back(CommandType::MoveForward);
-        });
-        QObject::connect(h, &IControlHandler::moveBackward, [this] {
-            commands.push_back(CommandType::MoveBackward);
-        });
-        QObject::connect(h, &IControlHandler::selectCurrent, [this] {
-            commands.push_back(CommandType::SelectCurrent);
-        });
+        QObject::connect(h, &IControlHandler::moveForward,
+                         [this] { commands.push_back(CommandType::MoveForward); });
+        QObject::connect(h, &IControlHandler::moveBackward,
+                         [this] { commands.push_back(CommandType::MoveBackward); });
+        QObject::connect(h, &IControlHandler::selectCurrent,
+                         [this] { commands.push_back(CommandType::SelectCurrent); });
         QObject::connect(h, &IControlHandler::healthChanged,
                          [this](DeviceHealth d, const QString &m) { health.emplace_back(d, m); });
     }
@@ -113,7 +110,8 @@ TEST_F(MindWaveHandlerTest, PoorSignalIsReportedAndBlocksCommands) {
     handler.start();
     m_pty.write(eSensePacket(0, 20, 20) + eSensePacket(55, 95, 95));
     ASSERT_TRUE(waitUntil([&] { return handler.health() == DeviceHealth::PoorSignal; }));
-    EXPECT_EQ(handler.healthMessage(), QStringLiteral("MindWave headset: poor signal — keep still"));
+    EXPECT_EQ(handler.healthMessage(),
+              QStringLiteral("MindWave headset: poor signal — keep still"));
     m_pty.write(eSensePacket(200, 95, 95));
     ASSERT_TRUE(waitUntil([&] { return handler.healthMessage().contains("no skin contact"); }));
     spin(100);

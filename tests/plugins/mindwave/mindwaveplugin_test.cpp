@@ -24,8 +24,8 @@ TEST(MindWavePlugin, LoadsAndCreatesHandlerFromMetadataDefaults) {
     const auto schema =
         ParameterSchema::fromJson(meta.value(QStringLiteral("parameters")).toArray(), &error);
     ASSERT_TRUE(schema) << error.toStdString();
-    for (const char *name : {"port", "baud", "dongle", "attentionThreshold",
-                             "meditationThreshold", "hysteresis", "refractory", "dataTimeout"})
+    for (const char *name : {"port", "baud", "dongle", "attentionThreshold", "meditationThreshold",
+                             "hysteresis", "refractory", "dataTimeout"})
         EXPECT_NE(schema->find(QString::fromLatin1(name)), nullptr) << name;
     const auto resolved = schema->resolve({{QStringLiteral("port"), QStringLiteral("/dev/pts/99")},
                                            {QStringLiteral("baud"), QStringLiteral("115200")}});
@@ -39,8 +39,8 @@ TEST(MindWavePlugin, LoadsAndCreatesHandlerFromMetadataDefaults) {
     EXPECT_EQ(handler->instanceId(), QStringLiteral("eeg1"));
     EXPECT_EQ(handler->health(), DeviceHealth::Starting);
 
-    const auto refused = schema->resolve({{QStringLiteral("attentionThreshold"),
-                                           QStringLiteral("150")}});
+    const auto refused =
+        schema->resolve({{QStringLiteral("attentionThreshold"), QStringLiteral("150")}});
     EXPECT_FALSE(refused.errors.isEmpty()) << "threshold above 100 is refused by the schema";
     QVariantMap noPort = resolved.values;
     noPort[QStringLiteral("port")] = QString();

@@ -207,7 +207,8 @@ TEST(ThinkGearParserRecorded, ReencodedFaturitaSamplesRoundTrip) {
     std::vector<std::int16_t> decoded;
     // 64-byte reads, like a USB-serial adapter delivering its buffer.
     for (qsizetype i = 0; i < stream.size(); i += 64) {
-        for (const auto &p : parser.feed(QByteArrayView(stream).sliced(i, std::min<qsizetype>(64, stream.size() - i))))
+        for (const auto &p : parser.feed(
+                 QByteArrayView(stream).sliced(i, std::min<qsizetype>(64, stream.size() - i))))
             decoded.insert(decoded.end(), p.raw.begin(), p.raw.end());
     }
     EXPECT_EQ(decoded, samples);

@@ -55,7 +55,8 @@ public:
         std::atomic<int> delivered{0};
     };
 
-    explicit FakeHidBackend(std::shared_ptr<Shared> shared) : m_shared(std::move(shared)) {}
+    explicit FakeHidBackend(std::shared_ptr<Shared> shared)
+        : m_shared(std::move(shared)) {}
 
     std::vector<sippuff::HidDeviceInfo> enumerate() override {
         std::lock_guard lock(m_shared->mutex);
@@ -94,7 +95,8 @@ public:
 private:
     class Connection : public sippuff::IHidConnection {
     public:
-        explicit Connection(std::shared_ptr<Shared> s) : m_s(std::move(s)) {}
+        explicit Connection(std::shared_ptr<Shared> s)
+            : m_s(std::move(s)) {}
         int read(QByteArray *report, int timeoutMs) override {
             if (m_s->unplugged)
                 return -1;

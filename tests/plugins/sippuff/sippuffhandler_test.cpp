@@ -32,8 +32,8 @@ protected:
     }
 
     std::unique_ptr<SipPuffHandler> makeHandler() {
-        auto h = std::make_unique<SipPuffHandler>(m_params,
-                                                  std::make_shared<FakeHidBackend>(m_shared));
+        auto h =
+            std::make_unique<SipPuffHandler>(m_params, std::make_shared<FakeHidBackend>(m_shared));
         QObject::connect(h.get(), &IControlHandler::moveForward,
                          [this] { m_commands.push_back(CommandType::MoveForward); });
         QObject::connect(h.get(), &IControlHandler::moveBackward,
@@ -111,8 +111,8 @@ TEST_F(SipPuffHandlerTest, ConfiguredTableAndButtonsAreUsed) {
     m_params.layout.sipMask = 0x02; // this user's device sends sips as the right button
     m_params.layout.puffMask = 0x01;
     QString error;
-    m_params.table = *CommandTable::parse(QStringLiteral("puff1=selectCurrent,sip1=moveBackward"),
-                                          &error);
+    m_params.table =
+        *CommandTable::parse(QStringLiteral("puff1=selectCurrent,sip1=moveBackward"), &error);
     auto h = makeHandler();
     h->start();
     playAndSettle(*h, QStringLiteral("puff.txt")); // right button: a sip for this user
@@ -134,7 +134,8 @@ TEST_F(SipPuffHandlerTest, NoMatchingDeviceListsCandidatesInTheLog) {
     logger->sinks().pop_back();
     int breeze = 0, keyboard = 0;
     for (const auto &line : sink->last_formatted()) {
-        breeze += line.find("0x1234:0x0b12 Origin Instruments Sip/Puff Breeze") != std::string::npos;
+        breeze +=
+            line.find("0x1234:0x0b12 Origin Instruments Sip/Puff Breeze") != std::string::npos;
         keyboard += line.find("0x046d:0xc31c Logitech USB Keyboard") != std::string::npos;
     }
     EXPECT_EQ(breeze, 1);

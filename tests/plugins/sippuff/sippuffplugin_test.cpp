@@ -27,8 +27,9 @@ TEST(SipPuffPlugin, LoadsAndCreatesHandlerThroughTheFactory) {
     ASSERT_NE(factory, nullptr) << loader.errorString().toStdString();
 
     // An id no real device has: the real hidapi enumerates, nothing matches.
-    const auto resolved = schema->resolve({{QStringLiteral("vendorId"), QStringLiteral("0xfffe")},
-                                           {QStringLiteral("productId"), QStringLiteral("0xfffd")}});
+    const auto resolved =
+        schema->resolve({{QStringLiteral("vendorId"), QStringLiteral("0xfffe")},
+                         {QStringLiteral("productId"), QStringLiteral("0xfffd")}});
     ASSERT_TRUE(resolved.errors.isEmpty()) << resolved.errors.join(", ").toStdString();
     std::unique_ptr<IControlHandler> handler(
         factory->createHandler(QStringLiteral("sip1"), resolved.values, &error));

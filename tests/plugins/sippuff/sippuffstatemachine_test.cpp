@@ -12,7 +12,8 @@ namespace {
 /// Drives the machine like a user: breaths of given lengths and gaps, then lets time pass.
 class Breather {
 public:
-    explicit Breather(SipPuffStateMachine &m) : m_m(m) {}
+    explicit Breather(SipPuffStateMachine &m)
+        : m_m(m) {}
     Breather &breath(Breath b, int heldMs, int gapBeforeMs = 0) {
         m_t += gapBeforeMs;
         add(m_m.press(b, m_t));
@@ -35,7 +36,9 @@ private:
     std::int64_t m_t = 1000;
 };
 
-SipPuffTiming timing() { return {60, 250, 600}; }
+SipPuffTiming timing() {
+    return {60, 250, 600};
+}
 
 } // namespace
 
@@ -134,7 +137,8 @@ TEST(CommandTable, ParsesConfiguredMapping) {
     EXPECT_EQ(t->lookup(Breath::Puff, 2), CommandType::MoveBackward);
     EXPECT_FALSE(t->lookup(Breath::Sip, 2));
     EXPECT_EQ(t->maxCount(Breath::Puff), 2);
-    EXPECT_EQ(t->toString(), QStringLiteral("sip1=selectCurrent,puff1=moveForward,puff2=moveBackward"));
+    EXPECT_EQ(t->toString(),
+              QStringLiteral("sip1=selectCurrent,puff1=moveForward,puff2=moveBackward"));
 }
 
 TEST(CommandTable, RejectsBadEntriesNamingThem) {

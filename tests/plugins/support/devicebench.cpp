@@ -4,8 +4,8 @@
 // server) to the fused command leaving NaiveFuser towards the screen, and parser
 // throughput. Prints a table. Run: build/dev/bin/quadrobot_device_bench [repetitions]
 #include "eyetribehandler.h"
-#include "faketrackerserver.h"
 #include "fakehid.h"
+#include "faketrackerserver.h"
 #include "mindwavehandler.h"
 #include "ptypair.h"
 #include "qtapp.h"
@@ -202,7 +202,8 @@ double hidThroughput(int reports) {
     for (int i = 0; i < reports; ++i) {
         const std::int64_t t = std::int64_t(i) * 100;
         for (const auto &e : decoder.decode(r[std::size_t(i % 4)]))
-            commands += (e.pressed ? machine.press(e.breath, t) : machine.release(e.breath, t)).size();
+            commands +=
+                (e.pressed ? machine.press(e.breath, t) : machine.release(e.breath, t)).size();
     }
     const double rate = double(reports) / (msSince(t0) / 1000.0);
     return commands > 0 ? rate : 0.0;
