@@ -6,28 +6,30 @@
 namespace quadrobot::eyetribe {
 
 namespace {
-const QStringList kInfoValues{QStringLiteral("push"),        QStringLiteral("heartbeatinterval"),
-                              QStringLiteral("version"),     QStringLiteral("trackerstate"),
-                              QStringLiteral("framerate"),   QStringLiteral("iscalibrated"),
+const QStringList kInfoValues{QStringLiteral("push"),          QStringLiteral("heartbeatinterval"),
+                              QStringLiteral("version"),       QStringLiteral("trackerstate"),
+                              QStringLiteral("framerate"),     QStringLiteral("iscalibrated"),
                               QStringLiteral("iscalibrating"), QStringLiteral("screenresw"),
                               QStringLiteral("screenresh")};
 } // namespace
 
 TrackerClient::TrackerClient(Params params, QObject *parent)
-    : QObject(parent), m_params(std::move(params)),
-      m_backoff(m_params.backoffInitialMs, m_params.backoffMaximumMs) {
+    : QObject(parent)
+    , m_params(std::move(params))
+    , m_backoff(m_params.backoffInitialMs, m_params.backoffMaximumMs) {
     connect(&m_socket, &QTcpSocket::connected, this, &TrackerClient::onConnected);
     connect(&m_socket, &QTcpSocket::readyRead, this, &TrackerClient::onReadyRead);
     connect(&m_socket, &QTcpSocket::disconnected, this,
             [this] { drop(QStringLiteral("the server closed the connection")); });
-    connect(&m_socket, &QTcpSocket::errorOccurred, this, [this](QAbstractSocket::SocketError) {
-        drop(m_socket.errorString());
-    });
+    connect(&m_socket, &QTcpSocket::errorOccurred, this,
+            [this](QAbstractSocket::SocketError) { drop(m_socket.errorString()); });
     m_heartbeatTimer.setTimerType(Qt::PreciseTimer);
     connect(&m_heartbeatTimer, &QTimer::timeout, this, [this] {
         checkHeartbeat();
-        if (m_socket.state() == QAbstractSocket::ConnectedState)
+        if (m_socket.state() == QAbstractSocket::ConnectedState) {
             m_socket.write(api::heartbeat());
+            ++m_unansweredBeats;
+        }
     });
     m_reconnectTimer.setSingleShot(true);
     connect(&m_reconnectTimer, &QTimer::timeout, this, &TrackerClient::connectNow);
@@ -37,7 +39,9 @@ TrackerClient::TrackerClient(Params params, QObject *parent)
             [this] { drop(QStringLiteral("no answer from %1").arg(endpoint())); });
 }
 
-TrackerClient::~TrackerClient() { stop(); }
+TrackerClient::~TrackerClient() {
+    stop();
+}
 
 QString TrackerClient::endpoint() const {
     return QStringLiteral("%1:%2").arg(m_params.host).arg(m_params.port);
@@ -84,6 +88,7 @@ void TrackerClient::onConnected() {
     m_socket.write(api::setPush());
     m_socket.write(api::get(kInfoValues));
     m_sinceHeartbeatReply.start();
+    m_unansweredBeats = 0;
     m_heartbeatTimer.start(m_heartbeatMs);
 }
 
@@ -92,8 +97,9 @@ void TrackerClient::onReadyRead() {
         QString error;
         const auto reply = TrackerReply::parse(json, &error);
         if (!reply) {
-            log::get("plugins.eyetribe")->warn("unreadable message ({}): {}", error.toStdString(),
-                                               json.left(120).toStdString());
+            log::get("plugins.eyetribe")
+                ->warn("unreadable message ({}): {}", error.toStdString(),
+                       json.left(120).toStdString());
             continue;
         }
         onMessage(*reply);
@@ -105,6 +111,7 @@ void TrackerClient::onReadyRead() {
 void TrackerClient::onMessage(const TrackerReply &reply) {
     // Any message proves the server alive; heartbeat replies are just the guaranteed ones.
     m_sinceHeartbeatReply.restart();
+    m_unansweredBeats = 0;
     const int code = reply.statusCode;
     if (code == api::kCalibrationChange) {
         send(api::get({QStringLiteral("iscalibrated"), QStringLiteral("iscalibrating")}));
@@ -176,8 +183,16 @@ void TrackerClient::onTrackerValues(const QJsonObject &values) {
 void TrackerClient::checkHeartbeat() {
     if (m_socket.state() != QAbstractSocket::ConnectedState)
         return;
+    // If our own thread was busy (a screen loading), replies may be waiting unread: read
+    // them before blaming the server.
+    if (m_socket.bytesAvailable() > 0)
+        onReadyRead();
+    if (m_socket.state() != QAbstractSocket::ConnectedState)
+        return;
+    // Stale needs both: the time, and that many heartbeats actually sent without an
+    // answer. A late timer (blocked event loop) alone must not drop a healthy server.
     const qint64 silent = m_sinceHeartbeatReply.elapsed();
-    if (silent > qint64(kStaleBeats) * m_heartbeatMs)
+    if (silent > qint64(kStaleBeats) * m_heartbeatMs && m_unansweredBeats >= kStaleBeats)
         drop(QStringLiteral("no reply from the server for %1 ms").arg(silent));
 }
 

@@ -8,6 +8,7 @@
 
 #include <QFile>
 #include <QTextStream>
+#include <QThread>
 
 #include <gtest/gtest.h>
 
@@ -95,9 +96,9 @@ TEST_F(EyeTribeHandlerTest, TrackedFramesMoveTheCursorInWindowCoordinates) {
 
 TEST_F(EyeTribeHandlerTest, LostFramesNeverMoveTheCursor) {
     auto h = connectedHandler();
-    m_server.sendFrame(1000, 16, 0, 0);  // tracking lost, zeros
-    m_server.sendFrame(1033, 4, 0, 0);   // presence only
-    m_server.sendFrame(1066, 8, 0, 0);   // tracking failed
+    m_server.sendFrame(1000, 16, 0, 0); // tracking lost, zeros
+    m_server.sendFrame(1033, 4, 0, 0);  // presence only
+    m_server.sendFrame(1066, 8, 0, 0);  // tracking failed
     m_server.sendFrame(1100, 7, 640, 400);
     ASSERT_TRUE(waitUntil([&] { return !m_cursor.empty(); }));
     spin(50);
@@ -245,7 +246,8 @@ TEST_F(EyeTribeHandlerTest, RecordedSessionReplay) {
             continue; // the recording client polled faster than 30 Hz: repeated frames
         const int state = c[col("state")].toInt();
         const double x = c[col("avg_x")].toDouble(), y = c[col("avg_y")].toDouble();
-        frames.push_back(FakeTrackerServer::frameMessage(FakeTrackerServer::frame(time, state, x, y)));
+        frames.push_back(
+            FakeTrackerServer::frameMessage(FakeTrackerServer::frame(time, state, x, y)));
         // The expected blinks, counted straight from the recording.
         if (state & 1) {
             ++tracked;
@@ -287,4 +289,15 @@ TEST_F(EyeTribeHandlerTest, RecordedSessionReplay) {
     EXPECT_GT(blinks, 0);
     std::printf("recorded session: %d tracked frames, %d in the window, %d blinks selected\n",
                 tracked, inWindow, blinks);
+}
+
+TEST_F(EyeTribeHandlerTest, BlockedEventLoopIsNotMistakenForAStaleServer) {
+    m_server.heartbeatIntervalMs = 100;
+    auto h = connectedHandler();
+    spin(100);
+    // Our thread busy for 8 heartbeat intervals (a heavy screen loading): the server kept
+    // answering, its replies are waiting in the socket.
+    QThread::msleep(800);
+    spin(300);
+    EXPECT_EQ(h->health(), DeviceHealth::Connected) << h->healthMessage().toStdString();
 }
