@@ -38,6 +38,7 @@ if(QUADROBOT_BUILD_TESTS)
 endif()
 
 add_subdirectory(app)
+add_subdirectory(settings)
 add_subdirectory(vision)
 add_subdirectory(plugins)
 

@@ -6,3 +6,5 @@ find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Settings (issue 7): the editor is a Qt Widgets application.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets)

@@ -1,0 +1,50 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# quadrobot_settings: everything the Settings application does (thesis 3.2 use cases 10-11,
+# 3.3 "Settings executable"), linked by the thin quadrobot-settings executable and the tests.
+set(_settings_headers
+    include/quadrobot/settings/configmodel.h
+    include/quadrobot/settings/listmodel.h
+    include/quadrobot/settings/profilestore.h
+    include/quadrobot/settings/watchedfile.h)
+set(_settings_sources
+    src/configmodel.cpp
+    src/listmodel.cpp
+    src/profilestore.cpp
+    src/watchedfile.cpp)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/mainwindow.cpp)
+    list(APPEND _settings_headers
+        include/quadrobot/settings/devicespage.h
+        include/quadrobot/settings/fieldeditors.h
+        include/quadrobot/settings/listeditorpage.h
+        include/quadrobot/settings/mainwindow.h
+        include/quadrobot/settings/profilespage.h
+        include/quadrobot/settings/screenspage.h
+        include/quadrobot/settings/tryitpanel.h)
+    list(APPEND _settings_sources
+        src/devicespage.cpp
+        src/fieldeditors.cpp
+        src/listeditorpage.cpp
+        src/mainwindow.cpp
+        src/profilespage.cpp
+        src/screenspage.cpp
+        src/tryitpanel.cpp)
+endif()
+add_library(quadrobot_settings STATIC ${_settings_headers} ${_settings_sources})
+add_library(Quadrobot::settings ALIAS quadrobot_settings)
+set_target_properties(quadrobot_settings PROPERTIES AUTOMOC ON)
+target_include_directories(quadrobot_settings PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(quadrobot_settings
+    PUBLIC Quadrobot::core Qt6::Widgets Qt6::SerialPort
+    PRIVATE Quadrobot::warnings)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+    add_executable(quadrobot-settings main.cpp)
+    target_link_libraries(quadrobot-settings PRIVATE Quadrobot::settings Quadrobot::warnings)
+    set_target_properties(quadrobot-settings PROPERTIES
+        INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+    target_compile_definitions(quadrobot-settings PRIVATE
+        QUADROBOT_DEFAULT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+        QUADROBOT_VERSION="${PROJECT_VERSION}")
+    install(TARGETS quadrobot-settings RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

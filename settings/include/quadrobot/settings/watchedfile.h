@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QByteArray>
+#include <QString>
+
+namespace quadrobot::settings {
+
+/// Remembers what a file looked like when it was read (the SHA-256 of its bytes) so that an
+/// editor can tell, before writing, whether the app or another editor has changed it since. Saving over such a change is refused, never done silently (issue 7).
+class WatchedFile {
+public:
+    /// Reads \a path and remembers its state; returns false and sets *error if unreadable.
+    bool read(const QString &path, QByteArray *data, QString *error);
+    /// Forgets any previous state: \a path is a new file that does not exist yet.
+    void reset(const QString &path);
+
+    QString path() const { return m_path; }
+    /// True when the file on disk differs from what was read or last written (a deleted
+    /// file counts as changed; a new file that still does not exist does not).
+    bool changedOnDisk() const;
+    /// Writes \a data atomically, keeping the previous version as "<path>.bak", and
+    /// remembers the new state.
+    bool write(const QByteArray &data, QString *error);
+
+    static QByteArray hash(const QByteArray &data);
+
+private:
+    QString m_path;
+    QByteArray m_hash;     ///< empty: the file did not exist when read
+};
+
+} // namespace quadrobot::settings

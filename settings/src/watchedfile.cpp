@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "quadrobot/settings/watchedfile.h"
+
+#include "quadrobot/core/xmltree.h"
+
+#include <QCryptographicHash>
+#include <QFile>
+#include <QFileInfo>
+
+namespace quadrobot::settings {
+
+QByteArray WatchedFile::hash(const QByteArray &data) {
+    return QCryptographicHash::hash(data, QCryptographicHash::Sha256);
+}
+
+bool WatchedFile::read(const QString &path, QByteArray *data, QString *error) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        *error = QStringLiteral("cannot read %1: %2").arg(path, file.errorString());
+        return false;
+    }
+    *data = file.readAll();
+    m_path = path;
+    m_hash = hash(*data);
+    return true;
+}
+
+void WatchedFile::reset(const QString &path) {
+    m_path = path;
+    m_hash.clear();
+}
+
+bool WatchedFile::changedOnDisk() const {
+    const QFileInfo info(m_path);
+    if (!info.exists())
+        return !m_hash.isEmpty();
+    if (m_hash.isEmpty())
+        return true; // someone created it meanwhile
+    // Configuration files are a few kilobytes, so the hash is always compared: the time alone
+    // misses a copy or checkout that restores an older time, and some file systems keep
+    // whole seconds only.
+    QFile file(m_path);
+    if (!file.open(QIODevice::ReadOnly))
+        return true;
+    return hash(file.readAll()) != m_hash;
+}
+
+bool WatchedFile::write(const QByteArray &data, QString *error) {
+    if (!writeFileAtomically(m_path, data, /*keepBackup=*/true, error))
+        return false;
+    m_hash = hash(data);
+    return true;
+}
+
+} // namespace quadrobot::settings

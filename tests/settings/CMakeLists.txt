@@ -1,0 +1,12 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+set(_settings_tests configmodel listmodel profilestore)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pages_test.cpp)
+    list(APPEND _settings_tests pages)
+endif()
+foreach(t IN LISTS _settings_tests)
+    quadrobot_add_gtest(settings_${t}_test SOURCES ${t}_test.cpp
+        LIBS Quadrobot::settings Qt6::Test)
+    set_target_properties(settings_${t}_test PROPERTIES AUTOMOC ON)
+    target_include_directories(settings_${t}_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/app/core)
+    add_dependencies(settings_${t}_test naivefuser autoscroll keyswitch scriptedinput)
+endforeach()
