@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// quadrobot-settings [--config FILE | --profile NAME] [--profiles DIR] [--font-size PT]
+//                    [--screenshots DIR]
+// Edits the configuration the Quadrobot app reads (thesis 3.3). Everything but argument
+// handling lives in quadrobot_settings.
+#include "quadrobot/core/plugincatalog.h"
+#include "quadrobot/settings/mainwindow.h"
+#include "quadrobot/settings/profilestore.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+
+#include <cstdio>
+
+int main(int argc, char *argv[]) {
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("quadrobot-settings"));
+    QApplication::setApplicationVersion(QStringLiteral(QUADROBOT_VERSION));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Configure Quadrobot for a patient."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    const QCommandLineOption configOpt(QStringLiteral("config"),
+                                       QStringLiteral("Edit this configuration file."),
+                                       QStringLiteral("FILE"));
+    const QCommandLineOption profileOpt(QStringLiteral("profile"),
+                                        QStringLiteral("Edit this patient's profile."),
+                                        QStringLiteral("NAME"));
+    const QCommandLineOption profilesOpt(QStringLiteral("profiles"),
+                                         QStringLiteral("Profiles folder (default: %1).")
+                                             .arg(quadrobot::settings::ProfileStore::defaultRoot()),
+                                         QStringLiteral("DIR"));
+    const QCommandLineOption fontOpt(QStringLiteral("font-size"),
+                                     QStringLiteral("Text size in points (large for low vision)."),
+                                     QStringLiteral("PT"));
+    const QCommandLineOption shotsOpt(QStringLiteral("screenshots"),
+                                      QStringLiteral("Save a PNG of every page to DIR and exit."),
+                                      QStringLiteral("DIR"));
+    parser.addOptions({configOpt, profileOpt, profilesOpt, fontOpt, shotsOpt});
+    parser.process(app);
+
+    if (parser.isSet(fontOpt)) {
+        QFont font = QApplication::font();
+        font.setPointSizeF(parser.value(fontOpt).toDouble());
+        QApplication::setFont(font);
+    }
+    quadrobot::PluginCatalog catalog;
+    catalog.scan();
+    quadrobot::settings::ProfileStore profiles(parser.isSet(profilesOpt)
+                                                   ? parser.value(profilesOpt)
+                                                   : quadrobot::settings::ProfileStore::defaultRoot());
+    const QString templateDir = QStringLiteral(QUADROBOT_DEFAULT_CONFIG_DIR);
+    // What to edit: --config, else --profile, else the current profile, else the shipped
+    // configuration (what the app reads when started without --config).
+    QString path = parser.value(configOpt);
+    if (path.isEmpty() && parser.isSet(profileOpt))
+        path = profiles.configPath(parser.value(profileOpt));
+    if (path.isEmpty() && !profiles.current().isEmpty())
+        path = profiles.configPath(profiles.current());
+    if (path.isEmpty())
+        path = QDir(templateDir).filePath(QStringLiteral("quadrobot.xml"));
+
+    quadrobot::settings::MainWindow window(&catalog, &profiles, templateDir);
+    if (!window.openConfig(path))
+        std::fprintf(stderr, "quadrobot-settings: %s\n", qPrintable(window.statusText()));
+    window.show();
+    if (parser.isSet(shotsOpt)) {
+        for (const QString &f : window.saveScreenshots(parser.value(shotsOpt)))
+            std::printf("%s\n", qPrintable(f));
+        return 0;
+    }
+    return QApplication::exec();
+}
