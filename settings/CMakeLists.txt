@@ -18,6 +18,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/mainwindow.cpp)
         include/quadrobot/settings/listeditorpage.h
         include/quadrobot/settings/mainwindow.h
         include/quadrobot/settings/profilespage.h
+        include/quadrobot/settings/regioncanvas.h
         include/quadrobot/settings/screenspage.h
         include/quadrobot/settings/tryitpanel.h)
     list(APPEND _settings_sources
@@ -26,6 +27,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/mainwindow.cpp)
         src/listeditorpage.cpp
         src/mainwindow.cpp
         src/profilespage.cpp
+        src/regioncanvas.cpp
         src/screenspage.cpp
         src/tryitpanel.cpp)
 endif()
@@ -35,7 +37,7 @@ set_target_properties(quadrobot_settings PROPERTIES AUTOMOC ON)
 target_include_directories(quadrobot_settings PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(quadrobot_settings
-    PUBLIC Quadrobot::core Qt6::Widgets Qt6::SerialPort
+    PUBLIC Quadrobot::core Qt6::Widgets Qt6::SerialPort Qt6::Svg
     PRIVATE Quadrobot::warnings)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)

@@ -532,6 +532,26 @@ QList<FieldError> ConfigModel::validate() const {
     for (const auto &w : result.warnings)
         add(w, true);
 
+    // The core reports a duplicate id on its second use; the therapist may be editing the
+    // first one, so every instance with that id shows the problem.
+    auto markDuplicates = [&](const QString &prefix, int count, auto idOf) {
+        QHash<QString, int> seen;
+        for (int i = 0; i < count; ++i)
+            seen[idOf(i)] += 1;
+        for (int i = 0; i < count; ++i) {
+            const QString field = prefix.arg(i);
+            const bool reported = std::any_of(out.begin(), out.end(), [&](const FieldError &e) {
+                return e.field == field;
+            });
+            if (seen.value(idOf(i)) > 1 && !reported)
+                out.append({field, QStringLiteral("id \"%1\" is used twice").arg(idOf(i))});
+        }
+    };
+    markDuplicates(QStringLiteral("handler:%1.id"), handlerCount(),
+                   [this](int i) { return handler(i).id; });
+    markDuplicates(QStringLiteral("screen:%1.id"), screenCount(),
+                   [this](int i) { return screenAttribute(i, QStringLiteral("id")); });
+
     for (int i = 0; i < handlerCount(); ++i)
         checkPlugin(m_catalog, *handlerNode(i), PluginKind::ControlHandler,
                     QStringLiteral("handler:%1").arg(i), &out);

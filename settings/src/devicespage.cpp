@@ -98,13 +98,10 @@ DevicesPage::DevicesPage(ConfigModel *model, const PluginCatalog *catalog, QWidg
     left->addWidget(combine);
     outer->addLayout(left, 2);
 
-    auto *scroll = new QScrollArea(this);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
-    m_editor = new QWidget(scroll);
-    m_editorLayout = new QVBoxLayout(m_editor);
-    scroll->setWidget(m_editor);
-    outer->addWidget(scroll, 3);
+    m_scroll = new QScrollArea(this);
+    m_scroll->setWidgetResizable(true);
+    m_scroll->setFrameShape(QFrame::NoFrame);
+    outer->addWidget(m_scroll, 3);
 
     connect(add, &QPushButton::clicked, this, &DevicesPage::addHandler);
     connect(remove, &QPushButton::clicked, this, &DevicesPage::removeHandler);
@@ -176,11 +173,11 @@ void DevicesPage::rebuildList() {
 
 void DevicesPage::rebuildEditor() {
     // The editor is rebuilt only when another device is chosen, never while typing in it.
-    while (QLayoutItem *item = m_editorLayout->takeAt(0)) {
-        if (item->widget())
-            item->widget()->deleteLater();
-        delete item;
-    }
+    if (QWidget *old = m_scroll->takeWidget())
+        old->deleteLater();
+    m_editor = new QWidget(m_scroll);
+    m_editorLayout = new QVBoxLayout(m_editor);
+    m_scroll->setWidget(m_editor);
     m_paramMessages.clear();
     m_id = nullptr;
     const int index = m_list->currentRow();

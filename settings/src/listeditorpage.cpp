@@ -2,6 +2,7 @@
 #include "quadrobot/settings/listeditorpage.h"
 
 #include "quadrobot/settings/fieldeditors.h"
+#include "quadrobot/settings/regioncanvas.h"
 
 #include <QComboBox>
 #include <QDir>
@@ -135,11 +136,29 @@ ListEditorPage::ListEditorPage(ConfigModel *config, QWidget *parent)
     m_say->setObjectName(QStringLiteral("item.say"));
     m_say->setPlaceholderText(tr("spoken / logged instead of the name"));
     itemForm->addRow(tr("&Say:"), m_say);
-    middle->addWidget(itemBox, 2);
+    auto *right = new QVBoxLayout;
+    right->addWidget(itemBox);
+    auto *regions = new QGroupBox(tr("Regions over the background (custom list)"), this);
+    auto *rl = new QVBoxLayout(regions);
+    m_canvas = new RegionCanvas(regions);
+    auto *regionHelp = new QLabel(tr("PageUp/PageDown: region, arrows: move, Shift+arrows: "
+                                     "resize, Insert: place an item that has no region."),
+                                  regions);
+    regionHelp->setWordWrap(true);
+    rl->addWidget(m_canvas, 1);
+    rl->addWidget(regionHelp);
+    right->addWidget(regions, 1);
+    middle->addLayout(right, 2);
     outer->addLayout(middle, 1);
     m_message = new FieldMessage(this);
     outer->addWidget(m_message);
 
+    connect(m_canvas, &RegionCanvas::currentChanged, this, [this](const QModelIndex &index) {
+        if (currentModel() && index.isValid()) {
+            m_view->setCurrentIndex(index);
+            showCurrentItem();
+        }
+    });
     connect(m_file, &QComboBox::currentIndexChanged, this, [this] {
         if (!m_updating)
             showCurrentList();
@@ -267,6 +286,7 @@ QList<ListModel *> ListEditorPage::modifiedLists() const {
 
 void ListEditorPage::closeAll() {
     m_view->setModel(nullptr);
+    m_canvas->setList(nullptr);
     m_models.clear();
     refresh();
 }
@@ -327,6 +347,7 @@ void ListEditorPage::showCurrentList() {
     }
     ListModel *model = currentModel();
     m_view->setModel(model);
+    m_canvas->setList(model);
     if (!model)
         return;
     m_updating = true;
@@ -337,8 +358,9 @@ void ListEditorPage::showCurrentList() {
     m_updating = false;
     m_view->expandAll();
     m_view->header()->setSectionResizeMode(ListModel::Name, QHeaderView::ResizeToContents);
+    m_view->header()->setSectionResizeMode(ListModel::Next, QHeaderView::ResizeToContents);
     connect(m_view->selectionModel(), &QItemSelectionModel::currentChanged, this,
-            [this] { showCurrentItem(); }, Qt::UniqueConnection);
+            &ListEditorPage::showCurrentItem, Qt::UniqueConnection);
     connect(model, &ListModel::modifiedChanged, this, &ListEditorPage::validateList,
             Qt::UniqueConnection);
     connect(model, &QAbstractItemModel::modelReset, m_view, &QTreeView::expandAll,
@@ -351,6 +373,7 @@ void ListEditorPage::showCurrentList() {
 void ListEditorPage::showCurrentItem() {
     ListModel *model = currentModel();
     const QModelIndex i = m_view->currentIndex();
+    m_canvas->setCurrent(i.siblingAtColumn(0));
     m_updating = true;
     const bool valid = model && i.isValid();
     auto value = [&](int col) { return valid ? model->data(i.siblingAtColumn(col)).toString() : QString(); };

@@ -211,6 +211,25 @@ QVariant ListModel::headerData(int section, Qt::Orientation orientation, int rol
     }
 }
 
+QString ListModel::itemAttribute(const QModelIndex &index, const QString &key) const {
+    const XmlNode *n = node(index);
+    return n ? n->attribute(key) : QString();
+}
+
+void ListModel::setItemAttribute(const QModelIndex &index, const QString &key,
+                                 const QString &value) {
+    XmlNode *n = node(index);
+    if (!n || (n->hasAttribute(key) && n->attribute(key) == value) ||
+        (!n->hasAttribute(key) && value.isEmpty()))
+        return;
+    if (value.isEmpty())
+        n->removeAttribute(key);
+    else
+        n->setAttribute(key, value);
+    emit dataChanged(index.siblingAtColumn(0), index.siblingAtColumn(ColumnCount - 1));
+    touch();
+}
+
 QModelIndex ListModel::insertItem(const QModelIndex &parent, int row, const QString &name) {
     XmlNode *p = nodeOrRoot(parent);
     if (!p)

@@ -134,7 +134,7 @@ bool MainWindow::openConfig(const QString &path) {
     m_devices->refresh();
     m_screens->refresh();
     m_lists->refresh();
-    m_screenCount = m_model->screenCount();
+    m_screenSignature.clear();
     onModelChanged();
     return true;
 }
@@ -143,9 +143,13 @@ void MainWindow::onModelChanged() {
     const auto errors = m_model->validate();
     m_devices->showErrors(errors);
     m_screens->showErrors(errors);
-    if (m_model->screenCount() != m_screenCount) {
-        // A screen added or removed may use another list or offer another "next" target.
-        m_screenCount = m_model->screenCount();
+    // A screen added, removed or renamed, or pointed at another list, changes the lists
+    // to edit and the "next screen" choices.
+    QStringList signature = m_model->screenIds();
+    for (int i = 0; i < m_model->screenCount(); ++i)
+        signature.append(m_model->screenAttribute(i, QStringLiteral("list")));
+    if (signature != m_screenSignature) {
+        m_screenSignature = signature;
         m_lists->refresh();
     }
     int bad = 0;

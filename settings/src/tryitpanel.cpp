@@ -105,8 +105,11 @@ bool TryItPanel::start() {
                           .arg(names.join(QStringLiteral(", ")),
                                problems.isEmpty() ? QString()
                                                   : QLatin1Char(' ') + problems.join(QLatin1Char(' '))));
-    m_start->setEnabled(false);
+    // Stop gets the focus before Start is disabled, so the keyboard focus is never lost.
     m_stop->setEnabled(true);
+    if (m_start->hasFocus())
+        m_stop->setFocus();
+    m_start->setEnabled(false);
     return true;
 }
 
@@ -119,6 +122,8 @@ void TryItPanel::stop() {
     m_manager.reset();
     if (m_start) {
         m_start->setEnabled(true);
+        if (m_stop->hasFocus())
+            m_start->setFocus();
         m_stop->setEnabled(false);
         if (wasRunning)
             m_status->setText(tr("Stopped."));

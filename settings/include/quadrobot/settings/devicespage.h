@@ -11,6 +11,7 @@ class QLabel;
 class QLineEdit;
 class QListWidget;
 class QPushButton;
+class QScrollArea;
 class QVBoxLayout;
 
 namespace quadrobot {
@@ -54,6 +55,7 @@ private:
     QComboBox *m_textHandler = nullptr;
     FieldMessage *m_fuserMessage = nullptr;
     FieldMessage *m_textMessage = nullptr;
+    QScrollArea *m_scroll = nullptr;
     QWidget *m_editor = nullptr;
     QVBoxLayout *m_editorLayout = nullptr;
     QLabel *m_title = nullptr;

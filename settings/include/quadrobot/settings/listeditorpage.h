@@ -18,6 +18,7 @@ class QTreeView;
 namespace quadrobot::settings {
 
 class FieldMessage;
+class RegionCanvas;
 
 /// The list editor (thesis 3.2 use case 11): the item lists the screens show, with name,
 /// image (with a preview), next screen and spoken text; sub-lists for hierarchical lists.
@@ -36,6 +37,7 @@ public:
     bool openList(const QString &path, QString *error);
     ListModel *currentModel() const;
     QTreeView *view() const { return m_view; }
+    RegionCanvas *canvas() const { return m_canvas; }
     /// Every list with unsaved edits.
     QList<ListModel *> modifiedLists() const;
     /// Drops the open list models (after a profile switch).
@@ -62,6 +64,7 @@ private:
     QComboBox *m_next = nullptr;
     QLineEdit *m_say = nullptr;
     FieldMessage *m_message = nullptr;
+    RegionCanvas *m_canvas = nullptr;
     bool m_updating = false;
 };
 

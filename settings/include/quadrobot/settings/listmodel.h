@@ -34,6 +34,11 @@ public:
     QString listAttribute(const QString &key) const;
     void setListAttribute(const QString &key, const QString &value);
 
+    /// Any attribute of an item (x, y, width, height of a CustomList region, ...). Empty
+    /// \a value removes it.
+    QString itemAttribute(const QModelIndex &index, const QString &key) const;
+    void setItemAttribute(const QModelIndex &index, const QString &key, const QString &value);
+
     /// Inserts a new item named \a name at \a row under \a parent (row -1: at the end).
     QModelIndex insertItem(const QModelIndex &parent, int row, const QString &name);
     bool removeItem(const QModelIndex &index);

@@ -84,7 +84,7 @@ private:
     QWidget *m_conflict = nullptr;
     QLabel *m_conflictText = nullptr;
     QFileSystemWatcher *m_watcher = nullptr;
-    int m_screenCount = -1;
+    QStringList m_screenSignature; ///< screen ids and list files last shown by the Lists page
 };
 
 } // namespace quadrobot::settings
