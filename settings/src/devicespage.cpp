@@ -31,14 +31,15 @@ QStringList pluginNames(const PluginCatalog *catalog, PluginKind kind) {
     return out;
 }
 
-QString joinMessages(const QList<FieldError> &errors, bool *warning) {
+/// Shows every problem of a field under it; it reads as a note only if all are notes.
+void showOn(FieldMessage *message, const QList<FieldError> &errors) {
     QStringList lines;
-    *warning = true;
+    bool warning = true;
     for (const auto &e : errors) {
         lines.append(e.message);
-        *warning = *warning && e.warning;
+        warning = warning && e.warning;
     }
-    return lines.join(QLatin1Char('\n'));
+    message->setMessage(lines.join(QLatin1Char('\n')), warning);
 }
 
 } // namespace
@@ -275,28 +276,16 @@ void DevicesPage::showErrors(const QList<FieldError> &errors) {
         item->setText(QStringLiteral("%1 — %2%3").arg(h.id, h.plugin, bad ? tr("  ⚠ problem") : QString()));
     }
     m_updating = false;
-    bool warning = false;
-    const QString fuser = joinMessages(ConfigModel::forField(errors, QStringLiteral("fuser")), &warning);
-    m_fuserMessage->setMessage(fuser, warning);
-    const QString text =
-        joinMessages(ConfigModel::forField(errors, QStringLiteral("textHandler")), &warning);
-    m_textMessage->setMessage(text, warning);
+    showOn(m_fuserMessage, ConfigModel::forField(errors, QStringLiteral("fuser")));
+    showOn(m_textMessage, ConfigModel::forField(errors, QStringLiteral("textHandler")));
     const int index = m_list->currentRow();
     if (index < 0 || !m_id)
         return;
     const QString base = QStringLiteral("handler:%1").arg(index);
-    m_pluginMessage->setMessage(
-        joinMessages(ConfigModel::forField(errors, base + QStringLiteral(".plugin")), &warning),
-        warning);
-    m_idMessage->setMessage(
-        joinMessages(ConfigModel::forField(errors, base + QStringLiteral(".id")), &warning),
-        warning);
-    for (const auto &[name, message] : m_paramMessages) {
-        message->setMessage(
-            joinMessages(ConfigModel::forField(errors, base + QStringLiteral(".param:") + name),
-                         &warning),
-            warning);
-    }
+    showOn(m_pluginMessage, ConfigModel::forField(errors, base + QStringLiteral(".plugin")));
+    showOn(m_idMessage, ConfigModel::forField(errors, base + QStringLiteral(".id")));
+    for (const auto &[name, message] : m_paramMessages)
+        showOn(message, ConfigModel::forField(errors, base + QStringLiteral(".param:") + name));
 }
 
 void DevicesPage::addHandler() {

@@ -16,6 +16,7 @@
 #include <QLineEdit>
 #include <QPixmap>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QShortcut>
 #include <QSpinBox>
 #include <QTreeView>
@@ -148,7 +149,14 @@ ListEditorPage::ListEditorPage(ConfigModel *config, QWidget *parent)
     rl->addWidget(m_canvas, 1);
     rl->addWidget(regionHelp);
     right->addWidget(regions, 1);
-    middle->addLayout(right, 2);
+    // The right column scrolls, so the page still fits 1280x800 with a large font.
+    auto *rightWidget = new QWidget(this);
+    rightWidget->setLayout(right);
+    auto *rightScroll = new QScrollArea(this);
+    rightScroll->setWidgetResizable(true);
+    rightScroll->setFrameShape(QFrame::NoFrame);
+    rightScroll->setWidget(rightWidget);
+    middle->addWidget(rightScroll, 2);
     outer->addLayout(middle, 1);
     m_message = new FieldMessage(this);
     outer->addWidget(m_message);

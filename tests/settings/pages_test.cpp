@@ -154,7 +154,8 @@ TEST_F(PagesTest, DevicesPageByKeyboard) {
     type(QStringLiteral("keyboard"));
     bool shown = false;
     for (auto *m : m_window->devicesPage()->findChildren<FieldMessage *>())
-        shown = shown || (m->isVisible() && m->text().contains(QStringLiteral("used twice")));
+        shown = shown || (m->isVisible() && m->text().startsWith(QStringLiteral("Problem")) &&
+                          m->text().contains(QStringLiteral("used twice")));
     EXPECT_TRUE(shown);
     shot(QStringLiteral("devices-error"));
     press(Qt::Key_S, Qt::ControlModifier);
