@@ -44,6 +44,8 @@ MainWindow::MainWindow(PluginCatalog *catalog, ProfileStore *profiles, QString t
     auto *cl = new QHBoxLayout(m_conflict);
     m_conflictText = new QLabel(m_conflict);
     m_conflictText->setWordWrap(true);
+    // Two full lines are always visible, whatever the font size.
+    m_conflictText->setMinimumHeight(2 * m_conflictText->fontMetrics().lineSpacing() + 4);
     auto *reloadButton = new QPushButton(tr("&Reload from disk"), m_conflict);
     reloadButton->setObjectName(QStringLiteral("conflictReload"));
     auto *keepButton = new QPushButton(tr("&Keep my version"), m_conflict);
@@ -203,9 +205,8 @@ void MainWindow::checkDisk() {
                   false);
         return;
     }
-    m_conflictText->setText(tr("%1 was changed by another program while you have unsaved "
-                               "edits. Reload it (your edits are dropped) or keep your version "
-                               "(the other change is kept as %1.bak).")
+    m_conflictText->setText(tr("%1 was changed by another program. Reload drops your edits; "
+                               "Keep saves yours (the other version becomes %1.bak).")
                                 .arg(QFileInfo(m_model->path()).fileName()));
     m_conflict->show();
 }
@@ -239,7 +240,9 @@ bool MainWindow::saveImpl(bool overwrite) {
         updateTitle();
         return true;
     case ConfigModel::SaveResult::ChangedOnDisk:
-        m_conflictText->setText(message);
+        m_conflictText->setText(tr("%1 was changed by another program. Reload drops your edits; "
+                                   "Keep saves yours (the other version becomes %1.bak).")
+                                    .arg(QFileInfo(m_model->path()).fileName()));
         m_conflict->show();
         break;
     case ConfigModel::SaveResult::Invalid:
