@@ -24,3 +24,6 @@ set_target_properties(Presage::presage PROPERTIES
     INTERFACE_INCLUDE_DIRECTORIES "${PRESAGE_INCLUDE_DIR}")
 set(QUADROBOT_PRESAGE_STANDARD_MODEL "/usr/share/presage/database_en.db" CACHE FILEPATH
     "Presage's standard English n-gram model (libpresage-data)")
+
+# Settings (issue 7): the editor is a Qt Widgets application.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets)
