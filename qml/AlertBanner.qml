@@ -5,7 +5,7 @@ import QtQuick
 
 Rectangle {
     id: banner
-    property alias text: label.text
+    property string text: ""
     property real fontSize: 40
     visible: text.length > 0
     height: visible ? label.implicitHeight + fontSize : 0
@@ -16,6 +16,8 @@ Rectangle {
     Text {
         id: label
         objectName: "alertText"
+        // The warning sign makes the banner recognisable before it is read.
+        text: banner.text.length > 0 ? "\u26a0 " + banner.text : ""
         anchors { left: parent.left; right: parent.right; verticalCenter: parent.verticalCenter
                   margins: banner.fontSize / 2 }
         color: "#ffffff"
@@ -23,6 +25,7 @@ Rectangle {
         font.bold: true
         wrapMode: Text.Wrap
         maximumLineCount: 4
+        textFormat: Text.PlainText
         elide: Text.ElideRight
     }
 }

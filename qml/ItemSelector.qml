@@ -10,6 +10,7 @@ Item {
         : ({ fontSize: 40, highlightColor: "#ffd400", highlightWidth: 12, cell: "#f4f1e8",
              cellText: "#101418", currentCell: "#fff3b0", text: "#f4f1e8" })
     readonly property int currentIndex: screen ? screen.currentIndex : -1
+    readonly property QtObject access: screen ? screen.access : null
     property alias grid: grid
 
     Text {
@@ -41,6 +42,9 @@ Item {
             width: grid.cellWidth
             height: grid.cellHeight
             readonly property bool isCurrent: index === root.currentIndex
+            // Row scanning: the whole highlighted row wears the highlight border.
+            readonly property bool inScanRow: root.access !== null && root.access.scanRow >= 0
+                && index >= root.access.scanRowStart && index < root.access.scanRowEnd
             objectName: "cell" + index
 
             Rectangle {
@@ -48,8 +52,9 @@ Item {
                 anchors.margins: 6
                 radius: 10
                 color: cell.isCurrent ? root.style.currentCell : root.style.cell
-                border.color: cell.isCurrent ? root.style.highlightColor : "#5b6570"
-                border.width: cell.isCurrent ? root.style.highlightWidth : 2
+                border.color: cell.isCurrent || cell.inScanRow ? root.style.highlightColor
+                                                               : "#5b6570"
+                border.width: cell.isCurrent || cell.inScanRow ? root.style.highlightWidth : 2
 
                 Image {
                     id: picture
@@ -76,8 +81,26 @@ Item {
                     verticalAlignment: Text.AlignVCenter
                     wrapMode: Text.WordWrap
                 }
+                DwellRing {
+                    anchors.fill: parent
+                    anchors.margins: parent.border.width
+                    color: root.style.highlightColor
+                    progress: root.access && root.access.dwellIndex === index
+                              ? root.access.dwellProgress : 0
+                }
             }
         }
+    }
+
+    UndoBanner {
+        anchors { left: parent.left; right: parent.right; top: parent.top; margins: 8 }
+        access: root.access
+        fontSize: root.style.fontSize
+    }
+    ScanPaused {
+        anchors.fill: parent
+        access: root.access
+        fontSize: root.style.fontSize
     }
 
     // cursorCoordinates: the item under the point becomes current.
@@ -85,9 +108,9 @@ Item {
         target: root.screen
         function onCursorMoved(point) {
             var local = grid.mapFromGlobal(point.x, point.y)
-            var index = grid.indexAt(local.x + grid.contentX, local.y + grid.contentY)
-            if (index >= 0)
-                root.screen.setCurrentIndex(index)
+            var inside = local.x >= 0 && local.y >= 0 && local.x < grid.width && local.y < grid.height
+            var index = inside ? grid.indexAt(local.x + grid.contentX, local.y + grid.contentY) : -1
+            root.screen.pointerOver(index, point)
         }
     }
 }

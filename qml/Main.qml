@@ -15,12 +15,16 @@ Window {
     Loader {
         id: screenLoader
         objectName: "screenLoader"
-        anchors { left: parent.left; right: parent.right; top: parent.top; bottom: statusBar.top }
+        // The alert takes its own space instead of covering the screen's bottom row (the
+        // keyboard's Delete/Exit row must stay usable while a device is lost).
+        anchors { left: parent.left; right: parent.right; top: parent.top; bottom: alertBanner.top }
         source: quadrobot.navigator.currentView
         onLoaded: item.screen = Qt.binding(function() { return quadrobot.navigator.currentScreen })
     }
 
     AlertBanner {
+        id: alertBanner
+        objectName: "alertBanner"
         anchors { left: parent.left; right: parent.right; bottom: statusBar.top }
         text: quadrobot.alert
         fontSize: quadrobot.style.fontSize

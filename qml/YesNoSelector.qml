@@ -40,6 +40,12 @@ Item {
                 color: isCurrent ? (index === 0 ? "#1b7f3b" : "#a3152a") : root.style.cell
                 border.color: isCurrent ? root.style.highlightColor : "#5b6570"
                 border.width: isCurrent ? root.style.highlightWidth * 1.5 : 2
+                DwellRing {
+                    anchors.fill: parent
+                    color: root.style.highlightColor
+                    progress: root.screen && root.screen.access.dwellIndex === index
+                              ? root.screen.access.dwellProgress : 0
+                }
                 Text {
                     anchors.centerIn: parent
                     text: modelData
@@ -69,8 +75,9 @@ Item {
         target: root.screen
         function onCursorMoved(point) {
             var local = halves.mapFromGlobal(point.x, point.y)
-            if (local.y >= 0 && local.y <= halves.height && local.x >= 0 && local.x <= halves.width)
-                root.screen.setCurrentIndex(local.x < halves.width / 2 ? 0 : 1)
+            var inside = local.y >= 0 && local.y <= halves.height && local.x >= 0
+                && local.x <= halves.width
+            root.screen.pointerOver(inside ? (local.x < halves.width / 2 ? 0 : 1) : -1, point)
         }
     }
 }

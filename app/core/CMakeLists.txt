@@ -13,6 +13,17 @@ add_library(quadrobot_core SHARED
     include/quadrobot/core/sessionlog.h
     include/quadrobot/core/xmltree.h
     include/quadrobot/core/yesnoselector.h
+    # screens and access methods (issue 3)
+    include/quadrobot/core/accessmethods.h
+    include/quadrobot/core/customlist.h
+    include/quadrobot/core/keyboardlayout.h
+    include/quadrobot/core/objectselector.h
+    include/quadrobot/core/textinput.h
+    src/accessmethods.cpp
+    src/customlist.cpp
+    src/keyboardlayout.cpp
+    src/objectselector.cpp
+    src/textinput.cpp
     src/application.cpp
     src/config.cpp
     src/handlermanager.cpp
@@ -36,7 +47,8 @@ target_link_libraries(quadrobot_core
     PRIVATE Quadrobot::warnings)
 
 # The screens' QML views, compiled into the library (qrc:/qml/...).
-set(_qml_files Main.qml AlertBanner.qml LogViewer.qml ItemSelector.qml YesNoSelector.qml)
+set(_qml_files Main.qml AlertBanner.qml LogViewer.qml ItemSelector.qml YesNoSelector.qml
+    TextInput.qml CustomList.qml ObjectSelector.qml DwellRing.qml UndoBanner.qml ScanPaused.qml)
 list(TRANSFORM _qml_files PREPEND "${PROJECT_SOURCE_DIR}/qml/" OUTPUT_VARIABLE _qml_paths)
 qt_add_resources(quadrobot_core quadrobot_qml
     PREFIX "/qml"

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "quadrobot/core/application.h"
 
+#include "quadrobot/core/textinput.h"
 #include "quadrobot/plugin/eventlog.h"
+#include "quadrobot/plugin/itexthandler.h"
 #include "quadrobot/plugin/log.h"
 
+#include <QDir>
 #include <QJsonObject>
 
 namespace quadrobot {
@@ -14,6 +17,7 @@ Application::Application(Options options, QObject *parent)
 Application::~Application() {
     // Screens disconnect from the fuser before handlers and fuser go away.
     m_navigator.reset();
+    m_textHandler.reset();
     m_handlers.reset();
     m_catalog.reset();
     m_log.reset();
@@ -87,6 +91,7 @@ bool Application::start(QString *fatal) {
     });
     for (const QString &p : m_navigator->createScreens(m_config))
         addProblem(p);
+    connectTextHandler();
 
     QString error;
     if (!m_navigator->show(m_config.startScreen, &error)) {
@@ -129,12 +134,72 @@ QString Application::alert() const {
     return lines.join(QLatin1Char('\n'));
 }
 
+void Application::connectTextHandler() {
+    QList<TextInputScreen *> keyboards;
+    for (const QString &id : m_navigator->screenIds()) {
+        if (auto *t = qobject_cast<TextInputScreen *>(m_navigator->screen(id)))
+            keyboards.append(t);
+    }
+    if (keyboards.isEmpty())
+        return;
+    auto log = log::get("core.text");
+    if (!m_config.textHandler) {
+        log->info("no textHandler configured: keyboards work without word prediction");
+        return; // the screens already say "Word prediction is not configured"
+    }
+    PluginInstanceConfig tc = *m_config.textHandler;
+    // File parameters (model, corpus) are relative to the configuration file, like lists.
+    if (const PluginInfo *info = m_catalog->find(tc.plugin); info && !m_config.baseDir.isEmpty()) {
+        for (const auto &spec : info->parameters.specs()) {
+            auto it = tc.params.find(spec.name);
+            if (spec.type == ParameterSpec::Type::File && it != tc.params.end() &&
+                !it->isEmpty() && QDir::isRelativePath(*it))
+                *it = QDir::cleanPath(QDir(m_config.baseDir).absoluteFilePath(*it));
+        }
+    }
+    auto created = m_catalog->createTextHandler(tc);
+    if (created.error) {
+        const QString status = QStringLiteral("Word prediction is off (%1); the keyboard works "
+                                              "without it")
+                                   .arg(created.error->message);
+        log->error("text handler {} unavailable: {}", tc.plugin.toStdString(),
+                   created.error->toString().toStdString());
+        EventLog::record(QStringLiteral("plugin_failed"),
+                         {{QStringLiteral("device"), tc.id.isEmpty() ? tc.plugin : tc.id},
+                          {QStringLiteral("plugin"), tc.plugin},
+                          {QStringLiteral("reason"), PluginError::kindName(created.error->kind)},
+                          {QStringLiteral("message"), created.error->message}});
+        for (auto *k : keyboards)
+            k->setTextHandler(nullptr, status);
+        return;
+    }
+    m_textHandler.reset(static_cast<ITextHandler *>(created.object));
+    log->info("text handler {} created", tc.plugin.toStdString());
+    for (auto *k : keyboards)
+        k->setTextHandler(m_textHandler.get());
+}
+
 void Application::onDeviceHealth(const QString &id, DeviceHealth health, const QString &message) {
     if (health == DeviceHealth::Lost || health == DeviceHealth::Unavailable ||
         health == DeviceHealth::PoorSignal) {
-        m_deviceAlerts.insert(id, message.isEmpty()
-                                      ? QStringLiteral("%1: %2").arg(id, healthName(health))
-                                      : message);
+        // PSSUQ (thesis 5.3.2) rated error messages worst: say what broke AND what still works,
+        // so the patient knows which device to use now.
+        QStringList working;
+        for (auto *h : m_handlers->handlers()) {
+            if (h->instanceId() != id && (h->health() == DeviceHealth::Connected ||
+                                          h->health() == DeviceHealth::Starting))
+                working.append(h->instanceId());
+        }
+        const QString what = message.isEmpty()
+                                 ? QStringLiteral("%1: %2").arg(id, healthName(health))
+                                 : message;
+        const QString next = working.isEmpty()
+                                 ? QStringLiteral("No other input works now. Please call the "
+                                                  "caregiver; %1 keeps retrying.")
+                                       .arg(id)
+                                 : QStringLiteral("Keep going with %1; %2 keeps retrying.")
+                                       .arg(working.join(QStringLiteral(", ")), id);
+        m_deviceAlerts.insert(id, QStringLiteral("%1 — %2").arg(what, next));
     } else {
         m_deviceAlerts.remove(id);
     }

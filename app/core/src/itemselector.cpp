@@ -7,6 +7,9 @@
 #include <QJsonObject>
 #include <QUrl>
 
+#include <QVariantMap>
+
+#include <algorithm>
 #include <cmath>
 
 namespace quadrobot {
@@ -130,6 +133,38 @@ void ItemSelectorScreen::shown() {
     } else {
         resetCurrent(0);
     }
+}
+
+QList<int> ItemSelectorScreen::scanRowStarts() const {
+    QList<int> starts;
+    for (int i = 0; i < count(); i += std::max(1, m_columns))
+        starts.append(i);
+    return starts;
+}
+
+int ItemSelectorScreen::itemDwellMs(int index, int base) const {
+    const auto &items = m_model.items();
+    if (index < 0 || index >= items.size())
+        return base;
+    bool ok = false;
+    const int own = items.at(index).properties.value(QStringLiteral("dwell")).toInt(&ok);
+    return ok && own > 0 ? own : base;
+}
+
+QVariant ItemSelectorScreen::saveState() const {
+    QVariantList stack;
+    for (int i : m_stack)
+        stack.append(i);
+    return QVariantMap{{QStringLiteral("stack"), stack}, {QStringLiteral("current"), currentIndex()}};
+}
+
+void ItemSelectorScreen::restoreState(const QVariant &state) {
+    const QVariantMap m = state.toMap();
+    m_stack.clear();
+    for (const QVariant &v : m.value(QStringLiteral("stack")).toList())
+        m_stack.append(v.toInt());
+    showLevel();
+    resetCurrent(std::clamp(m.value(QStringLiteral("current")).toInt(), 0, std::max(0, count() - 1)));
 }
 
 QJsonObject ItemSelectorScreen::eventContext() const {

@@ -61,7 +61,7 @@ bool Navigator::show(const QString &requested, QString *error) {
     m_history.append(id);
     if (m_history.size() > 32)
         m_history.removeFirst();
-    next->shown();
+    next->enter();
     if (m_handlers)
         m_handlers->connectGUI(next);
     EventLog::record(QStringLiteral("screen_shown"),

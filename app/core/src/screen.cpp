@@ -2,6 +2,7 @@
 #include "quadrobot/core/screen.h"
 
 #include "quadrobot/plugin/eventlog.h"
+#include "quadrobot/plugin/log.h"
 
 #include <QJsonObject>
 
@@ -10,8 +11,29 @@
 
 namespace quadrobot {
 
-Screen::Screen(const ScreenConfig &config, QObject *parent) : QObject(parent), m_config(config) {}
+Screen::Screen(const ScreenConfig &config, QObject *parent) : QObject(parent), m_config(config) {
+    QStringList problems;
+    m_access = std::make_unique<AccessMethods>(this, AccessSettings::fromProperties(
+                                                         config.properties, &problems));
+    for (const QString &p : problems)
+        log::get("core.screens")->warn("{}: screen {}: {}", config.where.toString().toStdString(),
+                                       config.id.toStdString(), p.toStdString());
+    connect(this, &Screen::navigateTo, this, [this] {
+        // Leaving: a running dwell must not select on a screen the patient no longer sees.
+        m_navigated = true;
+        m_access->reset();
+    });
+}
 Screen::~Screen() = default;
+
+void Screen::enter() {
+    shown();
+    m_access->reset();
+}
+
+void Screen::pointerOver(int index, QPointF point) { m_access->pointerOver(index, point); }
+
+int Screen::itemDwellMs(int, int base) const { return base; }
 
 QJsonObject Screen::eventContext() const { return {}; }
 
@@ -37,21 +59,26 @@ void Screen::resetCurrent(int index) {
 }
 
 void Screen::moveForward() {
+    if (m_access->filterForward())
+        return;
     const int n = count();
     if (n > 0)
         setCurrentIndex((m_current + 1) % n);
 }
 
 void Screen::moveBackward() {
+    if (m_access->filterBackward())
+        return;
     const int n = count();
     if (n > 0)
         setCurrentIndex((m_current - 1 + n) % n);
 }
 
 void Screen::selectCurrent() {
-    if (count() <= 0)
+    if (count() <= 0 || m_access->filterSelect())
         return;
     const int index = m_current;
+    const QVariant before = saveState();
     const QString name = itemName(index);
     QJsonObject f = eventContext();
     f.insert(QStringLiteral("screen"), screenId());
@@ -59,7 +86,10 @@ void Screen::selectCurrent() {
     f.insert(QStringLiteral("item"), name);
     EventLog::record(QStringLiteral("item_selected"), f);
     emit itemSelected(index, name);
+    m_navigated = false;
     activate(index);
+    // A selection that opened another screen is undone there (its Back item / Exit), not here.
+    m_access->selectionDone(before, name, !m_navigated);
 }
 
 void Screen::cursorCoordinates(QPointF point) { emit cursorMoved(point); }

@@ -78,6 +78,12 @@ void YesNoScreen::cursorCoordinates(QPointF point) {
         Screen::cursorCoordinates(point);
 }
 
+void YesNoScreen::restoreState(const QVariant &state) {
+    m_answered = false;
+    emit answeredChanged();
+    Screen::restoreState(state);
+}
+
 void YesNoScreen::activate(int index) {
     m_answered = true;
     QJsonObject f = eventContext();

@@ -15,6 +15,8 @@
 
 namespace quadrobot {
 
+class ITextHandler;
+
 /// Builds a whole Quadrobot run from a configuration file: session log, plugins, handlers,
 /// fuser, screens. The executable only adds a QML engine and a window. What went wrong is
 /// kept as user-facing messages (problems(), alert) and never stops the start: a broken
@@ -61,6 +63,8 @@ signals:
 private:
     void addProblem(const QString &message);
     void onDeviceHealth(const QString &id, DeviceHealth health, const QString &message);
+    /// Creates the configured textHandler and gives it to every TextInput screen.
+    void connectTextHandler();
 
     Options m_options;
     AppConfig m_config;
@@ -69,6 +73,7 @@ private:
     std::unique_ptr<PluginCatalog> m_catalog;
     std::unique_ptr<HandlerManager> m_handlers;
     std::unique_ptr<Navigator> m_navigator;
+    std::unique_ptr<ITextHandler> m_textHandler; ///< word prediction; nullptr: none
     QStringList m_problems;
     QMap<QString, QString> m_deviceAlerts; ///< instance id -> message, while unhealthy
 };

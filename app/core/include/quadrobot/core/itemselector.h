@@ -51,6 +51,13 @@ public:
     QString itemName(int index) const override;
     QUrl viewSource() const override;
     void shown() override;
+    /// Row scanning: one scan row per grid row.
+    QList<int> scanRowStarts() const override;
+    /// An item's own dwell="ms" attribute, else the screen's.
+    int itemDwellMs(int index, int base) const override;
+    /// Undo: the opened sub-list path and the current item.
+    QVariant saveState() const override;
+    void restoreState(const QVariant &state) override;
 
     /// The grid size for \a n items: the configured one, or ceil(sqrt(n)) columns.
     static std::pair<int, int> gridFor(int n, int rows, int columns);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "quadrobot/core/accessmethods.h"
 #include "quadrobot/core/config.h"
 
 #include <QObject>
@@ -24,6 +25,8 @@ class Screen : public QObject {
     Q_PROPERTY(int currentIndex READ currentIndex WRITE setCurrentIndex NOTIFY currentIndexChanged)
     Q_PROPERTY(int count READ count NOTIFY countChanged)
     Q_PROPERTY(QString currentName READ currentName NOTIFY currentIndexChanged)
+    /// Dwell, scanning and undo state for the view (AccessMethods).
+    Q_PROPERTY(QObject *access READ accessObject CONSTANT)
 public:
     explicit Screen(const ScreenConfig &config, QObject *parent = nullptr);
     ~Screen() override;
@@ -45,6 +48,22 @@ public:
 
     /// Called when the screen becomes current.
     virtual void shown() {}
+    /// What the Navigator calls: resets the access methods, then shown().
+    void enter();
+
+    AccessMethods *access() const { return m_access.get(); }
+    QObject *accessObject() const { return m_access.get(); }
+    /// The view reports the item under the pointer (-1: none) at \a point (screen pixels):
+    /// it becomes current, and with dwell on it is selected after the dwell time.
+    Q_INVOKABLE void pointerOver(int index, QPointF point);
+
+    /// First index of every scan row, ascending (row/column scanning); empty: no rows.
+    virtual QList<int> scanRowStarts() const { return {}; }
+    /// Dwell time of item \a index in ms given the screen's \a base time.
+    virtual int itemDwellMs(int index, int base) const;
+    /// State before a selection, for undo; restoreState() puts it back.
+    virtual QVariant saveState() const { return currentIndex(); }
+    virtual void restoreState(const QVariant &state) { resetCurrent(state.toInt()); }
 
 public slots:
     virtual void moveForward();
@@ -73,6 +92,8 @@ protected:
 private:
     ScreenConfig m_config;
     int m_current = 0;
+    std::unique_ptr<AccessMethods> m_access;
+    bool m_navigated = false; ///< navigateTo was emitted during the last activate()
 };
 
 /// Screen types by name. Each screen registers itself from its own .cpp file, so a new type

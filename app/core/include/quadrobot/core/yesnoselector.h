@@ -36,6 +36,10 @@ public slots:
     void selectCurrent() override;
     void cursorCoordinates(QPointF point) override;
 
+public:
+    /// Undo of an answer: back to the question.
+    void restoreState(const QVariant &state) override;
+
 signals:
     void questionChanged();
     void answeredChanged();

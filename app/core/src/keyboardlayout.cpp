@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "quadrobot/core/keyboardlayout.h"
+
+namespace quadrobot {
+
+namespace {
+
+// Multi-tap timeouts outside 200 ms .. 10 s are typos: below 200 ms no switch user can tap
+// twice, above 10 s the pending letter would look stuck.
+constexpr int kMinTimeoutMs = 200;
+constexpr int kMaxTimeoutMs = 10000;
+
+std::optional<KeyboardKey::Action> parseAction(const QString &name) {
+    using A = KeyboardKey::Action;
+    if (name.isEmpty() || name == QLatin1String("text"))
+        return A::Text;
+    if (name == QLatin1String("space"))
+        return A::Space;
+    if (name == QLatin1String("delete"))
+        return A::Delete;
+    if (name == QLatin1String("clear"))
+        return A::Clear;
+    if (name == QLatin1String("exit"))
+        return A::Exit;
+    return std::nullopt;
+}
+
+QString defaultLabel(KeyboardKey::Action action) {
+    switch (action) {
+    case KeyboardKey::Action::Space: return QStringLiteral("Space");
+    case KeyboardKey::Action::Delete: return QStringLiteral("Delete");
+    case KeyboardKey::Action::Clear: return QStringLiteral("Clear");
+    case KeyboardKey::Action::Exit: return QStringLiteral("Exit");
+    case KeyboardKey::Action::Text: break;
+    }
+    return {};
+}
+
+} // namespace
+
+QString KeyboardKey::actionName(Action action) {
+    switch (action) {
+    case Action::Text: return QStringLiteral("text");
+    case Action::Space: return QStringLiteral("space");
+    case Action::Delete: return QStringLiteral("delete");
+    case Action::Clear: return QStringLiteral("clear");
+    case Action::Exit: return QStringLiteral("exit");
+    }
+    return {};
+}
+
+LayoutLoadResult loadKeyboardLayout(const QString &path) {
+    LayoutLoadResult r;
+    ConfigError error;
+    auto doc = XmlDocument::load(path, &error);
+    if (!doc) {
+        r.errors.append(error);
+        return r;
+    }
+    const XmlNode &root = *doc->root;
+    auto fail = [&](const XmlNode &at, const QString &message) {
+        r.errors.append({at.where, message});
+    };
+    if (root.name != QLatin1String("layout")) {
+        fail(root, QStringLiteral("expected the root element <layout>, found <%1>").arg(root.name));
+        return r;
+    }
+    KeyboardLayout layout;
+    layout.name = root.attribute(QStringLiteral("name"), QStringLiteral("keyboard"));
+    const QString mt = root.attribute(QStringLiteral("multitap"), QStringLiteral("false"));
+    if (mt != QLatin1String("true") && mt != QLatin1String("false"))
+        fail(root, QStringLiteral("multitap=\"%1\": expected true or false").arg(mt));
+    layout.multitap = mt == QLatin1String("true");
+    if (root.hasAttribute(QStringLiteral("multitapTimeout"))) {
+        bool ok = false;
+        const int t = root.attribute(QStringLiteral("multitapTimeout")).toInt(&ok);
+        if (!ok || t < kMinTimeoutMs || t > kMaxTimeoutMs)
+            fail(root, QStringLiteral("multitapTimeout=\"%1\": expected milliseconds from %2 to %3")
+                           .arg(root.attribute(QStringLiteral("multitapTimeout")))
+                           .arg(kMinTimeoutMs)
+                           .arg(kMaxTimeoutMs));
+        else
+            layout.multitapTimeoutMs = t;
+    }
+    bool hasDelete = false;
+    for (const XmlNode *rowNode : root.elements()) {
+        if (rowNode->name != QLatin1String("row")) {
+            fail(*rowNode, QStringLiteral("<%1> is not known in a layout (expected <row>)")
+                               .arg(rowNode->name));
+            continue;
+        }
+        QList<KeyboardKey> row;
+        for (const XmlNode *k : rowNode->elements()) {
+            if (k->name != QLatin1String("key")) {
+                fail(*k, QStringLiteral("<%1> is not known in a row (expected <key>)").arg(k->name));
+                continue;
+            }
+            KeyboardKey key;
+            key.where = k->where;
+            const auto action = parseAction(k->attribute(QStringLiteral("action")));
+            if (!action) {
+                fail(*k, QStringLiteral("action=\"%1\": expected text, space, delete, clear or exit")
+                             .arg(k->attribute(QStringLiteral("action"))));
+                continue;
+            }
+            key.action = *action;
+            key.chars = k->attribute(QStringLiteral("chars"));
+            if (key.action == KeyboardKey::Action::Text && key.chars.isEmpty()) {
+                fail(*k, QStringLiteral("a text <key> needs chars=\"...\""));
+                continue;
+            }
+            key.label = k->attribute(QStringLiteral("label"));
+            if (key.label.isEmpty())
+                key.label = key.action == KeyboardKey::Action::Text ? key.chars
+                                                                     : defaultLabel(key.action);
+            hasDelete = hasDelete || key.action == KeyboardKey::Action::Delete;
+            row.append(key);
+        }
+        if (!row.isEmpty())
+            layout.rows.append(row);
+    }
+    if (layout.rows.isEmpty())
+        fail(root, QStringLiteral("the layout has no <row> with a <key>"));
+    if (!r.errors.isEmpty())
+        return r;
+    if (!hasDelete) {
+        KeyboardKey del;
+        del.action = KeyboardKey::Action::Delete;
+        del.label = defaultLabel(del.action);
+        del.where = root.where;
+        layout.rows.last().append(del);
+    }
+    r.layout = layout;
+    return r;
+}
+
+} // namespace quadrobot
