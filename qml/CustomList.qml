@@ -62,22 +62,34 @@ Item {
                 width: placed ? model.itemWidth * w : layer.width * 0.2
                 height: placed ? model.itemHeight * h : layer.height / Math.max(1, regions.count) - 6
                 radius: 10
+                z: isCurrent ? 10 : 0 // the current region and its label are drawn on top
                 color: isCurrent ? Qt.rgba(1, 0.83, 0, 0.45) : Qt.rgba(0.35, 0.4, 0.45, 0.22)
                 border.color: isCurrent || scanned ? root.style.highlightColor : "#5b6570"
                 border.width: isCurrent || scanned ? root.style.highlightWidth : 3
+                // Other regions' labels fit inside their region (two lines if needed) so
+                // neighbours never overlap; the current one is large and may overflow.
                 Rectangle {
                     anchors.centerIn: parent
-                    width: Math.min(parent.width + 40, label.implicitWidth + 16)
-                    height: label.implicitHeight + 4
+                    width: label.width + 8
+                    height: label.height + 4
                     radius: 6
                     color: region.isCurrent ? "#101418" : "#cc101418"
                     Text {
                         id: label
                         anchors.centerIn: parent
+                        width: region.isCurrent ? implicitWidth
+                                                : Math.min(implicitWidth, Math.max(40, region.width - 4))
+                        height: region.isCurrent ? implicitHeight
+                                                 : Math.min(implicitHeight, Math.max(24, region.height - 4))
                         text: model.isBack ? "\u2190 " + model.name : model.name
                         color: region.isCurrent ? root.style.highlightColor : "#ffffff"
-                        font.pixelSize: root.style.fontSize * (region.isCurrent ? 0.8 : 0.6)
+                        font.pixelSize: root.style.fontSize * (region.isCurrent ? 0.8 : 0.55)
                         font.bold: true
+                        wrapMode: region.isCurrent ? Text.NoWrap : Text.WordWrap
+                        fontSizeMode: region.isCurrent ? Text.FixedSize : Text.Fit
+                        minimumPixelSize: 12
+                        horizontalAlignment: Text.AlignHCenter
+                        verticalAlignment: Text.AlignVCenter
                     }
                 }
                 DwellRing {
