@@ -172,8 +172,10 @@ Item {
         }
     }
 
+    // Over the prediction row, so the typed text stays readable while the undo is offered.
     UndoBanner {
-        anchors { left: parent.left; right: parent.right; top: parent.top; margins: 8 }
+        anchors { left: parent.left; right: parent.right; verticalCenter: predictionRow.verticalCenter
+                  margins: 8 }
         access: root.access
         fontSize: root.style.fontSize
     }
