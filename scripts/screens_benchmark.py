@@ -5,7 +5,9 @@
 Runs the real quadrobot executable (offscreen) once per access method and task, driven by a
 ScriptedInput device that behaves like the device model below, and computes the number of
 commands and the input time from the JSON-lines event stream (docs/events.md):
-  time = ms of the event that completes the task - ms of the first command_received.
+  time = ms of the event that completes the task - task start, where the task starts when
+  the device starts playing (ms of the first command_received minus its scripted delay: the
+  first scan step, the first gaze move...), the highlight then being on the first item.
 Tasks: select cell 12 of the 4x4 grid (item_selected index 11 on "main"), and type "chest"
 on the T9 keyboard (text_changed with text "chest").
 
@@ -195,7 +197,7 @@ def run(method, task, lines, extra=""):
         events = []
         for f in Path(d).glob("events-*.jsonl"):
             events += [json.loads(l) for l in f.read_text().splitlines() if l]
-    first = next(e["ms"] for e in events if e["type"] == "command_received")
+    first = next(e["ms"] for e in events if e["type"] == "command_received") - int(lines[0].split()[0])
     if task == "cell12":
         done = [e for e in events if e["type"] == "item_selected" and e.get("screen") == "main"]
         ok = bool(done) and done[0]["index"] == 11

@@ -77,8 +77,35 @@ bool Application::start(QString *fatal) {
     connect(m_handlers.get(), &HandlerManager::deviceHealthChanged, this,
             &Application::onDeviceHealth);
     const auto report = m_handlers->loadHandlers(m_config);
-    for (const auto &e : report.errors)
-        addProblem(QStringLiteral("Input %1 is not available: %2").arg(e.instanceId, e.message));
+    // The banner is read by the patient: what cannot be used, in plain words, and what to use
+    // instead. The technical reason (paths, symbols) is in the session log.
+    QStringList working;
+    for (auto *h : m_handlers->handlers())
+        working.append(h->instanceId());
+    for (const auto &e : report.errors) {
+        QString why;
+        switch (e.kind) {
+        case PluginError::Kind::NotFound: why = QStringLiteral("its program is not installed"); break;
+        case PluginError::Kind::LoadFailed: why = QStringLiteral("its program would not load"); break;
+        case PluginError::Kind::ParametersRejected:
+        case PluginError::Kind::FactoryRefused: why = QStringLiteral("its settings are not valid"); break;
+        default: why = QStringLiteral("its program is broken"); break;
+        }
+        const QString instance = e.instanceId.isEmpty() ? e.plugin : e.instanceId;
+        if (e.plugin == m_config.fuser.plugin && e.instanceId == m_config.fuser.id) {
+            addProblem(QStringLiteral("The device combiner %1 cannot be used: %2. Every device "
+                                      "still works; their commands are passed on directly.")
+                           .arg(e.plugin, why));
+            continue;
+        }
+        addProblem(working.isEmpty()
+                       ? QStringLiteral("%1 cannot be used: %2. Please call the caregiver "
+                                        "(details in the session log).")
+                             .arg(instance, why)
+                       : QStringLiteral("%1 cannot be used: %2. Use %3 instead (details in the "
+                                        "session log).")
+                             .arg(instance, why, working.join(QStringLiteral(", "))));
+    }
     for (const auto &w : report.warnings)
         log->warn("{}", w.toStdString());
     if (m_handlers->handlers().isEmpty())
