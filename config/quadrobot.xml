@@ -21,6 +21,9 @@
     <screens start="main">
         <screen id="main" type="ItemSelector" list="lists/main.xml"/>
         <screen id="confirm" type="YesNoSelector" questions="Is that what you want?" next="main"/>
+        <screen id="body" type="CustomList" list="lists/bodymap.xml"/>
+        <screen id="keyboard" type="TextInput" layout="layouts/t9.xml" exit="main"
+                deleteAfterLastKey="false" undoCommand="moveBackward" undoWindow="3000"/>
         <screen id="yesno" type="YesNoSelector"
                 questions="Are you in pain?|Are you thirsty?|Are you comfortable?"/>
     </screens>
