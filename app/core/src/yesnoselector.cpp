@@ -85,6 +85,9 @@ void YesNoScreen::restoreState(const QVariant &state) {
 }
 
 void YesNoScreen::activate(int index) {
+    // The answer stays until a discrete command (thesis 3.5.12); a gaze still resting on the
+    // half must not dismiss it by dwelling again.
+    access()->cancelDwell();
     m_answered = true;
     QJsonObject f = eventContext();
     f.insert(QStringLiteral("screen"), screenId());

@@ -5,6 +5,7 @@
 #include "quadrobot/core/itemselector.h"
 #include "quadrobot/core/keyboardlayout.h"
 #include "quadrobot/core/textinput.h"
+#include "quadrobot/core/yesnoselector.h"
 
 #include "qt_test_env.h"
 #include "quadrobot/plugin/eventlog.h"
@@ -133,6 +134,19 @@ TEST(Dwell, DestructiveKeysNeedALongerDwell) {
     QTest::qWait(450);
     EXPECT_EQ(selected.count(), 0) << "Clear is not selected after the letter dwell time";
     ASSERT_TRUE(testing_env::waitFor([&] { return selected.count() == 1; }, 2000));
+}
+
+TEST(Dwell, AYesNoAnswerStaysWhileTheGazeRestsOnIt) {
+    testing_env::ensureApp();
+    YesNoScreen s(config("YesNoSelector", {{"dwell", "300"}}));
+    s.enter();
+    s.pointerOver(1, QPointF(900, 400));
+    ASSERT_TRUE(testing_env::waitFor([&] { return s.answered(); }, 2000));
+    EXPECT_EQ(s.answer(), "No");
+    QTest::qWait(700); // two more dwell times
+    EXPECT_TRUE(s.answered()) << "the caregiver must be able to read the answer";
+    s.moveForward();
+    EXPECT_FALSE(s.answered());
 }
 
 TEST(Scanning, RowScanningReachesCellTwelveInSevenCommands) {

@@ -71,6 +71,8 @@ public:
     void pointerOver(int index, QPointF point);
     /// Screen became current: fresh scan, no dwell, no undo.
     void reset();
+    /// Ends a running dwell (the screen shows something that must not be dwelt on again).
+    void cancelDwell() { stopDwell(); }
 
 signals:
     void dwellChanged();
