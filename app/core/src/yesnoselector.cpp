@@ -78,7 +78,16 @@ void YesNoScreen::cursorCoordinates(QPointF point) {
         Screen::cursorCoordinates(point);
 }
 
+void YesNoScreen::restoreState(const QVariant &state) {
+    m_answered = false;
+    emit answeredChanged();
+    Screen::restoreState(state);
+}
+
 void YesNoScreen::activate(int index) {
+    // The answer stays until a discrete command (thesis 3.5.12); a gaze still resting on the
+    // half must not dismiss it by dwelling again.
+    access()->cancelDwell();
     m_answered = true;
     QJsonObject f = eventContext();
     f.insert(QStringLiteral("screen"), screenId());
