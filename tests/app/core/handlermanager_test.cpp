@@ -92,6 +92,9 @@ TEST_F(HandlerManagerTest, TwoInstancesOfOneTypeBothReachTheScreenThroughOneFuse
     EXPECT_EQ(capture.count("command_received", "left"), 2);
     EXPECT_EQ(capture.count("command_received", "right"), 2);
     EXPECT_EQ(capture.count("command_forwarded"), 4);
+    // Each handler's health change is one device_health event naming the instance.
+    EXPECT_EQ(capture.count("device_health", "left"), 1);
+    EXPECT_EQ(capture.count("device_health", "right"), 1);
 }
 
 TEST_F(HandlerManagerTest, ConnectGuiMovesTheFuserToTheNewScreen) {

@@ -263,29 +263,23 @@ TEST_F(MindWaveHandlerTest, RandomBytesThroughThePortNeverProduceCommands) {
     EXPECT_TRUE(rec.commands.empty());
 }
 
-TEST_F(MindWaveHandlerTest, HealthChangesReachTheEventStream) {
-    std::vector<QJsonObject> events;
-    const int id = quadrobot::EventLog::addObserver([&](const QJsonObject &e) {
-        if (e.value(QStringLiteral("type")).toString() == QStringLiteral("device_health"))
-            events.push_back(e);
-    });
+TEST_F(MindWaveHandlerTest, HealthChangesAreReportedWithAHumanMessage) {
+    // The HandlerManager turns every healthChanged() into a device_health event and the
+    // alert banner (tests/app/core/handlermanager_test.cpp); here: what the handler says.
+    std::vector<std::pair<DeviceHealth, QString>> changes;
     {
         MindWaveHandler handler(fastParams(m_pty.slavePath()));
         handler.setInstanceId(QStringLiteral("eeg1"));
+        QObject::connect(&handler, &quadrobot::IControlHandler::healthChanged,
+                         [&](DeviceHealth h, const QString &m) { changes.emplace_back(h, m); });
         handler.start();
         m_pty.write(eSensePacket(0, 20, 20) + eSensePacket(120, 20, 20));
         waitUntil([&] { return handler.health() == DeviceHealth::PoorSignal; });
     }
-    quadrobot::EventLog::removeObserver(id);
-    ASSERT_GE(events.size(), 3u);
-    const QJsonObject last = events.back();
-    EXPECT_EQ(last.value(QStringLiteral("device")).toString(), QStringLiteral("MindWave"));
-    EXPECT_EQ(last.value(QStringLiteral("instance")).toString(), QStringLiteral("eeg1"));
-    EXPECT_EQ(last.value(QStringLiteral("health")).toString(), QStringLiteral("poor_signal"));
-    EXPECT_EQ(last.value(QStringLiteral("message")).toString(),
-              QStringLiteral("MindWave headset: poor signal — keep still"));
-    EXPECT_EQ(events[events.size() - 2].value(QStringLiteral("health")).toString(),
-              QStringLiteral("connected"));
+    ASSERT_GE(changes.size(), 2u);
+    EXPECT_EQ(changes.back().first, DeviceHealth::PoorSignal);
+    EXPECT_EQ(changes.back().second, QStringLiteral("MindWave headset: poor signal — keep still"));
+    EXPECT_EQ(changes[changes.size() - 2].first, DeviceHealth::Connected);
 }
 
 TEST_F(MindWaveHandlerTest, SilenceFromTheStartIsUnavailableNotLost) {
