@@ -22,7 +22,13 @@ int main(int argc, char *argv[]) {
     if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
         qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
-    QGuiApplication app(argc, argv);
+    // Qt's own command line takes "-plugin" (and "--plugin") for platform plugins, which is
+    // our main option: the application sees only the program name, the parser the rest.
+    QStringList arguments;
+    for (int i = 0; i < argc; ++i)
+        arguments.append(QString::fromLocal8Bit(argv[i]));
+    int qtArgc = 1;
+    QGuiApplication app(qtArgc, argv);
     QGuiApplication::setApplicationName(QStringLiteral("quadrobot-probe"));
     QGuiApplication::setApplicationVersion(QStringLiteral(QUADROBOT_VERSION));
 
@@ -52,7 +58,7 @@ int main(int argc, char *argv[]) {
                                      QStringLiteral("List the installed plugins and their "
                                                     "parameters as JSON, then exit."));
     parser.addOptions({configOpt, pluginOpt, idOpt, paramOpt, fuserOpt, durationOpt, listOpt});
-    parser.process(app);
+    parser.process(arguments);
 
     quadrobot::PluginCatalog catalog;
     catalog.scan();

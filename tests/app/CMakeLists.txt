@@ -2,3 +2,4 @@
 add_subdirectory(core)
 add_subdirectory(e2e)
 add_subdirectory(report)
+add_subdirectory(probe)
