@@ -1,0 +1,239 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// object_eval: runs the tabletop pipeline (thesis 4.1.2) on labelled scenes (mOSD: per-point
+// `label`, 0 NaN, 1-9 table, 20.. objects, one label per geometrically disjoint segment) and
+// prints, per scene and overall, objects found vs labelled, over/under-segmentation, spurious
+// clusters, point precision/recall of matched objects and the time per stage.
+//
+//   object_eval --data DIR [--repeat N] [--min-points N] [--decimation N] [--tolerance M]
+//               [--concave DEG] [--objects]
+//   object_eval --scene FILE.pcd            (unlabelled: lists what was found)
+#include "quadrobot/vision/rgbd_source.h"
+#include "quadrobot/vision/tabletop_detector.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+using namespace quadrobot::vision;
+
+namespace {
+
+struct SceneScore {
+    int labelled = 0;  ///< object segments in the ground truth
+    int found = 0;     ///< segments that are the majority of one cluster covering >= 50 %
+    int over = 0;      ///< segments split into two or more clusters
+    int under = 0;     ///< clusters holding >= 50 % of two or more segments
+    int clusters = 0;
+    int spurious = 0;  ///< clusters mostly table / unlabelled, or no label >= 50 % of them
+    double precisionSum = 0;
+    double recallSum = 0;
+    StageTimings time; ///< mean over repeats
+};
+
+SceneScore score(const RgbdFrame &frame, const DetectionResult &r) {
+    SceneScore s;
+    std::map<std::uint32_t, int> segmentSize;
+    for (const auto &p : frame.points)
+        if (p.label >= 20)
+            ++segmentSize[p.label];
+    s.labelled = int(segmentSize.size());
+    s.clusters = int(r.clusters.size());
+    // overlap[c][label]
+    std::vector<std::map<std::uint32_t, int>> overlap(r.clusters.size());
+    std::map<std::uint32_t, int> majorityClusters; // label -> clusters where it is majority
+    for (std::size_t c = 0; c < r.clusters.size(); ++c) {
+        for (int i : r.clusters[c])
+            ++overlap[c][frame.points[std::size_t(i)].label];
+        const auto &votes = overlap[c];
+        const auto top = std::max_element(votes.begin(), votes.end(), [](auto &a, auto &b) {
+            return a.second < b.second;
+        });
+        const int size = int(r.clusters[c].size());
+        if (top->first < 20 || 2 * top->second < size)
+            ++s.spurious;
+        else
+            ++majorityClusters[top->first];
+        int heldSegments = 0;
+        for (const auto &[label, n] : votes)
+            if (label >= 20 && 2 * n >= segmentSize[label])
+                ++heldSegments;
+        if (heldSegments >= 2)
+            ++s.under;
+    }
+    for (const auto &[label, size] : segmentSize) {
+        if (majorityClusters[label] >= 2)
+            ++s.over;
+        // The best cluster for this segment: the one with the most of its points.
+        int best = -1;
+        int bestN = 0;
+        for (std::size_t c = 0; c < overlap.size(); ++c) {
+            const auto it = overlap[c].find(label);
+            if (it != overlap[c].end() && it->second > bestN) {
+                bestN = it->second;
+                best = int(c);
+            }
+        }
+        if (best < 0)
+            continue;
+        const int csize = int(r.clusters[std::size_t(best)].size());
+        if (2 * bestN >= size && 2 * bestN >= csize) {
+            ++s.found;
+            s.precisionSum += double(bestN) / csize;
+            s.recallSum += double(bestN) / size;
+        }
+    }
+    return s;
+}
+
+void addTimes(StageTimings &a, const StageTimings &b, double w) {
+    a.convert += w * b.convert;
+    a.plane += w * b.plane;
+    a.prism += w * b.prism;
+    a.cluster += w * b.cluster;
+    a.classify += w * b.classify;
+    a.shapes += w * b.shapes;
+    a.total += w * b.total;
+}
+
+int usage() {
+    std::fprintf(stderr, "usage: object_eval --data DIR [--repeat N] [--min-points N] "
+                         "[--decimation N] [--tolerance M] [--concave DEG] [--objects]\n"
+                         "       object_eval --scene FILE.pcd\n");
+    return 2;
+}
+
+void printObjects(const DetectionResult &r) {
+    for (const auto &o : r.objects)
+        std::printf("    %-8s pos (%.3f %.3f %.3f) m  size %.3f x %.3f x %.3f m  r %.3f  "
+                    "fit %.2f  rgb %d %d %d  %zu pts\n",
+                    o.className.c_str(), double(o.position.x()), double(o.position.y()),
+                    double(o.position.z()), double(o.size.x()), double(o.size.y()),
+                    double(o.size.z()), double(o.radius), double(o.fitInlierRatio), o.colour[0],
+                    o.colour[1], o.colour[2], o.pointIndices.size());
+}
+
+} // namespace
+
+int main(int argc, char **argv) {
+    std::string data;
+    std::string scene;
+    int repeat = 5;
+    bool listObjects = false;
+    TabletopDetector::Params params;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto next = [&]() -> const char * { return i + 1 < argc ? argv[++i] : nullptr; };
+        const char *v = nullptr;
+        if (a == "--data" && (v = next()))
+            data = v;
+        else if (a == "--scene" && (v = next()))
+            scene = v;
+        else if (a == "--repeat" && (v = next()))
+            repeat = std::max(1, std::atoi(v));
+        else if (a == "--min-points" && (v = next()))
+            params.minClusterPoints = std::atoi(v);
+        else if (a == "--decimation" && (v = next()))
+            params.planeDecimation = std::atoi(v);
+        else if (a == "--tolerance" && (v = next()))
+            params.clusterTolerance = float(std::atof(v));
+        else if (a == "--concave" && (v = next()))
+            params.concaveAngleDeg = float(std::atof(v));
+        else if (a == "--objects")
+            listObjects = true;
+        else
+            return usage();
+    }
+    if (data.empty() == scene.empty())
+        return usage();
+
+    TabletopDetector detector(params);
+    if (!scene.empty()) {
+        std::string error;
+        const auto frame = loadPcd(scene, &error);
+        if (!frame) {
+            std::fprintf(stderr, "object_eval: %s\n", error.c_str());
+            return 1;
+        }
+        const auto r = detector.detect(*frame);
+        if (!r.ok) {
+            std::fprintf(stderr, "object_eval: %s\n", r.error.c_str());
+            return 1;
+        }
+        std::printf("%s: %zu objects, %.1f ms\n", scene.c_str(), r.objects.size(),
+                    r.timings.total);
+        printObjects(r);
+        return 0;
+    }
+
+    std::vector<std::filesystem::path> files;
+    std::error_code ec;
+    for (const auto &e : std::filesystem::directory_iterator(data, ec))
+        if (e.path().extension() == ".pcd")
+            files.push_back(e.path());
+    if (ec || files.empty()) {
+        std::fprintf(stderr, "object_eval: %s: no .pcd scenes\n", data.c_str());
+        return 1;
+    }
+    std::sort(files.begin(), files.end());
+
+    std::printf("scene     | labelled | found | over | under | clusters | spurious | "
+                "precision | recall | conv  plane prism clust shape | total ms\n");
+    SceneScore all;
+    int failed = 0;
+    for (const auto &f : files) {
+        std::string error;
+        const auto frame = loadPcd(f, &error);
+        if (!frame) {
+            std::fprintf(stderr, "object_eval: %s\n", error.c_str());
+            ++failed;
+            continue;
+        }
+        DetectionResult r;
+        StageTimings mean;
+        for (int k = 0; k < repeat; ++k) { // timing excludes file I/O
+            r = detector.detect(*frame);
+            addTimes(mean, r.timings, 1.0 / repeat);
+        }
+        if (!r.ok) {
+            std::fprintf(stderr, "object_eval: %s\n", r.error.c_str());
+            ++failed;
+            continue;
+        }
+        SceneScore s = score(*frame, r);
+        s.time = mean;
+        std::printf("%-9s | %8d | %5d | %4d | %5d | %8d | %8d | %9.3f | %6.3f | %5.1f %5.1f "
+                    "%5.1f %5.1f %5.1f | %8.1f\n",
+                    f.stem().c_str(), s.labelled, s.found, s.over, s.under, s.clusters,
+                    s.spurious, s.found ? s.precisionSum / s.found : 0.0,
+                    s.found ? s.recallSum / s.found : 0.0, mean.convert, mean.plane, mean.prism,
+                    mean.cluster, mean.shapes, mean.total);
+        if (listObjects)
+            printObjects(r);
+        all.labelled += s.labelled;
+        all.found += s.found;
+        all.over += s.over;
+        all.under += s.under;
+        all.clusters += s.clusters;
+        all.spurious += s.spurious;
+        all.precisionSum += s.precisionSum;
+        all.recallSum += s.recallSum;
+        addTimes(all.time, mean, 1.0 / double(files.size()));
+    }
+    const double foundPct = all.labelled ? 100.0 * all.found / all.labelled : 0.0;
+    const double spuriousPct = all.clusters ? 100.0 * all.spurious / all.clusters : 0.0;
+    std::printf("overall   | %8d | %5d | %4d | %5d | %8d | %8d | %9.3f | %6.3f | %5.1f %5.1f "
+                "%5.1f %5.1f %5.1f | %8.1f\n",
+                all.labelled, all.found, all.over, all.under, all.clusters, all.spurious,
+                all.found ? all.precisionSum / all.found : 0.0,
+                all.found ? all.recallSum / all.found : 0.0, all.time.convert, all.time.plane,
+                all.time.prism, all.time.cluster, all.time.shapes, all.time.total);
+    std::printf("found as own cluster: %.1f %% (target >= 90 %%), spurious clusters: %.1f %% "
+                "(target <= 5 %%), %.1f fps (target >= 10)\n",
+                foundPct, spuriousPct, all.time.total > 0 ? 1000.0 / all.time.total : 0.0);
+    std::printf("classification: no CAD model of the OSD objects; see docs/objects.md\n");
+    return failed ? 1 : 0;
+}
