@@ -1,0 +1,232 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "objecthandler.h"
+
+#include "quadrobot/plugin/eventlog.h"
+#include "quadrobot/plugin/log.h"
+
+#include <QDir>
+#include <QJsonObject>
+
+#include <algorithm>
+
+namespace quadrobot::plugins {
+
+namespace {
+
+auto logger() { return log::get("plugins.objecthandler"); }
+
+/// Largest side of a list thumbnail, px: enough for a grid cell seen across a room, small
+/// enough that a data: URL per object per frame stays a few kB.
+constexpr int kThumbnailSide = 160;
+
+QImage thumbnail(const vision::RgbdFrame &frame, const vision::DetectedObject &o) {
+    if (!frame.isOrganised() || o.pointIndices.empty())
+        return {};
+    int u0 = frame.width, v0 = frame.height, u1 = -1, v1 = -1;
+    for (int i : o.pointIndices) {
+        const int u = i % frame.width, v = i / frame.width;
+        u0 = std::min(u0, u);
+        v0 = std::min(v0, v);
+        u1 = std::max(u1, u);
+        v1 = std::max(v1, v);
+    }
+    QImage img(u1 - u0 + 1, v1 - v0 + 1, QImage::Format_RGB888);
+    for (int v = v0; v <= v1; ++v)
+        for (int u = u0; u <= u1; ++u) {
+            const auto &p = frame.points[std::size_t(v * frame.width + u)];
+            img.setPixelColor(u - u0, v - v0, QColor(p.r, p.g, p.b));
+        }
+    if (img.width() > kThumbnailSide || img.height() > kThumbnailSide)
+        img = img.scaled(kThumbnailSide, kThumbnailSide, Qt::KeepAspectRatio,
+                         Qt::SmoothTransformation);
+    return img;
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------- worker
+
+ObjectPipelineWorker::ObjectPipelineWorker(std::unique_ptr<vision::RgbdSource> source,
+                                           vision::TabletopDetector::Params detectorParams,
+                                           std::vector<vision::ObjectModel> models,
+                                           int periodMs)
+    : m_source(std::move(source)), m_detector(detectorParams), m_periodMs(periodMs) {
+    for (const auto &m : models)
+        m_detector.addModel(m);
+}
+
+ObjectPipelineWorker::~ObjectPipelineWorker() = default;
+
+void ObjectPipelineWorker::begin() {
+    m_timer = new QTimer(this);
+    m_timer->setSingleShot(true);
+    connect(m_timer, &QTimer::timeout, this, &ObjectPipelineWorker::step);
+    m_timer->start(0);
+}
+
+void ObjectPipelineWorker::halt() {
+    m_stopped = true;
+    if (m_timer)
+        m_timer->stop();
+}
+
+void ObjectPipelineWorker::step() {
+    if (m_stopped)
+        return;
+    ObjectFrame out;
+    std::string error;
+    auto frame = m_source->grab(&error);
+    if (!frame) {
+        out.error = QString::fromStdString(error);
+        out.endOfSource = error == "end of sequence";
+        emit frameDone(out);
+        if (!out.endOfSource) // a broken file may be replaced; retry at a slow pace
+            m_timer->start(std::max(m_periodMs, 1000));
+        return;
+    }
+    out.timestamp = frame->timestamp;
+    vision::DetectionResult r = m_detector.detect(*frame);
+    out.timings = r.timings;
+    out.ok = r.ok;
+    // A failed frame counts as "nothing seen": the tracker keeps the previous objects for a
+    // few frames (a glitch) and then clears them deliberately (the table went away).
+    std::vector<vision::DetectedObject> seen = r.ok ? std::move(r.objects)
+                                                    : std::vector<vision::DetectedObject>{};
+    if (!r.ok)
+        out.error = QString::fromStdString(r.error);
+    const auto tracked = m_tracker.update(seen);
+    for (const auto &o : tracked) {
+        ObjectEntry e{o, {}};
+        // Only objects seen in this frame have pixels in it; coasting ones keep no picture
+        // here and the model keeps the last one (see ObjectHandler::onFrame).
+        const bool inFrame = std::any_of(seen.begin(), seen.end(),
+                                         [&](const auto &s) { return s.id == o.id; });
+        if (inFrame)
+            e.thumbnail = thumbnail(*frame, o);
+        e.object.pointIndices.clear(); // the GUI thread needs no per-point data
+        e.object.pointIndices.shrink_to_fit();
+        out.objects.push_back(std::move(e));
+    }
+    emit frameDone(out);
+    m_timer->start(m_periodMs);
+}
+
+// ---------------------------------------------------------------------------- handler
+
+ObjectHandler::ObjectHandler(Params params, QObject *parent)
+    : IControlHandler(parent), m_params(std::move(params)) {
+    qRegisterMetaType<quadrobot::plugins::ObjectFrame>();
+    m_thread.setObjectName(QStringLiteral("objecthandler"));
+}
+
+ObjectHandler::~ObjectHandler() { stop(); }
+
+void ObjectHandler::start() {
+    if (m_worker)
+        return;
+    std::string error;
+    auto source = vision::openRgbdSource(m_params.source.toStdString(), m_params.loop, &error);
+    if (!source) {
+        m_lastError = QString::fromStdString(error);
+        logger()->error("{}: {}", instanceId().toStdString(), error);
+        setHealth(DeviceHealth::Unavailable, m_lastError);
+        emit lastErrorChanged(m_lastError);
+        return;
+    }
+    std::vector<vision::ObjectModel> models;
+    if (!m_params.modelFolder.isEmpty()) {
+        const QDir dir(m_params.modelFolder);
+        if (!dir.exists())
+            logger()->warn("{}: model folder {} does not exist; shapes only",
+                           instanceId().toStdString(), m_params.modelFolder.toStdString());
+        for (const QString &f : dir.entryList({QStringLiteral("*.pcd"), QStringLiteral("*.obj")},
+                                              QDir::Files, QDir::Name)) {
+            std::string why;
+            auto m = vision::loadObjectModel(dir.filePath(f).toStdString(), &why);
+            if (m)
+                models.push_back(std::move(*m));
+            else // a bad model costs that model only
+                logger()->warn("{}: {}", instanceId().toStdString(), why);
+        }
+    }
+    logger()->info("{}: {} with {} models", instanceId().toStdString(), source->describe(),
+                   models.size());
+    m_worker = new ObjectPipelineWorker(std::move(source), m_params.detector, std::move(models),
+                                        m_params.periodMs);
+    m_worker->moveToThread(&m_thread);
+    connect(&m_thread, &QThread::started, m_worker, &ObjectPipelineWorker::begin);
+    connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
+    connect(m_worker, &ObjectPipelineWorker::frameDone, this, &ObjectHandler::onFrame,
+            Qt::QueuedConnection);
+    m_thread.start();
+}
+
+void ObjectHandler::stop() {
+    if (!m_worker)
+        return;
+    QMetaObject::invokeMethod(m_worker, &ObjectPipelineWorker::halt, Qt::QueuedConnection);
+    m_thread.quit();
+    m_thread.wait();
+    m_worker = nullptr; // deleted by deleteLater on thread finish
+}
+
+void ObjectHandler::onFrame(const ObjectFrame &frame) {
+    ++m_frames;
+    if (frame.timings.total > 0) // frames that reached the detector
+        m_lastTimings = frame.timings;
+    if (frame.endOfSource) {
+        // A finished recording: the last list stays, the handler says why nothing changes.
+        setHealth(DeviceHealth::Connected, QStringLiteral("end of recording"));
+        return;
+    }
+    if (frame.ok) {
+        setHealth(DeviceHealth::Connected, {});
+    } else {
+        setHealth(DeviceHealth::PoorSignal, frame.error);
+        if (frame.error != m_lastError)
+            logger()->warn("{}: {}", instanceId().toStdString(), frame.error.toStdString());
+    }
+    if (frame.error != m_lastError) {
+        m_lastError = frame.error;
+        emit lastErrorChanged(m_lastError);
+    }
+    if (frame.objects.empty() && frame.timestamp == 0 && !frame.ok)
+        return; // no frame at all (unreadable file): keep the list as it is
+    std::vector<ObjectEntry> entries = frame.objects;
+    for (auto &e : entries) // coasting objects keep the picture they had
+        if (e.thumbnail.isNull())
+            if (const auto *old = m_model.entry(m_model.rowOf(e.object.id)))
+                e.thumbnail = old->thumbnail;
+    m_model.update(std::move(entries));
+    emit objectsUpdated(m_model.rowCount());
+}
+
+bool ObjectHandler::selectObject(int row) {
+    const QVariantMap object = m_model.get(row);
+    if (object.isEmpty()) {
+        logger()->warn("{}: selection of row {} of {} ignored", instanceId().toStdString(), row,
+                       m_model.rowCount());
+        return false;
+    }
+    m_selected = object;
+    const QVector3D pose = object.value(QStringLiteral("pose")).value<QVector3D>();
+    const QVector3D size = object.value(QStringLiteral("size")).value<QVector3D>();
+    EventLog::record(QStringLiteral("object_selected"),
+                     {{QStringLiteral("handler"), instanceId()},
+                      {QStringLiteral("id"), object.value(QStringLiteral("id")).toInt()},
+                      {QStringLiteral("name"), object.value(QStringLiteral("name")).toString()},
+                      {QStringLiteral("x"), double(pose.x())},
+                      {QStringLiteral("y"), double(pose.y())},
+                      {QStringLiteral("z"), double(pose.z())},
+                      {QStringLiteral("sx"), double(size.x())},
+                      {QStringLiteral("sy"), double(size.y())},
+                      {QStringLiteral("sz"), double(size.z())}});
+    logger()->info("{}: selected object {} ({}) at ({:.3f}, {:.3f}, {:.3f}) m",
+                   instanceId().toStdString(), object.value(QStringLiteral("id")).toInt(),
+                   object.value(QStringLiteral("name")).toString().toStdString(),
+                   double(pose.x()), double(pose.y()), double(pose.z()));
+    emit objectSelected(m_selected);
+    return true;
+}
+
+} // namespace quadrobot::plugins

@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "objectlistmodel.h"
+
+#include "quadrobot/plugin/icontrolhandler.h"
+#include "quadrobot/vision/object_tracker.h"
+#include "quadrobot/vision/rgbd_source.h"
+#include "quadrobot/vision/tabletop_detector.h"
+
+#include <QElapsedTimer>
+#include <QThread>
+#include <QTimer>
+#include <QVariantMap>
+
+#include <memory>
+
+namespace quadrobot::plugins {
+
+/// What the worker hands to the GUI thread after each frame.
+struct ObjectFrame {
+    bool ok = false;
+    QString error;                   ///< why the frame gave no detection (ok == false)
+    double timestamp = 0;            ///< frame time, s
+    std::vector<ObjectEntry> objects; ///< tracked objects (ids stable across frames)
+    vision::StageTimings timings;
+    bool endOfSource = false;
+};
+
+/// Runs source -> TabletopDetector -> ObjectTracker on its own thread (thesis 3.5.9: "the
+/// list is updated dynamically each time a new camera image has been processed"). The next
+/// frame is grabbed only when the previous one is done, so a slow frame delays the list but
+/// never queues work or blocks the GUI.
+class ObjectPipelineWorker : public QObject {
+    Q_OBJECT
+public:
+    ObjectPipelineWorker(std::unique_ptr<vision::RgbdSource> source,
+                         vision::TabletopDetector::Params detectorParams,
+                         std::vector<vision::ObjectModel> models, int periodMs);
+    ~ObjectPipelineWorker() override;
+
+public slots:
+    void begin();
+    void halt();
+
+signals:
+    void frameDone(quadrobot::plugins::ObjectFrame frame);
+
+private:
+    void step();
+
+    std::unique_ptr<vision::RgbdSource> m_source;
+    vision::TabletopDetector m_detector;
+    vision::ObjectTracker m_tracker;
+    int m_periodMs;
+    QTimer *m_timer = nullptr;
+    bool m_stopped = false;
+};
+
+/// The ObjectHandler component (thesis 3.5.9). A controlHandler-kind plugin so that the
+/// existing PluginCatalog / HandlerManager create, configure and start it like any device;
+/// it emits no navigation commands itself. Screens get the list model through the
+/// `objects` property (HandlerManager::handler(id)->property("objects")); selecting a row
+/// logs an `object_selected` event and emits objectSelected() for the caregiver view and
+/// external systems (a robotic arm controller).
+class ObjectHandler : public IControlHandler {
+    Q_OBJECT
+    Q_PROPERTY(QAbstractItemModel *objects READ objects CONSTANT)
+    Q_PROPERTY(QVariantMap selectedObject READ selectedObject NOTIFY objectSelected)
+    Q_PROPERTY(QString lastError READ lastError NOTIFY lastErrorChanged)
+public:
+    struct Params {
+        QString source;          ///< .pcd file (repeated) or folder of .pcd frames
+        bool loop = true;        ///< replay a sequence forever
+        int periodMs = 100;      ///< wait between frames (10 fps camera rate)
+        QString modelFolder;     ///< CAD models (.pcd / .obj); empty: shapes only
+        vision::TabletopDetector::Params detector;
+    };
+
+    explicit ObjectHandler(Params params, QObject *parent = nullptr);
+    ~ObjectHandler() override;
+
+    void start() override;
+    /// Stops the worker thread and waits for it (also done by the destructor).
+    void stop();
+
+    QAbstractItemModel *objects() { return &m_model; }
+    ObjectListModel &model() { return m_model; }
+    QVariantMap selectedObject() const { return m_selected; }
+    QString lastError() const { return m_lastError; }
+    int framesProcessed() const { return m_frames; }
+    const vision::StageTimings &lastTimings() const { return m_lastTimings; }
+
+    /// Selects the object in \a row of the model: logs it and publishes it.
+    Q_INVOKABLE bool selectObject(int row);
+
+signals:
+    void objectSelected(const QVariantMap &object);
+    void objectsUpdated(int count);
+    void lastErrorChanged(const QString &error);
+
+private:
+    void onFrame(const ObjectFrame &frame);
+
+    Params m_params;
+    ObjectListModel m_model;
+    QThread m_thread;
+    ObjectPipelineWorker *m_worker = nullptr;
+    QVariantMap m_selected;
+    QString m_lastError;
+    int m_frames = 0;
+    vision::StageTimings m_lastTimings;
+};
+
+} // namespace quadrobot::plugins
+
+Q_DECLARE_METATYPE(quadrobot::plugins::ObjectFrame)

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "quadrobot/vision/tabletop_detector.h"
+
+#include <QAbstractListModel>
+#include <QImage>
+#include <QVector3D>
+
+#include <vector>
+
+namespace quadrobot::plugins {
+
+/// One row of the object list: a tracked object plus a small picture of it.
+struct ObjectEntry {
+    vision::DetectedObject object;
+    QImage thumbnail; ///< the object's pixels cut from the colour image (may be null)
+};
+
+/// The current tabletop objects for the ObjectSelector screen (thesis 3.5.14) and the
+/// caregiver view. Rows are keyed by track id: an update changes rows in place, removes
+/// rows whose object is gone and appends new ones, so the patient's current row stays on
+/// the same object while the list refreshes at camera rate.
+///
+/// Roles (QML names): id (int), name (class or shape, QString), shape (QString),
+/// image (data: URL of the thumbnail, or ""), pose (QVector3D, m, camera frame: x right,
+/// y down, z forward), x, y, z (double, m), size (QVector3D, m), radius (double, m),
+/// colour (QColor), fit (double 0..1).
+class ObjectListModel : public QAbstractListModel {
+    Q_OBJECT
+    Q_PROPERTY(int count READ rowCount NOTIFY countChanged)
+public:
+    enum Role {
+        IdRole = Qt::UserRole + 1,
+        NameRole,
+        ShapeRole,
+        ImageRole,
+        PoseRole,
+        XRole,
+        YRole,
+        ZRole,
+        SizeRole,
+        RadiusRole,
+        ColourRole,
+        FitRole,
+    };
+
+    explicit ObjectListModel(QObject *parent = nullptr);
+
+    int rowCount(const QModelIndex &parent = {}) const override;
+    QVariant data(const QModelIndex &index, int role) const override;
+    QHash<int, QByteArray> roleNames() const override;
+
+    /// Replaces the list by \a entries (matched to rows by id; see class comment).
+    void update(std::vector<ObjectEntry> entries);
+    void clear();
+
+    /// Row of track \a id, or -1.
+    int rowOf(int id) const;
+    const ObjectEntry *entry(int row) const;
+    /// The row as a map with the role names as keys (for logs and external systems).
+    Q_INVOKABLE QVariantMap get(int row) const;
+
+signals:
+    void countChanged();
+
+private:
+    std::vector<ObjectEntry> m_rows;
+};
+
+} // namespace quadrobot::plugins

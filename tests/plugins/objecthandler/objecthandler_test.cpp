@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "objecthandler.h"
+#include "objectlistmodel.h"
+
+#include "quadrobot/plugin/eventlog.h"
+#include "quadrobot/vision/rgbd_source.h"
+
+#include "../../vision/objects/synthetic_scene.h"
+
+#include <QAbstractItemModelTester>
+#include <QColor>
+#include <QCoreApplication>
+#include <QGuiApplication>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QVector3D>
+
+#include <gtest/gtest.h>
+
+using namespace quadrobot;
+using namespace quadrobot::plugins;
+using quadrobot::vision::testing::SyntheticScene;
+
+namespace {
+
+void ensureApp() {
+    static int argc = 1;
+    static char name[] = "objecthandler_test";
+    static char *argv[] = {name, nullptr};
+    if (!QCoreApplication::instance())
+        new QGuiApplication(argc, argv);
+}
+
+ObjectEntry entry(int id, vision::ObjectShape shape, float x) {
+    ObjectEntry e;
+    e.object.id = id;
+    e.object.shape = shape;
+    e.object.className = vision::shapeName(shape);
+    e.object.position = {x, 0.1F, 1.0F};
+    e.object.size = {0.08F, 0.08F, 0.12F};
+    e.object.colour = {200, 30, 30};
+    return e;
+}
+
+/// A recorded "sequence" of rendered frames in a temporary folder: a can slides right past
+/// a box, 3 cm per frame.
+QString writeSequence(const QTemporaryDir &dir, int frames) {
+    for (int f = 0; f < frames; ++f) {
+        SyntheticScene s;
+        s.cylinders.push_back({-0.3F + 0.03F * float(f), 0.1F, 0.04F, 0.12F});
+        s.boxes.push_back({0.3F, 0.1F, 0.08F, 0.08F, 0.1F, 10.0F});
+        std::string error;
+        const auto path = QStringLiteral("%1/frame_%2.pcd").arg(dir.path()).arg(f, 3, 10, QChar('0'));
+        EXPECT_TRUE(vision::savePcd(path.toStdString(), s.render(unsigned(f) + 1), &error))
+            << error;
+    }
+    return dir.path();
+}
+
+} // namespace
+
+class ObjectHandlerTest : public ::testing::Test {
+protected:
+    void SetUp() override { ensureApp(); }
+};
+
+TEST_F(ObjectHandlerTest, ModelHasTheRolesTheObjectSelectorUses) {
+    ObjectListModel model;
+    const auto roles = model.roleNames().values();
+    for (const char *r : {"id", "name", "image", "shape", "pose", "size", "colour"})
+        EXPECT_TRUE(roles.contains(QByteArray(r))) << r;
+    model.update({entry(7, vision::ObjectShape::Cylinder, 0.2F)});
+    const QModelIndex i = model.index(0);
+    EXPECT_EQ(model.data(i, ObjectListModel::IdRole).toInt(), 7);
+    EXPECT_EQ(model.data(i, ObjectListModel::NameRole).toString(), "cylinder");
+    EXPECT_EQ(model.data(i, ObjectListModel::PoseRole).value<QVector3D>(), QVector3D(0.2F, 0.1F, 1.0F));
+    EXPECT_EQ(model.data(i, ObjectListModel::ColourRole).value<QColor>(), QColor(200, 30, 30));
+}
+
+TEST_F(ObjectHandlerTest, UpdatesKeepRowsOfObjectsThatStay) {
+    ObjectListModel model;
+    QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::Fatal);
+    model.update({entry(1, vision::ObjectShape::Cylinder, 0.0F),
+                  entry(2, vision::ObjectShape::Box, 0.2F),
+                  entry(3, vision::ObjectShape::Sphere, 0.4F)});
+    ASSERT_EQ(model.rowCount(), 3);
+    QSignalSpy removed(&model, &QAbstractItemModel::rowsRemoved);
+    QSignalSpy inserted(&model, &QAbstractItemModel::rowsInserted);
+    QSignalSpy reset(&model, &QAbstractItemModel::modelReset);
+    QSignalSpy changed(&model, &QAbstractItemModel::dataChanged);
+    // Object 2 is taken away, 3 moved, 4 appears: the patient's row on object 3 must still
+    // be object 3 and nothing is reset.
+    model.update({entry(1, vision::ObjectShape::Cylinder, 0.0F),
+                  entry(3, vision::ObjectShape::Sphere, 0.45F),
+                  entry(4, vision::ObjectShape::Box, 0.6F)});
+    EXPECT_EQ(reset.size(), 0);
+    EXPECT_EQ(removed.size(), 1);
+    EXPECT_EQ(inserted.size(), 1);
+    EXPECT_EQ(changed.size(), 2);
+    ASSERT_EQ(model.rowCount(), 3);
+    EXPECT_EQ(model.rowOf(3), 1);
+    EXPECT_FLOAT_EQ(float(model.data(model.index(1), ObjectListModel::XRole).toDouble()), 0.45F);
+    EXPECT_EQ(model.rowOf(4), 2);
+    EXPECT_EQ(model.rowOf(2), -1);
+}
+
+TEST_F(ObjectHandlerTest, RunsThePipelineOnASequenceWithStableIdsAndPictures) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    ObjectHandler::Params p;
+    p.source = writeSequence(dir, 5);
+    p.loop = false;
+    p.periodMs = 0;
+    ObjectHandler handler(p);
+    handler.setInstanceId(QStringLiteral("objects"));
+    QAbstractItemModelTester tester(handler.objects(),
+                                    QAbstractItemModelTester::FailureReportingMode::Fatal);
+    // Every frame must name the same two ids; collect them per update.
+    std::vector<std::vector<int>> idsPerFrame;
+    QObject::connect(&handler, &ObjectHandler::objectsUpdated, [&](int) {
+        std::vector<int> ids;
+        for (int r = 0; r < handler.model().rowCount(); ++r)
+            ids.push_back(handler.model().entry(r)->object.id);
+        idsPerFrame.push_back(ids);
+    });
+    handler.start();
+    QSignalSpy health(&handler, &IControlHandler::healthChanged);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return handler.framesProcessed() >= 6; }, 60000))
+        << handler.lastError().toStdString();
+    handler.stop();
+    ASSERT_EQ(idsPerFrame.size(), 5U);
+    for (const auto &ids : idsPerFrame)
+        EXPECT_EQ(ids, (std::vector<int>{1, 2}));
+    EXPECT_EQ(handler.healthMessage(), "end of recording");
+    EXPECT_EQ(handler.health(), DeviceHealth::Connected);
+    const QString image = handler.model().data(handler.model().index(0),
+                                               ObjectListModel::ImageRole).toString();
+    EXPECT_TRUE(image.startsWith("data:image/png;base64,"));
+    EXPECT_GT(handler.lastTimings().total, 0.0);
+}
+
+TEST_F(ObjectHandlerTest, SelectionIsLoggedAndPublished) {
+    QTemporaryDir dir;
+    ObjectHandler::Params p;
+    p.source = writeSequence(dir, 1);
+    p.loop = false;
+    p.periodMs = 0;
+    ObjectHandler handler(p);
+    handler.setInstanceId(QStringLiteral("objects"));
+    handler.start();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return handler.model().rowCount() == 2; }, 60000));
+    handler.stop();
+    QJsonObject seen;
+    const int obs = EventLog::addObserver([&](const QJsonObject &e) {
+        if (e.value("type").toString() == "object_selected")
+            seen = e;
+    });
+    QSignalSpy published(&handler, &ObjectHandler::objectSelected);
+    EXPECT_FALSE(handler.selectObject(5)); // no such row: ignored, nothing published
+    EXPECT_EQ(published.size(), 0);
+    ASSERT_TRUE(handler.selectObject(0));
+    EventLog::removeObserver(obs);
+    ASSERT_EQ(published.size(), 1);
+    const QVariantMap sel = published.at(0).at(0).toMap();
+    EXPECT_EQ(sel.value("id").toInt(), 1);
+    EXPECT_EQ(sel.value("name").toString(), "cylinder");
+    EXPECT_EQ(seen.value("id").toInt(), 1);
+    EXPECT_NEAR(seen.value("z").toDouble(), sel.value("z").toDouble(), 1e-6);
+    EXPECT_GT(seen.value("z").toDouble(), 0.5); // in front of the camera
+}
+
+TEST_F(ObjectHandlerTest, MissingSourceIsReportedAndNothingRuns) {
+    ObjectHandler::Params p;
+    p.source = QStringLiteral("/nonexistent/scene.pcd");
+    ObjectHandler handler(p);
+    handler.start();
+    EXPECT_EQ(handler.health(), DeviceHealth::Unavailable);
+    EXPECT_TRUE(handler.lastError().contains("/nonexistent/scene.pcd"));
+    EXPECT_EQ(handler.model().rowCount(), 0);
+}
+
+TEST_F(ObjectHandlerTest, FramesWithoutATableClearTheListAfterAFewFrames) {
+    QTemporaryDir dir;
+    // Two frames with a can, then four of an empty room (no table, one floating ball).
+    for (int f = 0; f < 6; ++f) {
+        SyntheticScene s;
+        if (f < 2) {
+            s.cylinders.push_back({0.0F, 0.1F, 0.04F, 0.12F});
+        } else {
+            s.tableHalfA = s.tableHalfB = 0.0F;
+            s.spheres.push_back({0.0F, 0.0F, 0.08F});
+        }
+        std::string error;
+        ASSERT_TRUE(vision::savePcd(QStringLiteral("%1/f%2.pcd").arg(dir.path()).arg(f).toStdString(),
+                                    s.render(), &error));
+    }
+    ObjectHandler::Params p;
+    p.source = dir.path();
+    p.loop = false;
+    p.periodMs = 0;
+    ObjectHandler handler(p);
+    std::vector<int> counts;
+    QObject::connect(&handler, &ObjectHandler::objectsUpdated, [&](int n) { counts.push_back(n); });
+    handler.start();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return handler.framesProcessed() >= 7; }, 60000));
+    handler.stop();
+    // Kept through three bad frames (tracker coasting), cleared on the fourth.
+    EXPECT_EQ(counts, (std::vector<int>{1, 1, 1, 1, 1, 0}));
+    EXPECT_TRUE(handler.lastError().contains("no table")) << handler.lastError().toStdString();
+}
