@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -32,6 +33,7 @@ struct SceneScore {
     double precisionSum = 0;
     double recallSum = 0;
     StageTimings time; ///< mean over repeats
+    double cpuMs = 0;  ///< process CPU time per frame (the machine is shared: wall time is not)
 };
 
 SceneScore score(const RgbdFrame &frame, const DetectionResult &r) {
@@ -181,7 +183,7 @@ int main(int argc, char **argv) {
     std::sort(files.begin(), files.end());
 
     std::printf("scene     | labelled | found | over | under | clusters | spurious | "
-                "precision | recall | conv  plane prism clust shape | total ms\n");
+                "precision | recall | conv  plane prism clust shape | total ms | cpu ms\n");
     SceneScore all;
     int failed = 0;
     for (const auto &f : files) {
@@ -194,10 +196,12 @@ int main(int argc, char **argv) {
         }
         DetectionResult r;
         StageTimings mean;
+        const std::clock_t cpu0 = std::clock();
         for (int k = 0; k < repeat; ++k) { // timing excludes file I/O
             r = detector.detect(*frame);
             addTimes(mean, r.timings, 1.0 / repeat);
         }
+        const double cpuMs = 1000.0 * double(std::clock() - cpu0) / CLOCKS_PER_SEC / repeat;
         if (!r.ok) {
             std::fprintf(stderr, "object_eval: %s\n", r.error.c_str());
             ++failed;
@@ -205,12 +209,13 @@ int main(int argc, char **argv) {
         }
         SceneScore s = score(*frame, r);
         s.time = mean;
+        s.cpuMs = cpuMs;
         std::printf("%-9s | %8d | %5d | %4d | %5d | %8d | %8d | %9.3f | %6.3f | %5.1f %5.1f "
-                    "%5.1f %5.1f %5.1f | %8.1f\n",
+                    "%5.1f %5.1f %5.1f | %8.1f | %6.1f\n",
                     f.stem().c_str(), s.labelled, s.found, s.over, s.under, s.clusters,
                     s.spurious, s.found ? s.precisionSum / s.found : 0.0,
                     s.found ? s.recallSum / s.found : 0.0, mean.convert, mean.plane, mean.prism,
-                    mean.cluster, mean.shapes, mean.total);
+                    mean.cluster, mean.shapes, mean.total, cpuMs);
         if (listObjects)
             printObjects(r);
         all.labelled += s.labelled;
@@ -222,18 +227,20 @@ int main(int argc, char **argv) {
         all.precisionSum += s.precisionSum;
         all.recallSum += s.recallSum;
         addTimes(all.time, mean, 1.0 / double(files.size()));
+        all.cpuMs += cpuMs / double(files.size());
     }
     const double foundPct = all.labelled ? 100.0 * all.found / all.labelled : 0.0;
     const double spuriousPct = all.clusters ? 100.0 * all.spurious / all.clusters : 0.0;
     std::printf("overall   | %8d | %5d | %4d | %5d | %8d | %8d | %9.3f | %6.3f | %5.1f %5.1f "
-                "%5.1f %5.1f %5.1f | %8.1f\n",
+                "%5.1f %5.1f %5.1f | %8.1f | %6.1f\n",
                 all.labelled, all.found, all.over, all.under, all.clusters, all.spurious,
                 all.found ? all.precisionSum / all.found : 0.0,
                 all.found ? all.recallSum / all.found : 0.0, all.time.convert, all.time.plane,
-                all.time.prism, all.time.cluster, all.time.shapes, all.time.total);
+                all.time.prism, all.time.cluster, all.time.shapes, all.time.total, all.cpuMs);
     std::printf("found as own cluster: %.1f %% (target >= 90 %%), spurious clusters: %.1f %% "
-                "(target <= 5 %%), %.1f fps (target >= 10)\n",
-                foundPct, spuriousPct, all.time.total > 0 ? 1000.0 / all.time.total : 0.0);
+                "(target <= 5 %%), %.1f fps wall, %.1f fps by CPU time (target >= 10)\n",
+                foundPct, spuriousPct, all.time.total > 0 ? 1000.0 / all.time.total : 0.0,
+                all.cpuMs > 0 ? 1000.0 / all.cpuMs : 0.0);
     std::printf("classification: no CAD model of the OSD objects; see docs/objects.md\n");
     return failed ? 1 : 0;
 }
