@@ -26,7 +26,7 @@ public:
         p.modelFolder = params.value(QStringLiteral("models")).toString();
         auto &d = p.detector;
         d.clusterTolerance =
-            params.value(QStringLiteral("clusterTolerance"), 0.02).toFloat();
+            params.value(QStringLiteral("clusterTolerance"), 0.01).toFloat();
         d.minClusterPoints = params.value(QStringLiteral("minClusterPoints"), 300).toInt();
         d.minHeight = params.value(QStringLiteral("minHeight"), 0.01).toFloat();
         d.planeDistance = params.value(QStringLiteral("planeDistance"), 0.015).toFloat();
