@@ -27,3 +27,7 @@ set(QUADROBOT_PRESAGE_STANDARD_MODEL "/usr/share/presage/database_en.db" CACHE F
 
 # Settings (issue 7): the editor is a Qt Widgets application.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets)
+
+# vision: objects (tabletop detection, thesis 4.1.2; Debian libpcl-dev 1.13)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io filters segmentation features
+    sample_consensus search kdtree surface recognition)
