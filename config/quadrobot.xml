@@ -18,6 +18,12 @@
         </handler>
     </handlers>
     <fuser plugin="NaiveFuser"/>
+    <!-- Word prediction for the keyboard: the medical topic model plus the standard English
+         model; what the patient types is learned in their own store. -->
+    <textHandler plugin="TextHandler">
+        <param name="topic" value="medical"/>
+        <param name="predictions" value="3"/>
+    </textHandler>
     <screens start="main">
         <screen id="main" type="ItemSelector" list="lists/main.xml"/>
         <screen id="confirm" type="YesNoSelector" questions="Is that what you want?" next="main"/>

@@ -174,16 +174,9 @@ void Application::connectTextHandler() {
         log->info("no textHandler configured: keyboards work without word prediction");
         return; // the screens already say "Word prediction is not configured"
     }
-    PluginInstanceConfig tc = *m_config.textHandler;
     // File parameters (model, corpus) are relative to the configuration file, like lists.
-    if (const PluginInfo *info = m_catalog->find(tc.plugin); info && !m_config.baseDir.isEmpty()) {
-        for (const auto &spec : info->parameters.specs()) {
-            auto it = tc.params.find(spec.name);
-            if (spec.type == ParameterSpec::Type::File && it != tc.params.end() &&
-                !it->isEmpty() && QDir::isRelativePath(*it))
-                *it = QDir::cleanPath(QDir(m_config.baseDir).absoluteFilePath(*it));
-        }
-    }
+    const PluginInstanceConfig tc =
+        m_catalog->resolveFileParameters(*m_config.textHandler, m_config.baseDir);
     auto created = m_catalog->createTextHandler(tc);
     if (created.error) {
         const QString status = QStringLiteral("Word prediction is off (%1); the keyboard works "

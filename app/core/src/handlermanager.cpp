@@ -34,22 +34,6 @@ QJsonObject commandFields(IControlHandler *source, const Command &command) {
     return f;
 }
 
-/// File parameters are written relative to the configuration file, like list paths.
-PluginInstanceConfig withResolvedFiles(const PluginCatalog &catalog, PluginInstanceConfig config,
-                                       const QString &baseDir) {
-    const PluginInfo *info = catalog.find(config.plugin);
-    if (!info || baseDir.isEmpty())
-        return config;
-    for (const auto &spec : info->parameters.specs()) {
-        if (spec.type != ParameterSpec::Type::File)
-            continue;
-        auto it = config.params.find(spec.name);
-        if (it != config.params.end() && !it->isEmpty() && QDir::isRelativePath(*it))
-            *it = QDir::cleanPath(QDir(baseDir).absoluteFilePath(*it));
-    }
-    return config;
-}
-
 } // namespace
 
 HandlerManager::HandlerManager(PluginCatalog *catalog, QObject *parent)
@@ -71,7 +55,7 @@ HandlerManager::Report HandlerManager::loadHandlers(const AppConfig &config) {
                       hc.plugin.toStdString());
             continue;
         }
-        auto created = m_catalog->createHandler(withResolvedFiles(*m_catalog, hc, config.baseDir));
+        auto created = m_catalog->createHandler(m_catalog->resolveFileParameters(hc, config.baseDir));
         for (const QString &w : created.warnings)
             report.warnings.append(QStringLiteral("%1 (\"%2\"): %3").arg(hc.plugin, hc.id, w));
         if (created.error) {

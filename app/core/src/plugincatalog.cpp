@@ -162,6 +162,21 @@ void PluginCatalog::scan() {
         log->warn("plugin file skipped: {}", p.toString().toStdString());
 }
 
+PluginInstanceConfig PluginCatalog::resolveFileParameters(PluginInstanceConfig config,
+                                                          const QString &baseDir) const {
+    const PluginInfo *info = find(config.plugin);
+    if (!info || baseDir.isEmpty())
+        return config;
+    for (const auto &spec : info->parameters.specs()) {
+        if (spec.type != ParameterSpec::Type::File)
+            continue;
+        auto it = config.params.find(spec.name);
+        if (it != config.params.end() && !it->isEmpty() && QDir::isRelativePath(*it))
+            *it = QDir::cleanPath(QDir(baseDir).absoluteFilePath(*it));
+    }
+    return config;
+}
+
 const PluginInfo *PluginCatalog::find(const QString &name) const {
     for (const auto &p : m_plugins) {
         if (p.name == name)

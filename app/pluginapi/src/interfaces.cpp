@@ -7,26 +7,32 @@
 #include <QRegularExpression>
 
 namespace quadrobot {
+namespace {
+
+/// Handlers and fusers have the same four command signals; this emits the one for \a command.
+template <typename Emitter> void emitCommandSignal(Emitter *emitter, const Command &command) {
+    switch (command.type) {
+    case CommandType::MoveForward:
+        emit emitter->moveForward();
+        break;
+    case CommandType::MoveBackward:
+        emit emitter->moveBackward();
+        break;
+    case CommandType::SelectCurrent:
+        emit emitter->selectCurrent();
+        break;
+    case CommandType::CursorCoordinates:
+        emit emitter->cursorCoordinates(command.point);
+        break;
+    }
+}
+
+} // namespace
 
 IControlHandler::IControlHandler(QObject *parent) : QObject(parent) {}
 IControlHandler::~IControlHandler() = default;
 
-void IControlHandler::emitCommand(const Command &command) {
-    switch (command.type) {
-    case CommandType::MoveForward:
-        emit moveForward();
-        break;
-    case CommandType::MoveBackward:
-        emit moveBackward();
-        break;
-    case CommandType::SelectCurrent:
-        emit selectCurrent();
-        break;
-    case CommandType::CursorCoordinates:
-        emit cursorCoordinates(command.point);
-        break;
-    }
-}
+void IControlHandler::emitCommand(const Command &command) { emitCommandSignal(this, command); }
 
 void IControlHandler::setHealth(DeviceHealth health, const QString &message) {
     if (health == m_health && message == m_healthMessage)
@@ -83,20 +89,7 @@ void IFuser::forward(IControlHandler *source, const Command &command) {
     // The event is announced before the screen reacts, so the stream reads in causal order:
     // command_forwarded, then item_current / item_selected.
     emit commandForwarded(source, command);
-    switch (command.type) {
-    case CommandType::MoveForward:
-        emit moveForward();
-        break;
-    case CommandType::MoveBackward:
-        emit moveBackward();
-        break;
-    case CommandType::SelectCurrent:
-        emit selectCurrent();
-        break;
-    case CommandType::CursorCoordinates:
-        emit cursorCoordinates(command.point);
-        break;
-    }
+    emitCommandSignal(this, command);
 }
 
 ITextHandler::ITextHandler(QObject *parent) : QObject(parent) {}

@@ -75,6 +75,11 @@ public:
         std::optional<PluginError> error;
         QStringList warnings;      ///< e.g. unknown parameters (kept, reported)
     };
+    /// \a config with its `file` parameters made absolute against \a baseDir (the folder of
+    /// the configuration file), as list and image paths are.
+    PluginInstanceConfig resolveFileParameters(PluginInstanceConfig config,
+                                               const QString &baseDir) const;
+
     Created createHandler(const PluginInstanceConfig &config);
     Created createFuser(const PluginInstanceConfig &config);
     Created createTextHandler(const PluginInstanceConfig &config);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "quadrobot/plugin/pluginapi_export.h"
+
 #include <QMetaType>
 #include <QPointF>
 #include <QString>
@@ -23,9 +25,9 @@ struct Command {
 };
 
 /// The thesis spelling used in logs, events and configuration ("moveForward", ...).
-QString commandName(CommandType type);
+QUADROBOT_PLUGINAPI_EXPORT QString commandName(CommandType type);
 /// Parses a thesis command name; returns false for an unknown name.
-bool parseCommandName(const QString &name, CommandType *type);
+QUADROBOT_PLUGINAPI_EXPORT bool parseCommandName(const QString &name, CommandType *type);
 
 /// How a device is doing, reported to the user and the event stream.
 enum class DeviceHealth {
@@ -36,7 +38,7 @@ enum class DeviceHealth {
     Unavailable, ///< cannot work here (no device, no key, no network); retries may follow
 };
 
-QString healthName(DeviceHealth health);
+QUADROBOT_PLUGINAPI_EXPORT QString healthName(DeviceHealth health);
 
 } // namespace quadrobot
 
