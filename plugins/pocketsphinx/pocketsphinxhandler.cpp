@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "pocketsphinxhandler.h"
+
+#include "audiofile.h"
+#include "audiosource.h"
+
+#include "quadrobot/plugin/eventlog.h"
+#include "quadrobot/plugin/log.h"
+
+#include <QTimer>
+
+namespace quadrobot::plugins {
+
+using speech::KeywordSpotter;
+
+namespace {
+auto logger() { return log::get("plugins.pocketsphinx"); }
+} // namespace
+
+PocketSphinxHandler::PocketSphinxHandler(Params params, QObject *parent)
+    : IControlHandler(parent), m_params(std::move(params)) {
+    m_thread.setObjectName(QStringLiteral("pocketsphinx"));
+}
+
+PocketSphinxHandler::~PocketSphinxHandler() {
+    m_thread.quit();
+    m_thread.wait();
+}
+
+void PocketSphinxHandler::start() {
+    if (m_worker)
+        return;
+    // Decoding takes a sizeable share of a core (thesis 2.2.5 warns about CPU use next to
+    // the vision pipeline), so it never runs on the GUI thread.
+    m_worker = new SpeechWorker(m_params);
+    m_worker->moveToThread(&m_thread);
+    connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
+    connect(m_worker, &SpeechWorker::ready, this, [this](const QString &description) {
+        setHealth(DeviceHealth::Connected, description);
+    });
+    connect(m_worker, &SpeechWorker::failed, this, [this](const QString &message) {
+        logger()->warn("{}: {}", instanceId().toStdString(), message.toStdString());
+        setHealth(DeviceHealth::Unavailable, message);
+    });
+    connect(m_worker, &SpeechWorker::detected, this, &PocketSphinxHandler::onDetected);
+    connect(m_worker, &SpeechWorker::finished, this, [this] {
+        logger()->info("{}: end of {} ({} commands)", instanceId().toStdString(),
+                       m_params.audioFile.toStdString(), m_emitted);
+        emit streamFinished();
+    });
+    m_thread.start();
+    QMetaObject::invokeMethod(m_worker, &SpeechWorker::run, Qt::QueuedConnection);
+}
+
+void PocketSphinxHandler::onDetected(const QString &phrase, double keywordEndMs, double reportedMs) {
+    const speech::Keyword *k = m_params.spotter.keywords.find(phrase);
+    if (!k)
+        return;
+    logger()->info("{}: \"{}\" at {:.0f} ms (reported {:.0f} ms after its end) -> {}",
+                   instanceId().toStdString(), phrase.toStdString(), keywordEndMs,
+                   reportedMs - keywordEndMs, commandName(k->command).toStdString());
+    EventLog::record(QStringLiteral("speech_keyword"),
+                     {{QStringLiteral("device"), instanceId()},
+                      {QStringLiteral("keyword"), phrase},
+                      {QStringLiteral("command"), commandName(k->command)},
+                      {QStringLiteral("keyword_end_ms"), keywordEndMs},
+                      {QStringLiteral("reported_ms"), reportedMs}});
+    emit keywordSpotted(phrase, keywordEndMs, reportedMs);
+    ++m_emitted;
+    emitCommand(Command{k->command, {}});
+}
+
+SpeechWorker::SpeechWorker(PocketSphinxHandler::Params params) : m_params(std::move(params)) {}
+
+SpeechWorker::~SpeechWorker() = default;
+
+void SpeechWorker::run() {
+    QString error;
+    if (!m_spotter.open(m_params.spotter, &error)) {
+        emit failed(error);
+        return;
+    }
+    openSource();
+}
+
+void SpeechWorker::openSource() {
+    if (!m_params.audioFile.isEmpty()) {
+        QString error;
+        auto samples = speech::readAudioFile(m_params.audioFile, &error);
+        if (!samples) {
+            emit failed(error);
+            return;
+        }
+        m_source = std::make_unique<speech::BufferAudioSource>(std::move(*samples),
+                                                               m_params.realtime);
+        emit ready(QStringLiteral("decoding %1").arg(m_params.audioFile));
+    } else {
+        QString why;
+        const QString device = speech::MicrophoneAudioSource::findDevice(m_params.device, &why);
+        if (device.isEmpty()) {
+            emit failed(why);
+            // A microphone plugged in later is picked up without restarting the app.
+            QTimer::singleShot(m_params.retryMs, this, &SpeechWorker::openSource);
+            return;
+        }
+        m_source = std::make_unique<speech::MicrophoneAudioSource>(m_params.device);
+        connect(m_source.get(), &speech::AudioSource::failed, this, [this](const QString &m) {
+            emit failed(m);
+            m_source.release()->deleteLater();
+            QTimer::singleShot(m_params.retryMs, this, &SpeechWorker::openSource);
+        });
+        emit ready(QStringLiteral("listening on %1").arg(device));
+    }
+    connect(m_source.get(), &speech::AudioSource::samplesReady, this, &SpeechWorker::onSamples);
+    connect(m_source.get(), &speech::AudioSource::finished, this, [this] {
+        report(m_spotter.finish());
+        emit finished();
+    });
+    m_source->start();
+}
+
+void SpeechWorker::onSamples(const std::vector<std::int16_t> &samples) {
+    report(m_spotter.process(samples.data(), samples.size()));
+}
+
+void SpeechWorker::report(const std::vector<KeywordSpotter::Detection> &found) {
+    for (const auto &d : found) {
+        emit detected(d.keyword->phrase, speech::samplesToMs(d.keywordEndSample),
+                      speech::samplesToMs(d.reportedSample));
+    }
+}
+
+} // namespace quadrobot::plugins

@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "speechcorpus.h"
+
+#include "audiofile.h"
+
+#include <QDir>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+
+#include <cmath>
+
+namespace quadrobot::speech::corpus {
+
+namespace {
+
+bool run(const QString &program, const QStringList &args, QString *error) {
+    QProcess p;
+    p.start(program, args);
+    if (!p.waitForFinished(60000) || p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0) {
+        *error = QStringLiteral("%1 %2 failed: %3")
+                     .arg(program, args.join(QLatin1Char(' ')),
+                          QString::fromLocal8Bit(p.readAllStandardError()).trimmed());
+        return false;
+    }
+    return true;
+}
+
+double speechRms(const std::vector<std::int16_t> &s) {
+    constexpr std::size_t kFrame = kSampleRate / 100;
+    double sum = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i + kFrame <= s.size(); i += kFrame) {
+        double e = 0;
+        for (std::size_t j = 0; j < kFrame; ++j)
+            e += static_cast<double>(s[i + j]) * s[i + j];
+        const double rms = std::sqrt(e / kFrame);
+        if (rms > 32768.0 * std::pow(10.0, -50.0 / 20.0)) {
+            sum += e;
+            n += kFrame;
+        }
+    }
+    return n ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
+}
+
+} // namespace
+
+bool toolsAvailable(QString *missing) {
+    for (const char *tool : {"espeak-ng", "sox"}) {
+        if (QStandardPaths::findExecutable(QString::fromLatin1(tool)).isEmpty()) {
+            *missing = QString::fromLatin1(tool);
+            return false;
+        }
+    }
+    return true;
+}
+
+QList<Voice> standardVoices() {
+    return {{QStringLiteral("en-us"), 150},       {QStringLiteral("en-us+f3"), 175},
+            {QStringLiteral("en-gb"), 130},       {QStringLiteral("en-gb-scotland"), 160},
+            {QStringLiteral("en-029"), 190},      {QStringLiteral("en-us+m3"), 120}};
+}
+
+std::optional<std::vector<std::int16_t>> synthesize(const QString &text, const Voice &voice,
+                                                    QString *error) {
+    QTemporaryDir dir;
+    const QString raw = dir.filePath(QStringLiteral("espeak.wav"));
+    const QString out = dir.filePath(QStringLiteral("speech16k.wav"));
+    if (!run(QStringLiteral("espeak-ng"),
+             {QStringLiteral("-v"), voice.name, QStringLiteral("-s"), QString::number(voice.wpm),
+              QStringLiteral("-w"), raw, text},
+             error))
+        return std::nullopt;
+    // espeak-ng speaks at 22.05 kHz; the recogniser wants 16 kHz.
+    if (!run(QStringLiteral("sox"),
+             {raw, QStringLiteral("-r"), QStringLiteral("16000"), QStringLiteral("-c"),
+              QStringLiteral("1"), QStringLiteral("-b"), QStringLiteral("16"), out},
+             error))
+        return std::nullopt;
+    return readAudioFile(out, error);
+}
+
+std::optional<std::vector<std::int16_t>> addNoise(const std::vector<std::int16_t> &speech,
+                                                  double snrDb, QString *error) {
+    QTemporaryDir dir;
+    const QString in = dir.filePath(QStringLiteral("in.wav"));
+    const QString noise = dir.filePath(QStringLiteral("noise.wav"));
+    const QString out = dir.filePath(QStringLiteral("out.wav"));
+    if (!writeWavFile(in, speech, error))
+        return std::nullopt;
+    const double seconds = static_cast<double>(speech.size()) / kSampleRate;
+    if (!run(QStringLiteral("sox"),
+             {QStringLiteral("-n"), QStringLiteral("-r"), QStringLiteral("16000"),
+              QStringLiteral("-c"), QStringLiteral("1"), QStringLiteral("-b"), QStringLiteral("16"),
+              noise, QStringLiteral("synth"), QString::number(seconds, 'f', 4),
+              QStringLiteral("pinknoise")},
+             error))
+        return std::nullopt;
+    auto n = readAudioFile(noise, error);
+    if (!n)
+        return std::nullopt;
+    const double noiseRms = speechRms(*n);
+    const double gain = noiseRms > 0 ? speechRms(speech) / noiseRms * std::pow(10.0, -snrDb / 20.0)
+                                     : 0.0;
+    // sox -m would halve both inputs; -v gives each its own volume.
+    if (!run(QStringLiteral("sox"),
+             {QStringLiteral("-m"), QStringLiteral("-v"), QStringLiteral("1"), in,
+              QStringLiteral("-v"), QString::number(gain, 'f', 6), noise, out},
+             error))
+        return std::nullopt;
+    return readAudioFile(out, error);
+}
+
+std::int64_t speechEnd(const std::vector<std::int16_t> &clip) {
+    constexpr std::size_t kFrame = kSampleRate / 100;
+    const double threshold = 32768.0 * std::pow(10.0, -40.0 / 20.0);
+    std::int64_t end = 0;
+    for (std::size_t i = 0; i + kFrame <= clip.size(); i += kFrame) {
+        double e = 0;
+        for (std::size_t j = 0; j < kFrame; ++j)
+            e += static_cast<double>(clip[i + j]) * clip[i + j];
+        if (std::sqrt(e / kFrame) > threshold)
+            end = static_cast<std::int64_t>(i + kFrame);
+    }
+    return end;
+}
+
+void Stream::append(const std::vector<std::int16_t> &clip, const QString &phrase, int gapMs) {
+    const auto gap = static_cast<std::size_t>(gapMs) * kSampleRate / 1000;
+    samples.insert(samples.end(), gap, 0);
+    Mark m;
+    m.phrase = phrase;
+    m.begin = static_cast<std::int64_t>(samples.size());
+    m.end = m.begin + speechEnd(clip);
+    samples.insert(samples.end(), clip.begin(), clip.end());
+    marks.push_back(m);
+}
+
+double Stream::minutes() const {
+    return static_cast<double>(samples.size()) / kSampleRate / 60.0;
+}
+
+QStringList conversationSentences() {
+    return {
+        QStringLiteral("Good morning, did you sleep well last night?"),
+        QStringLiteral("I will open the window a little, it is warm in here."),
+        QStringLiteral("Your daughter called and said she will visit on Sunday afternoon."),
+        QStringLiteral("Would you like some tea or a glass of water with your lunch?"),
+        QStringLiteral("The doctor will come at three to check your breathing."),
+        QStringLiteral("Let me move the pillow so that your head is higher."),
+        QStringLiteral("We can watch the football match together this evening."),
+        QStringLiteral("It is raining outside, so we will stay in the garden room."),
+        QStringLiteral("I brought the newspaper, shall I read the headlines to you?"),
+        QStringLiteral("Tell me if the light on the screen is too bright for your eyes."),
+        QStringLiteral("The nurse changed the batteries in the wheelchair this morning."),
+        QStringLiteral("Your brother sent a letter with photographs of his new house."),
+        QStringLiteral("Are you cold? I can bring another blanket from the cupboard."),
+        QStringLiteral("We need to buy more bread, milk, apples and some cheese."),
+        QStringLiteral("The physiotherapist says your arm is much stronger than last week."),
+        QStringLiteral("Please wait a moment while I find your glasses."),
+    };
+}
+
+QStringList realNonKeywordRecordings(const QString &sharedDataDir) {
+    const QDir d(sharedDataDir + QStringLiteral("/speech"));
+    QStringList out;
+    for (const char *f : {"goforward.raw", "numbers.raw", "something.raw", "cards/001.wav",
+                          "cards/002.wav", "cards/003.wav", "cards/004.wav", "cards/005.wav",
+                          "forever/input_2_16k.wav", "forever/input_4_16k.wav"}) {
+        const QString p = d.filePath(QString::fromLatin1(f));
+        if (QFileInfo::exists(p))
+            out.append(p);
+    }
+    return out;
+}
+
+} // namespace quadrobot::speech::corpus

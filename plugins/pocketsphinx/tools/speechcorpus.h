@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QString>
+#include <QStringList>
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace quadrobot::speech {
+
+/// Test and benchmark speech, synthesised at run time with espeak-ng and mixed with sox,
+/// so that no recording of a keyword has to be stored (design.md: "WAV audio, espeak-ng can
+/// synthesise it, into PocketSphinx").
+namespace corpus {
+
+/// Whether espeak-ng and sox are on PATH (tests skip, naming the missing one, if not).
+bool toolsAvailable(QString *missing);
+
+/// One synthetic speaker: espeak-ng voice and rate (words per minute).
+struct Voice {
+    QString name;  ///< espeak-ng voice ("en-us", "en-gb", "en-us+f3")
+    int wpm = 160; ///< espeak-ng -s
+};
+/// The speakers the tests and the benchmark use: American, British, Scottish and Caribbean
+/// English, male and female variants, slow to brisk.
+QList<Voice> standardVoices();
+
+/// Speaks \a text as 16 kHz mono samples (espeak-ng, resampled with sox).
+std::optional<std::vector<std::int16_t>> synthesize(const QString &text, const Voice &voice,
+                                                    QString *error);
+
+/// Adds pink noise at \a snrDb below the speech level (RMS of the frames above -50 dBFS),
+/// generated and mixed by sox. Same length as the input.
+std::optional<std::vector<std::int16_t>> addNoise(const std::vector<std::int16_t> &speech,
+                                                  double snrDb, QString *error);
+
+/// Index one past the last sample louder than -40 dBFS in 10 ms frames: where the spoken
+/// word ends inside a synthesised clip (espeak-ng pads with silence).
+std::int64_t speechEnd(const std::vector<std::int16_t> &clip);
+
+/// A stream of clips separated by silence, with where each keyword ends.
+struct Stream {
+    struct Mark {
+        QString phrase;        ///< keyword, or empty for non-keyword material
+        std::int64_t begin = 0; ///< first sample of the clip
+        std::int64_t end = 0;   ///< end of its speech (speechEnd)
+    };
+    std::vector<std::int16_t> samples;
+    std::vector<Mark> marks;
+    void append(const std::vector<std::int16_t> &clip, const QString &phrase, int gapMs);
+    double minutes() const;
+};
+
+/// Conversation between a patient and a caregiver that contains none of "next", "ok",
+/// "okay": the material on which no command may fire.
+QStringList conversationSentences();
+
+/// The real recordings in shared/data/speech that contain no keyword (PocketSphinx's
+/// test audio: "go forward ten meters", digits, the cards and "forever" sentences).
+QStringList realNonKeywordRecordings(const QString &sharedDataDir);
+
+} // namespace corpus
+} // namespace quadrobot::speech
