@@ -10,6 +10,7 @@
 #include <pocketsphinx.h>
 #include <sphinxbase/err.h>
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 
@@ -21,6 +22,12 @@ namespace {
 // history and frame counters stay small during hours of listening.
 constexpr std::int64_t kRestartSamples = 30LL * kSampleRate;
 constexpr int kFrameSamples = kSampleRate / 100; // PocketSphinx frames are 10 ms
+// Speech flags kept for the isolation check: 5 s covers any keyword plus its pause.
+constexpr std::size_t kHistoryFrames = 500;
+// A frame is speech when it is this far above the tracked noise floor (dB) and above an
+// absolute level (dBFS): the same rule as the utterance segmenter.
+constexpr double kAboveFloorDb = 12.0;
+constexpr double kMinSpeechDb = -45.0;
 
 void silencePocketSphinxLog() {
     // PocketSphinx logs every configuration value and per-utterance statistics to stderr;
@@ -68,8 +75,8 @@ bool KeywordSpotter::open(const Config &config, QString *error) {
     // stream time (needed to fire at the keyword's end) and no word onset is clipped by
     // the silence detector.
     cmd_ln_t *cmd = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmmPath.constData(), "-dict",
-                                dictPath.constData(), "-remove_silence", "no", "-kws_delay",
-                                delay.constData(), nullptr);
+                                dictPath.constData(), "-remove_silence", "no", "-dither", "yes", "-seed", "1",
+                                "-kws_delay", delay.constData(), nullptr);
     if (!cmd) {
         *error = QStringLiteral("PocketSphinx refused its configuration");
         return false;
@@ -121,6 +128,10 @@ bool KeywordSpotter::open(const Config &config, QString *error) {
     }
     m_position = 0;
     m_uttStartSample = 0;
+    m_frames = 0;
+    m_floorInit = false;
+    m_partialFrame.clear();
+    m_speechFrames.assign(kHistoryFrames, false);
     ps_start_utt(m_ps);
     return true;
 }
@@ -129,6 +140,43 @@ void KeywordSpotter::restartUtterance() {
     ps_end_utt(m_ps);
     ps_start_utt(m_ps);
     m_uttStartSample = m_position;
+}
+
+void KeywordSpotter::trackEnergy(const std::int16_t *samples, std::size_t count) {
+    for (std::size_t i = 0; i < count; ++i) {
+        m_partialFrame.push_back(samples[i]);
+        if (m_partialFrame.size() < kFrameSamples)
+            continue;
+        double e = 0;
+        for (std::int16_t v : m_partialFrame)
+            e += static_cast<double>(v) * v;
+        m_partialFrame.clear();
+        const double db = 20.0 * std::log10(std::max(std::sqrt(e / kFrameSamples) / 32768.0, 1e-6));
+        // Floor: drops to quiet frames at once, rises 0.05 dB per frame (5 dB/s).
+        if (!m_floorInit || db < m_floorDb) {
+            m_floorDb = db;
+            m_floorInit = true;
+        } else {
+            m_floorDb = std::min(db, m_floorDb + 0.05);
+        }
+        m_speechFrames[static_cast<std::size_t>(m_frames) % kHistoryFrames] =
+            db > kMinSpeechDb && db > m_floorDb + kAboveFloorDb;
+        ++m_frames;
+    }
+}
+
+bool KeywordSpotter::silentBefore(std::int64_t startFrame) const {
+    const std::int64_t span = m_config.isolationMs / 10;
+    // Three frames of slack: the decoder's keyword start may sit a little early or late.
+    const std::int64_t to = startFrame - 3;
+    const std::int64_t from = std::max<std::int64_t>(0, to - span);
+    for (std::int64_t f = from; f < to; ++f) {
+        if (f < m_frames - static_cast<std::int64_t>(kHistoryFrames) || f >= m_frames)
+            continue;
+        if (m_speechFrames[static_cast<std::size_t>(f) % kHistoryFrames])
+            return false;
+    }
+    return true;
 }
 
 std::vector<KeywordSpotter::Detection> KeywordSpotter::collect() {
@@ -146,6 +194,9 @@ std::vector<KeywordSpotter::Detection> KeywordSpotter::collect() {
         int sf = 0;
         int ef = 0;
         ps_seg_frames(seg, &sf, &ef);
+        const std::int64_t startFrame = m_uttStartSample / kFrameSamples + sf;
+        if (m_config.isolationMs > 0 && !silentBefore(startFrame))
+            continue; // inside running speech: part of a sentence, not a command
         Detection d;
         d.keyword = k;
         d.keywordEndSample = m_uttStartSample + static_cast<std::int64_t>(ef + 1) * kFrameSamples;
@@ -159,12 +210,16 @@ std::vector<KeywordSpotter::Detection> KeywordSpotter::process(const std::int16_
                                                                std::size_t count) {
     if (!m_ps || count == 0)
         return {};
+    trackEnergy(samples, count);
     ps_process_raw(m_ps, samples, count, FALSE, FALSE);
     m_position += static_cast<std::int64_t>(count);
+    const char *hyp = ps_get_hyp(m_ps, nullptr);
+    const bool anyDetection = hyp && *hyp;
     auto found = collect();
-    // A reported keyword is consumed: restarting the search keeps it from being reported
-    // again with the next block (PocketSphinx's own continuous keyword loop does the same).
-    if (!found.empty() || m_position - m_uttStartSample > kRestartSamples)
+    // A detection, accepted or not, is consumed: restarting the search keeps it from being
+    // reported again with the next block (PocketSphinx's own continuous keyword loop does
+    // the same).
+    if (anyDetection || m_position - m_uttStartSample > kRestartSamples)
         restartUtterance();
     return found;
 }

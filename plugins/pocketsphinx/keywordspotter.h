@@ -31,6 +31,10 @@ public:
         /// reporting it. PocketSphinx's default is 10; shorter fires sooner but may cut a
         /// keyword that shares its start with a longer word.
         int reportDelayFrames = 10;
+        /// A keyword counts only if the speaker was silent for this long (ms) before it:
+        /// commands are said on their own (thesis 3.5.5 splits speech into utterances at
+        /// silence), so a keyword-like sound inside a sentence is not a command. 0: off.
+        int isolationMs = 250;
     };
     struct Detection {
         const Keyword *keyword = nullptr; ///< points into Config::keywords
@@ -58,12 +62,20 @@ public:
 
 private:
     std::vector<Detection> collect();
+    void trackEnergy(const std::int16_t *samples, std::size_t count);
+    bool silentBefore(std::int64_t startFrame) const;
     void restartUtterance();
 
     Config m_config;
     ps_decoder_s *m_ps = nullptr;
     std::int64_t m_position = 0;       ///< samples fed so far
     std::int64_t m_uttStartSample = 0; ///< stream position of the current utterance start
+    // Per-10 ms-frame speech flags of the last seconds, for the isolation check.
+    std::vector<std::int16_t> m_partialFrame;
+    std::vector<bool> m_speechFrames; ///< ring buffer indexed by frame % size
+    std::int64_t m_frames = 0;        ///< complete frames seen
+    double m_floorDb = 0;
+    bool m_floorInit = false;
 };
 
 } // namespace quadrobot::speech

@@ -45,6 +45,7 @@ std::optional<PocketSphinxHandler::Params> pocketSphinxParams(const QVariantMap 
     p.spotter.dictionary = params.value(QStringLiteral("dictionary")).toString();
     // Parameters are in ms for the therapist; the decoder counts 10 ms frames.
     p.spotter.reportDelayFrames = params.value(QStringLiteral("reportDelay"), 100).toInt() / 10;
+    p.spotter.isolationMs = params.value(QStringLiteral("isolation"), 250).toInt();
     p.audioFile = params.value(QStringLiteral("audioFile")).toString();
     p.realtime = params.value(QStringLiteral("realtime"), true).toBool();
     p.device = params.value(QStringLiteral("device")).toString();

@@ -28,7 +28,7 @@ std::optional<BenchCorpus> buildBenchCorpus(const QStringList &phrases,
                 auto noisy = addNoise(*clip, snr, error);
                 if (!noisy)
                     return std::nullopt;
-                c.keywords.append(*noisy, phrase, kKeywordGapMs);
+                c.keywords.append(*noisy, phrase, kKeywordGapMs, speechEnd(*clip));
             }
         }
     }
@@ -43,7 +43,7 @@ std::optional<BenchCorpus> buildBenchCorpus(const QStringList &phrases,
             auto noisy = addNoise(*clip, kNoiseSnrDb[0], error);
             if (!noisy)
                 return std::nullopt;
-            c.background.append(*noisy, {}, kSentenceGapMs);
+            c.background.append(*noisy, {}, kSentenceGapMs, speechEnd(*clip));
         }
     }
     for (const QString &path : realNonKeywordRecordings(sharedDataDir)) {

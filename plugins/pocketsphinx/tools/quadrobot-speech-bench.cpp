@@ -81,9 +81,11 @@ int main(int argc, char *argv[]) {
                                       QStringLiteral("MS"), QStringLiteral("100"));
     const QCommandLineOption dataOpt(QStringLiteral("data"), QStringLiteral("shared data folder"),
                                      QStringLiteral("DIR"), QStringLiteral(QUADROBOT_SHARED_DATA_DIR));
+    const QCommandLineOption isoOpt(QStringLiteral("isolation"), QStringLiteral("isolation in ms"),
+                                    QStringLiteral("MS"), QStringLiteral("250"));
     const QCommandLineOption dumpOpt(QStringLiteral("dump"),
                                      QStringLiteral("print every command of the keyword material"));
-    parser.addOptions({kwOpt, thOpt, sweepOpt, bgOpt, delayOpt, dataOpt, dumpOpt});
+    parser.addOptions({kwOpt, thOpt, sweepOpt, bgOpt, delayOpt, dataOpt, dumpOpt, isoOpt});
     parser.process(app);
 
     QString error;
@@ -94,7 +96,8 @@ int main(int argc, char *argv[]) {
     }
     QVariantMap params{{QStringLiteral("keywords"), parser.value(kwOpt)},
                        {QStringLiteral("thresholds"), parser.value(thOpt)},
-                       {QStringLiteral("reportDelay"), parser.value(delayOpt).toInt()}};
+                       {QStringLiteral("reportDelay"), parser.value(delayOpt).toInt()},
+                       {QStringLiteral("isolation"), parser.value(isoOpt).toInt()}};
     auto p = plugins::pocketSphinxParams(params, &error);
     if (!p) {
         std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));

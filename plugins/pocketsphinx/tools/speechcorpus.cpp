@@ -125,13 +125,14 @@ std::int64_t speechEnd(const std::vector<std::int16_t> &clip) {
     return end;
 }
 
-void Stream::append(const std::vector<std::int16_t> &clip, const QString &phrase, int gapMs) {
+void Stream::append(const std::vector<std::int16_t> &clip, const QString &phrase, int gapMs,
+                    std::int64_t speechEndInClip) {
     const auto gap = static_cast<std::size_t>(gapMs) * kSampleRate / 1000;
     samples.insert(samples.end(), gap, 0);
     Mark m;
     m.phrase = phrase;
     m.begin = static_cast<std::int64_t>(samples.size());
-    m.end = m.begin + speechEnd(clip);
+    m.end = m.begin + (speechEndInClip >= 0 ? speechEndInClip : speechEnd(clip));
     samples.insert(samples.end(), clip.begin(), clip.end());
     marks.push_back(m);
 }

@@ -49,7 +49,10 @@ struct Stream {
     };
     std::vector<std::int16_t> samples;
     std::vector<Mark> marks;
-    void append(const std::vector<std::int16_t> &clip, const QString &phrase, int gapMs);
+    /// \a speechEndInClip: where the speech ends inside \a clip (default: speechEnd(clip);
+    /// give the clean clip's value for a noisy copy, whose noise never falls silent).
+    void append(const std::vector<std::int16_t> &clip, const QString &phrase, int gapMs,
+                std::int64_t speechEndInClip = -1);
     double minutes() const;
 };
 

@@ -1,0 +1,232 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "googlespeechhandler.h"
+
+#include "audiofile.h"
+#include "audiosource.h"
+
+#include "quadrobot/plugin/eventlog.h"
+#include "quadrobot/plugin/log.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QNetworkReply>
+#include <QNetworkRequest>
+#include <QTimer>
+#include <QUrlQuery>
+
+#include <algorithm>
+
+namespace quadrobot::plugins {
+
+namespace {
+auto logger() { return log::get("plugins.googlespeech"); }
+// A microphone that is missing is looked for again after this long.
+constexpr int kRetryMs = 5000;
+} // namespace
+
+GoogleSpeechHandler::GoogleSpeechHandler(Params params, QObject *parent)
+    : IControlHandler(parent), m_params(std::move(params)) {
+    m_thread.setObjectName(QStringLiteral("googlespeech"));
+}
+
+GoogleSpeechHandler::~GoogleSpeechHandler() {
+    m_thread.quit();
+    m_thread.wait();
+}
+
+QByteArray GoogleSpeechHandler::requestBody(const QByteArray &pcm, const QString &languageCode,
+                                            const QStringList &phrases) {
+    // https://cloud.google.com/speech-to-text/docs/reference/rest/v1/speech/recognize:
+    // RecognitionConfig + RecognitionAudio. The keywords go in as a speech context so the
+    // recogniser prefers them over similar-sounding words.
+    QJsonObject config{{QStringLiteral("encoding"), QStringLiteral("LINEAR16")},
+                       {QStringLiteral("sampleRateHertz"), speech::kSampleRate},
+                       {QStringLiteral("languageCode"), languageCode},
+                       {QStringLiteral("maxAlternatives"), 1}};
+    if (!phrases.isEmpty()) {
+        config.insert(QStringLiteral("speechContexts"),
+                      QJsonArray{QJsonObject{{QStringLiteral("phrases"), QJsonArray::fromStringList(phrases)}}});
+    }
+    const QJsonObject body{
+        {QStringLiteral("config"), config},
+        {QStringLiteral("audio"),
+         QJsonObject{{QStringLiteral("content"), QString::fromLatin1(pcm.toBase64())}}}};
+    return QJsonDocument(body).toJson(QJsonDocument::Compact);
+}
+
+void GoogleSpeechHandler::start() {
+    if (m_worker)
+        return;
+    if (m_params.apiKey.isEmpty()) {
+        // Thesis 3.5.6: the cloud recogniser needs "a specific Google Cloud account"; without
+        // one the device is simply not there, and nothing is recorded or sent.
+        setHealth(DeviceHealth::Unavailable,
+                  QStringLiteral("no Google Cloud API key: set the apiKey parameter or the %1 "
+                                 "environment variable")
+                      .arg(QString::fromLatin1(kKeyVariable)));
+        return;
+    }
+    m_worker = new UtteranceWorker(m_params);
+    m_worker->moveToThread(&m_thread);
+    connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
+    connect(m_worker, &UtteranceWorker::ready, this, [this](const QString &d) {
+        setHealth(DeviceHealth::Connected, d);
+    });
+    connect(m_worker, &UtteranceWorker::failed, this, [this](const QString &m) {
+        logger()->warn("{}: {}", instanceId().toStdString(), m.toStdString());
+        setHealth(DeviceHealth::Unavailable, m);
+    });
+    connect(m_worker, &UtteranceWorker::utterance, this, &GoogleSpeechHandler::enqueue);
+    connect(m_worker, &UtteranceWorker::finished, this, [this] {
+        m_sourceFinished = true;
+        if (!m_inFlight && m_pending.isEmpty())
+            emit streamFinished();
+    });
+    m_thread.start();
+    QMetaObject::invokeMethod(m_worker, &UtteranceWorker::run, Qt::QueuedConnection);
+}
+
+void GoogleSpeechHandler::enqueue(const QByteArray &pcm, double endMs) {
+    logger()->debug("{}: utterance of {:.0f} ms ending at {:.0f} ms", instanceId().toStdString(),
+                    speech::samplesToMs(pcm.size() / 2), endMs);
+    m_pending.enqueue(pcm);
+    if (!m_inFlight)
+        sendNext();
+}
+
+void GoogleSpeechHandler::sendNext() {
+    if (m_pending.isEmpty()) {
+        if (m_sourceFinished)
+            emit streamFinished();
+        return;
+    }
+    const QByteArray pcm = m_pending.dequeue();
+    QUrl url = m_params.endpoint;
+    QString base = url.path();
+    while (base.endsWith(QLatin1Char('/')))
+        base.chop(1);
+    url.setPath(base + QStringLiteral("/v1/speech:recognize"));
+    QUrlQuery query;
+    query.addQueryItem(QStringLiteral("key"), m_params.apiKey);
+    url.setQuery(query);
+    QNetworkRequest request(url);
+    request.setHeader(QNetworkRequest::ContentTypeHeader, QStringLiteral("application/json"));
+    request.setTransferTimeout(m_params.timeoutMs);
+    QStringList phrases;
+    for (const auto &k : m_params.keywords.keywords())
+        phrases << k.phrase;
+    m_inFlight = m_network.post(request, requestBody(pcm, m_params.languageCode, phrases));
+    ++m_sent;
+    connect(m_inFlight, &QNetworkReply::finished, this, [this, reply = m_inFlight] { onReply(reply); });
+}
+
+void GoogleSpeechHandler::onReply(QNetworkReply *reply) {
+    reply->deleteLater();
+    m_inFlight = nullptr;
+    const int status = reply->attribute(QNetworkRequest::HttpStatusCodeAttribute).toInt();
+    const QByteArray data = reply->readAll();
+    const QJsonObject json = QJsonDocument::fromJson(data).object();
+    const QString host = m_params.endpoint.host();
+    if (reply->error() == QNetworkReply::OperationCanceledError ||
+        reply->error() == QNetworkReply::TimeoutError) {
+        setHealth(DeviceHealth::Unavailable,
+                  QStringLiteral("no answer from %1 within %2 ms").arg(host).arg(m_params.timeoutMs));
+    } else if (status == 0) {
+        setHealth(DeviceHealth::Unavailable,
+                  QStringLiteral("cannot reach %1: %2").arg(host, reply->errorString()));
+    } else if (status != 200) {
+        // The documented error body: {"error": {"code": 403, "message": ..., "status": ...}}.
+        const QJsonObject err = json.value(QLatin1String("error")).toObject();
+        const QString message = err.value(QLatin1String("message")).toString();
+        setHealth(DeviceHealth::Unavailable,
+                  QStringLiteral("Google Speech refused the request: HTTP %1 %2%3")
+                      .arg(status)
+                      .arg(err.value(QLatin1String("status")).toString(),
+                           message.isEmpty() ? QString() : QStringLiteral(": ") + message));
+    } else {
+        setHealth(DeviceHealth::Connected, QStringLiteral("recognising with %1").arg(host));
+        // {"results": [{"alternatives": [{"transcript": "...", "confidence": 0.9}]}]}
+        QStringList transcripts;
+        double confidence = 1.0;
+        for (const auto r : json.value(QLatin1String("results")).toArray()) {
+            const QJsonArray alts = r.toObject().value(QLatin1String("alternatives")).toArray();
+            if (alts.isEmpty())
+                continue;
+            const QJsonObject best = alts.first().toObject();
+            const double c = best.value(QLatin1String("confidence")).toDouble(1.0);
+            if (c < m_params.minConfidence)
+                continue;
+            confidence = std::min(confidence, c);
+            transcripts << best.value(QLatin1String("transcript")).toString();
+        }
+        const QString transcript = transcripts.join(QLatin1Char(' ')).trimmed();
+        emit transcriptReceived(transcript, transcripts.isEmpty() ? 0.0 : confidence);
+        for (const speech::Keyword *k : m_params.keywords.match(transcript)) {
+            logger()->info("{}: \"{}\" in \"{}\" -> {}", instanceId().toStdString(),
+                           k->phrase.toStdString(), transcript.toStdString(),
+                           commandName(k->command).toStdString());
+            EventLog::record(QStringLiteral("speech_keyword"),
+                             {{QStringLiteral("device"), instanceId()},
+                              {QStringLiteral("keyword"), k->phrase},
+                              {QStringLiteral("command"), commandName(k->command)},
+                              {QStringLiteral("transcript"), transcript}});
+            emitCommand(Command{k->command, {}});
+        }
+    }
+    if (health() == DeviceHealth::Unavailable)
+        logger()->warn("{}: {}", instanceId().toStdString(), healthMessage().toStdString());
+    sendNext();
+}
+
+UtteranceWorker::UtteranceWorker(GoogleSpeechHandler::Params params)
+    : m_params(std::move(params)), m_segmenter(m_params.segmenter) {}
+
+UtteranceWorker::~UtteranceWorker() = default;
+
+void UtteranceWorker::run() { openSource(); }
+
+void UtteranceWorker::openSource() {
+    if (!m_params.audioFile.isEmpty()) {
+        QString error;
+        auto samples = speech::readAudioFile(m_params.audioFile, &error);
+        if (!samples) {
+            emit failed(error);
+            return;
+        }
+        m_source = std::make_unique<speech::BufferAudioSource>(std::move(*samples), m_params.realtime);
+        emit ready(QStringLiteral("sending utterances of %1").arg(m_params.audioFile));
+    } else {
+        QString why;
+        const QString device = speech::MicrophoneAudioSource::findDevice(m_params.device, &why);
+        if (device.isEmpty()) {
+            emit failed(why);
+            QTimer::singleShot(kRetryMs, this, &UtteranceWorker::openSource);
+            return;
+        }
+        m_source = std::make_unique<speech::MicrophoneAudioSource>(m_params.device);
+        connect(m_source.get(), &speech::AudioSource::failed, this, [this](const QString &m) {
+            emit failed(m);
+            m_source.release()->deleteLater();
+            QTimer::singleShot(kRetryMs, this, &UtteranceWorker::openSource);
+        });
+        emit ready(QStringLiteral("listening on %1").arg(device));
+    }
+    connect(m_source.get(), &speech::AudioSource::samplesReady, this,
+            [this](const std::vector<std::int16_t> &s) { emitAll(m_segmenter.process(s.data(), s.size())); });
+    connect(m_source.get(), &speech::AudioSource::finished, this, [this] {
+        emitAll(m_segmenter.flush());
+        emit finished();
+    });
+    m_source->start();
+}
+
+void UtteranceWorker::emitAll(const std::vector<speech::UtteranceSegmenter::Utterance> &utterances) {
+    for (const auto &u : utterances) {
+        emit utterance(QByteArray(reinterpret_cast<const char *>(u.samples.data()),
+                                  static_cast<qsizetype>(u.samples.size() * 2)),
+                       speech::samplesToMs(u.endSample));
+    }
+}
+
+} // namespace quadrobot::plugins

@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "keywordtable.h"
+#include "utterancesegmenter.h"
+
+#include "quadrobot/plugin/icontrolhandler.h"
+
+#include <QByteArray>
+#include <QNetworkAccessManager>
+#include <QQueue>
+#include <QThread>
+#include <QUrl>
+
+#include <memory>
+
+class QNetworkReply;
+
+namespace quadrobot::speech {
+class AudioSource;
+}
+
+namespace quadrobot::plugins {
+
+class UtteranceWorker;
+
+/// The GoogleSpeech control handler (thesis 3.5.6): cuts the microphone (or file) stream
+/// into short utterances, sends each to Google Cloud Speech-to-Text v1 `speech:recognize`
+/// and maps the words of the transcript through the same keyword table as PocketSphinx.
+/// Without an API key or network it reports Unavailable and does nothing else.
+class GoogleSpeechHandler : public IControlHandler {
+    Q_OBJECT
+public:
+    struct Params {
+        speech::KeywordTable keywords;
+        QString apiKey;       ///< empty: no key (see keyFromEnvironment())
+        QUrl endpoint{QStringLiteral("https://speech.googleapis.com")};
+        QString languageCode = QStringLiteral("en-US");
+        int timeoutMs = 5000; ///< per request
+        double minConfidence = 0.0; ///< alternatives below this (0..1) are ignored
+        QString audioFile;
+        bool realtime = true;
+        QString device;
+        speech::UtteranceSegmenter::Params segmenter;
+    };
+    /// The environment variable read when the apiKey parameter is empty.
+    static constexpr const char *kKeyVariable = "GOOGLE_SPEECH_API_KEY";
+
+    explicit GoogleSpeechHandler(Params params, QObject *parent = nullptr);
+    ~GoogleSpeechHandler() override;
+
+    void start() override;
+    int requestsSent() const { return m_sent; }
+
+    /// The JSON body of a `speech:recognize` request for 16 kHz LINEAR16 \a pcm.
+    static QByteArray requestBody(const QByteArray &pcm, const QString &languageCode,
+                                  const QStringList &phrases);
+
+signals:
+    /// One utterance was recognised (\a transcript may be empty: no speech found).
+    void transcriptReceived(const QString &transcript, double confidence);
+    void streamFinished();
+
+private:
+    void enqueue(const QByteArray &pcm, double endMs);
+    void sendNext();
+    void onReply(QNetworkReply *reply);
+
+    Params m_params;
+    QNetworkAccessManager m_network;
+    QThread m_thread;
+    UtteranceWorker *m_worker = nullptr;
+    QQueue<QByteArray> m_pending;
+    QNetworkReply *m_inFlight = nullptr;
+    bool m_sourceFinished = false;
+    int m_sent = 0;
+};
+
+/// Worker-thread side: audio source -> utterance segmenter -> utterances (PCM bytes).
+class UtteranceWorker : public QObject {
+    Q_OBJECT
+public:
+    explicit UtteranceWorker(GoogleSpeechHandler::Params params);
+    ~UtteranceWorker() override;
+
+public slots:
+    void run();
+
+signals:
+    void ready(const QString &description);
+    void utterance(const QByteArray &pcm, double endMs);
+    void failed(const QString &message);
+    void finished();
+
+private:
+    void openSource();
+    void emitAll(const std::vector<speech::UtteranceSegmenter::Utterance> &utterances);
+
+    GoogleSpeechHandler::Params m_params;
+    speech::UtteranceSegmenter m_segmenter;
+    std::unique_ptr<speech::AudioSource> m_source;
+};
+
+} // namespace quadrobot::plugins

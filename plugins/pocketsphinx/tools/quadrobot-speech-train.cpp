@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// quadrobot-speech-train --config FILE [--handler ID]
+//     (--sample KEYWORD=FILE_OR_FOLDER ... | --synthetic) [--background FILE_OR_FOLDER ...]
+//     [--dry-run]
+// The speech-model tool (thesis 3.5.5 "training tool"): takes labelled recordings of each
+// keyword by this user and recordings of the user's ordinary speech, picks per keyword the
+// threshold with the most hits and zero false commands, and writes the thresholds into the
+// PocketSphinx handler of the configuration (atomically, keeping FILE.bak).
+#include "benchcorpus.h"
+#include "pocketsphinxparams.h"
+#include "thresholdtuner.h"
+
+#include "audiofile.h"
+
+#include "quadrobot/core/xmltree.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
+
+#include <cstdio>
+
+using namespace quadrobot;
+using namespace quadrobot::speech;
+
+namespace {
+
+// Silence between samples in the assembled streams: more than the decoder's 1 s match
+// window, so one sample's command is never credited to the next.
+constexpr int kGapMs = 1200;
+
+QStringList audioFiles(const QString &path) {
+    const QFileInfo info(path);
+    if (!info.isDir())
+        return {path};
+    QStringList out;
+    for (const QFileInfo &f : QDir(path).entryInfoList({QStringLiteral("*.wav"), QStringLiteral("*.raw")},
+                                                      QDir::Files, QDir::Name))
+        out << f.filePath();
+    return out;
+}
+
+int fail(const QString &message) {
+    std::fprintf(stderr, "quadrobot-speech-train: %s\n", qPrintable(message));
+    return 1;
+}
+
+} // namespace
+
+int main(int argc, char *argv[]) {
+    QCoreApplication app(argc, argv);
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Choose PocketSphinx keyword thresholds from this user's recordings and write them "
+        "into the configuration."));
+    parser.addHelpOption();
+    const QCommandLineOption configOpt(QStringLiteral("config"), QStringLiteral("configuration file"),
+                                       QStringLiteral("FILE"));
+    const QCommandLineOption handlerOpt(QStringLiteral("handler"),
+                                        QStringLiteral("id of the PocketSphinx handler (default: the first)"),
+                                        QStringLiteral("ID"));
+    const QCommandLineOption sampleOpt(QStringLiteral("sample"),
+                                       QStringLiteral("recordings of one keyword, one utterance per file"),
+                                       QStringLiteral("KEYWORD=PATH"));
+    const QCommandLineOption bgOpt(QStringLiteral("background"),
+                                   QStringLiteral("recordings of the user's non-keyword speech"),
+                                   QStringLiteral("PATH"));
+    const QCommandLineOption synthOpt(QStringLiteral("synthetic"),
+                                      QStringLiteral("no recordings yet: use espeak-ng voices and the "
+                                                     "shared real recordings"));
+    const QCommandLineOption dataOpt(QStringLiteral("data"), QStringLiteral("shared data folder (--synthetic)"),
+                                     QStringLiteral("DIR"), QStringLiteral(QUADROBOT_SHARED_DATA_DIR));
+    const QCommandLineOption dryOpt(QStringLiteral("dry-run"), QStringLiteral("print, do not write"));
+    parser.addOptions({configOpt, handlerOpt, sampleOpt, bgOpt, synthOpt, dataOpt, dryOpt});
+    parser.process(app);
+    if (!parser.isSet(configOpt))
+        return fail(QStringLiteral("give --config FILE"));
+
+    const QString path = parser.value(configOpt);
+    ConfigError xmlError;
+    auto doc = XmlDocument::load(path, &xmlError);
+    if (!doc)
+        return fail(xmlError.toString());
+    XmlNode *handlers = doc->root ? doc->root->firstElement(QStringLiteral("handlers")) : nullptr;
+    XmlNode *handler = nullptr;
+    for (XmlNode *h : handlers ? handlers->elements(QStringLiteral("handler")) : std::vector<XmlNode *>{}) {
+        if (h->attribute(QStringLiteral("plugin")) != QLatin1String("PocketSphinx"))
+            continue;
+        if (!parser.isSet(handlerOpt) || h->attribute(QStringLiteral("id")) == parser.value(handlerOpt)) {
+            handler = h;
+            break;
+        }
+    }
+    if (!handler)
+        return fail(QStringLiteral("%1: no PocketSphinx handler%2")
+                        .arg(path, parser.isSet(handlerOpt)
+                                       ? QStringLiteral(" with id \"%1\"").arg(parser.value(handlerOpt))
+                                       : QString()));
+    // The handler's parameters over the plugin defaults, as the app would use them.
+    QVariantMap params{{QStringLiteral("keywords"), QStringLiteral("next=moveForward, ok=selectCurrent")}};
+    for (XmlNode *p : handler->elements(QStringLiteral("param")))
+        params.insert(p->attribute(QStringLiteral("name")), p->attribute(QStringLiteral("value")));
+    QString error;
+    auto hp = plugins::pocketSphinxParams(params, &error);
+    if (!hp)
+        return fail(QStringLiteral("%1: %2").arg(handler->where.toString(), error));
+
+    corpus::Stream keywordStream;
+    corpus::Stream background;
+    if (parser.isSet(synthOpt)) {
+        QStringList phrases;
+        for (const auto &k : hp->spotter.keywords.keywords())
+            phrases << k.phrase;
+        std::fprintf(stderr, "synthesising samples with espeak-ng...\n");
+        auto c = corpus::buildBenchCorpus(phrases, parser.value(dataOpt), 3, &error);
+        if (!c)
+            return fail(error);
+        keywordStream = c->keywords;
+        background = c->background;
+    }
+    for (const QString &s : parser.values(sampleOpt)) {
+        const qsizetype eq = s.indexOf(QLatin1Char('='));
+        const QString phrase = normalizeWords(s.left(eq));
+        if (eq <= 0 || !hp->spotter.keywords.find(phrase))
+            return fail(QStringLiteral("--sample %1: \"%2\" is not a keyword of the handler").arg(s, phrase));
+        for (const QString &f : audioFiles(s.mid(eq + 1))) {
+            auto clip = readAudioFile(f, &error);
+            if (!clip)
+                return fail(error);
+            keywordStream.append(*clip, phrase, kGapMs);
+        }
+    }
+    for (const QString &b : parser.values(bgOpt)) {
+        for (const QString &f : audioFiles(b)) {
+            auto clip = readAudioFile(f, &error);
+            if (!clip)
+                return fail(error);
+            background.append(*clip, {}, kGapMs);
+        }
+    }
+    if (keywordStream.marks.empty())
+        return fail(QStringLiteral("no keyword samples (--sample KEYWORD=PATH or --synthetic)"));
+    if (background.marks.empty())
+        return fail(QStringLiteral("no non-keyword speech (--background PATH): without it no "
+                                   "threshold can be shown to be safe"));
+    keywordStream.append(std::vector<std::int16_t>(kSampleRate, 0), {}, 0);
+
+    const auto grid = defaultThresholdGrid();
+    auto choice = chooseThresholds(hp->spotter, keywordStream, background, grid, &error);
+    if (!choice)
+        return fail(error);
+    std::printf("%zu keyword samples (%.1f min), %.1f min of non-keyword speech\n\n",
+                keywordStream.marks.size() - 1, keywordStream.minutes(), background.minutes());
+    std::printf("| exponent |");
+    for (const auto &k : hp->spotter.keywords.keywords())
+        std::printf(" %s hits / false |", qPrintable(k.phrase));
+    std::printf("\n|---|");
+    for (qsizetype i = 0; i < hp->spotter.keywords.keywords().size(); ++i)
+        std::printf("---|");
+    std::printf("\n");
+    for (const auto &t : choice->trials) {
+        std::printf("| %g |", t.exponent);
+        for (const auto &k : hp->spotter.keywords.keywords())
+            std::printf(" %d / %d |", t.hits.value(k.phrase), t.falseCommands.value(k.phrase));
+        std::printf("\n");
+    }
+    std::printf("\nchosen: %s\nverified: %d/%d keyword hits, %d false commands on the keyword "
+                "samples, %d on the non-keyword speech\n",
+                qPrintable(choice->chosen.thresholdsText()), choice->verifyKeywords.hits,
+                choice->verifyKeywords.keywords, choice->verifyKeywords.falseCommands,
+                choice->verifyBackground.falseCommands);
+    for (const QString &u : choice->unsafe)
+        std::printf("warning: \"%s\" gave false commands at every threshold; it is set to the "
+                    "strictest one, consider a longer keyword\n",
+                    qPrintable(u));
+    if (parser.isSet(dryOpt))
+        return 0;
+
+    XmlNode *param = nullptr;
+    for (XmlNode *p : handler->elements(QStringLiteral("param"))) {
+        if (p->attribute(QStringLiteral("name")) == QLatin1String("thresholds"))
+            param = p;
+    }
+    if (!param) {
+        param = handler->appendElement(QStringLiteral("param"));
+        param->setAttribute(QStringLiteral("name"), QStringLiteral("thresholds"));
+    }
+    param->setAttribute(QStringLiteral("value"), choice->chosen.thresholdsText());
+    if (!writeFileAtomically(path, doc->serialize(), true, &error))
+        return fail(error);
+    std::printf("wrote %s (previous version: %s.bak)\n", qPrintable(path), qPrintable(path));
+    return 0;
+}

@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The PocketSphinx control handler: commands from an audio file on its worker thread,
+// health without a microphone, and the plugin under quadrobot-probe.
+#include "speech_test_support.h"
+
+#include "audiofile.h"
+#include "audiosource.h"
+#include "pocketsphinxhandler.h"
+
+#include "../../app/core/qt_test_env.h"
+
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+using namespace quadrobot;
+using namespace quadrobot::speech;
+using quadrobot::plugins::PocketSphinxHandler;
+
+namespace {
+
+/// "ok ... ok ... ok" by one voice, written to a WAV file. ("ok" is the keyword the stock
+/// model hears reliably in this voice; "next" is not, see docs/speech.md.)
+QString writeCommandsWav(const QTemporaryDir &dir, QString *error) {
+    corpus::Stream st;
+    for (const char *w : {"ok", "ok", "ok"}) {
+        auto clip = corpus::synthesize(QString::fromLatin1(w), corpus::standardVoices().at(0), error);
+        if (!clip)
+            return {};
+        st.append(*clip, QString::fromLatin1(w), 1000);
+    }
+    st.append(std::vector<std::int16_t>(kSampleRate / 2, 0), {}, 0);
+    const QString path = dir.filePath(QStringLiteral("commands.wav"));
+    return writeWavFile(path, st.samples, error) ? path : QString();
+}
+
+PocketSphinxHandler::Params paramsWith(const QVariantMap &overrides) {
+    QVariantMap m = speechtest::shippedDefaults();
+    for (auto it = overrides.cbegin(); it != overrides.cend(); ++it)
+        m.insert(it.key(), it.value());
+    QString error;
+    auto p = plugins::pocketSphinxParams(m, &error);
+    EXPECT_TRUE(p) << error.toStdString();
+    return p ? *p : PocketSphinxHandler::Params{};
+}
+
+class PocketSphinxHandlerTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        testing_env::ensureApp();
+        QString missing;
+        if (!corpus::toolsAvailable(&missing))
+            GTEST_SKIP() << missing.toStdString() << " is not installed";
+    }
+};
+
+} // namespace
+
+TEST_F(PocketSphinxHandlerTest, EmitsTheMappedCommandsFromAFile) {
+    QTemporaryDir dir;
+    QString error;
+    const QString wav = writeCommandsWav(dir, &error);
+    ASSERT_FALSE(wav.isEmpty()) << error.toStdString();
+    // The keyword -> command map comes from the parameters: here "ok" means moveBackward.
+    PocketSphinxHandler h(paramsWith({{QStringLiteral("audioFile"), wav},
+                                      {QStringLiteral("realtime"), false},
+                                      {QStringLiteral("keywords"), QStringLiteral("ok=moveBackward")},
+                                      {QStringLiteral("thresholds"), QStringLiteral("ok=-10")}}));
+    QSignalSpy backward(&h, &IControlHandler::moveBackward);
+    QSignalSpy select(&h, &IControlHandler::selectCurrent);
+    QSignalSpy done(&h, &PocketSphinxHandler::streamFinished);
+    h.start();
+    ASSERT_TRUE(testing_env::waitFor([&] { return done.size() == 1; }, 60000));
+    QTest::qWait(50);
+    EXPECT_EQ(backward.size(), 3);
+    EXPECT_EQ(select.size(), 0);
+    EXPECT_EQ(h.health(), DeviceHealth::Connected);
+}
+
+TEST_F(PocketSphinxHandlerTest, RealtimeReplayFiresEachCommandSoonAfterItsKeyword) {
+    QTemporaryDir dir;
+    QString error;
+    const QString wav = writeCommandsWav(dir, &error);
+    ASSERT_FALSE(wav.isEmpty()) << error.toStdString();
+    PocketSphinxHandler h(paramsWith({{QStringLiteral("audioFile"), wav},
+                                      {QStringLiteral("realtime"), true}}));
+    QSignalSpy spotted(&h, &PocketSphinxHandler::keywordSpotted);
+    QSignalSpy done(&h, &PocketSphinxHandler::streamFinished);
+    QElapsedTimer clock;
+    clock.start();
+    h.start();
+    ASSERT_TRUE(testing_env::waitFor([&] { return done.size() == 1; }, 60000));
+    // Real-time pace: the file lasts about 4.5 s, so the stream cannot finish much sooner.
+    EXPECT_GE(clock.elapsed(), 3500);
+    ASSERT_EQ(spotted.size(), 3);
+    for (const auto &args : spotted)
+        EXPECT_LT(args.at(2).toDouble() - args.at(1).toDouble(), 400.0);
+}
+
+TEST_F(PocketSphinxHandlerTest, AnUnreadableFileMakesTheDeviceUnavailable) {
+    PocketSphinxHandler h(paramsWith({{QStringLiteral("audioFile"),
+                                       QStringLiteral(QUADROBOT_SHARED_DATA_DIR "/speech/vad/leak-test.wav")}}));
+    h.start();
+    ASSERT_TRUE(testing_env::waitFor([&] { return h.health() == DeviceHealth::Unavailable; }, 30000));
+    EXPECT_NE(h.healthMessage().indexOf(QStringLiteral("8000 Hz")), -1) << h.healthMessage().toStdString();
+}
+
+TEST_F(PocketSphinxHandlerTest, NoMicrophoneMeansUnavailableWithAMessage) {
+    QString why;
+    if (!MicrophoneAudioSource::findDevice({}, &why).isEmpty())
+        GTEST_SKIP() << "a capture device is present; this case needs a computer without one";
+    PocketSphinxHandler h(paramsWith({}));
+    h.start();
+    ASSERT_TRUE(testing_env::waitFor([&] { return h.health() == DeviceHealth::Unavailable; }, 30000));
+    EXPECT_NE(h.healthMessage().indexOf(QStringLiteral("microphone")), -1)
+        << h.healthMessage().toStdString();
+}
+
+TEST_F(PocketSphinxHandlerTest, MicrophoneDeliversSpeechFormatAudio) {
+    QString why;
+    if (MicrophoneAudioSource::findDevice({}, &why).isEmpty())
+        GTEST_SKIP() << "no audio capture device here: " << why.toStdString();
+    MicrophoneAudioSource mic({});
+    std::int64_t got = 0;
+    QObject::connect(&mic, &AudioSource::samplesReady,
+                     [&](const std::vector<std::int16_t> &s) { got += static_cast<std::int64_t>(s.size()); });
+    mic.start();
+    testing_env::waitFor([&] { return got > kSampleRate / 2; }, 3000);
+    EXPECT_GT(got, kSampleRate / 2);
+}
+
+TEST_F(PocketSphinxHandlerTest, ProbePrintsTheCommandsOfARecording) {
+    QTemporaryDir dir;
+    QString error;
+    const QString wav = writeCommandsWav(dir, &error);
+    ASSERT_FALSE(wav.isEmpty()) << error.toStdString();
+    QProcess probe;
+    probe.setProgram(QStringLiteral(QUADROBOT_BINARY_DIR "/bin/quadrobot-probe"));
+    // "--plugin=NAME": QGuiApplication itself takes a separate "--plugin NAME" argument.
+    probe.setArguments({QStringLiteral("--plugin=PocketSphinx"),
+                        QStringLiteral("--param"), QStringLiteral("audioFile=") + wav,
+                        QStringLiteral("--param"), QStringLiteral("realtime=false"),
+                        QStringLiteral("--duration"), QStringLiteral("8")});
+    probe.start();
+    ASSERT_TRUE(probe.waitForFinished(60000));
+    QStringList commands;
+    for (const QByteArray &line : probe.readAllStandardOutput().split('\n')) {
+        const QJsonObject e = QJsonDocument::fromJson(line).object();
+        if (e.value(QLatin1String("type")).toString() == QLatin1String("command_received"))
+            commands << e.value(QLatin1String("command")).toString();
+    }
+    EXPECT_EQ(commands, (QStringList{QStringLiteral("selectCurrent"), QStringLiteral("selectCurrent"),
+                                     QStringLiteral("selectCurrent")}))
+        << probe.readAllStandardError().toStdString();
+}
