@@ -31,3 +31,24 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets)
 # vision: objects (tabletop detection, thesis 4.1.2; Debian libpcl-dev 1.13)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io filters segmentation features
     sample_consensus search kdtree surface recognition)
+
+# speech (PocketSphinx / GoogleSpeech plugins): PocketSphinx and libsndfile have pkg-config
+# files only; the acoustic model folder comes from pocketsphinx.pc.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Multimedia)
+find_package(PkgConfig REQUIRED)
+# Debian 12's pocketsphinx.pc names /usr/include/sphinxbase, which the package does not ship
+# (the headers are under the multiarch folder), so the imported target is built from the
+# include folders that exist.
+pkg_check_modules(PocketSphinx REQUIRED pocketsphinx)
+add_library(PkgConfig::PocketSphinx INTERFACE IMPORTED)
+set(_ps_includes "")
+foreach(dir IN LISTS PocketSphinx_INCLUDE_DIRS)
+    if(EXISTS "${dir}")
+        list(APPEND _ps_includes "${dir}")
+    endif()
+endforeach()
+set_target_properties(PkgConfig::PocketSphinx PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${_ps_includes}"
+    INTERFACE_LINK_LIBRARIES "${PocketSphinx_LINK_LIBRARIES}")
+pkg_check_modules(SndFile REQUIRED IMPORTED_TARGET sndfile)
+pkg_get_variable(QUADROBOT_POCKETSPHINX_MODELDIR pocketsphinx modeldir)
