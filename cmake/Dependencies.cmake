@@ -1,6 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Every dependency comes from a Debian 12 package (scripts/debian-packages.txt) via find_package.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Qml Quick QuickTest SerialPort Network Test Svg Charts)
+# Qt: Quick for the patient's screens, Widgets for Settings and the report's charts,
+# SerialPort/Network/Multimedia for devices, QuickTest/Test for the tests.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Qml Quick QuickTest SerialPort Network
+    Multimedia Test Svg Charts)
+find_package(PkgConfig REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
@@ -10,7 +14,6 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(simdjson REQUIRED)
 # Device plugins (issue 5): the SipPuff plugin reads HID reports through hidapi's hidraw
 # backend (the kernel's /dev/hidraw*, no libusb detaching of the mouse driver needed).
-find_package(PkgConfig REQUIRED)
 pkg_check_modules(hidapi REQUIRED IMPORTED_TARGET hidapi-hidraw)
 
 # text prediction (plugins/texthandler): Presage has no CMake or pkg-config file in Debian 12,
@@ -25,17 +28,12 @@ set_target_properties(Presage::presage PROPERTIES
 set(QUADROBOT_PRESAGE_STANDARD_MODEL "/usr/share/presage/database_en.db" CACHE FILEPATH
     "Presage's standard English n-gram model (libpresage-data)")
 
-# Settings (issue 7): the editor is a Qt Widgets application.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets)
-
 # vision: objects (tabletop detection, thesis 4.1.2; Debian libpcl-dev 1.13)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io filters segmentation features
     sample_consensus search kdtree surface recognition)
 
 # speech (PocketSphinx / GoogleSpeech plugins): PocketSphinx and libsndfile have pkg-config
 # files only; the acoustic model folder comes from pocketsphinx.pc.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Multimedia)
-find_package(PkgConfig REQUIRED)
 # Debian 12's pocketsphinx.pc names /usr/include/sphinxbase, which the package does not ship
 # (the headers are under the multiarch folder), so the imported target is built from the
 # include folders that exist.
