@@ -8,5 +8,8 @@ preset="${1:-dev}"
 shift || true
 "$root/scripts/setup.sh"
 cd "$root"
+# ccache: paths relative to the checkout and no working-directory hash, so a clean clone in
+# another folder (CI) reuses what an earlier build on this machine compiled.
+export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=1
 cmake --preset "$preset" >/dev/null
 cmake --build --preset "$preset" "$@"
