@@ -167,7 +167,7 @@ TEST_F(ConfigModelTest, EditsHandlersFuserAndScreens) {
     ASSERT_TRUE(model.moveHandler(added, 0));
     model.removeHandler(2); // the original autoscroll, now third
     model.setAttribute(QStringLiteral("screens"), QStringLiteral("start"), QStringLiteral("yesno"));
-    const int screen = model.addScreen(QStringLiteral("body"), QStringLiteral("CustomList"));
+    const int screen = model.addScreen(QStringLiteral("painmap"), QStringLiteral("CustomList"));
     model.setScreenAttribute(screen, QStringLiteral("dwellTime"), QStringLiteral("1200"));
     EXPECT_TRUE(model.isModified());
     QString message;
@@ -184,8 +184,8 @@ TEST_F(ConfigModelTest, EditsHandlersFuserAndScreens) {
     EXPECT_EQ(c.handlers[1].id, QStringLiteral("keyboard"));
     EXPECT_FALSE(c.handlers[1].enabled);
     EXPECT_EQ(c.startScreen, QStringLiteral("yesno"));
-    ASSERT_TRUE(c.screen(QStringLiteral("body")));
-    EXPECT_EQ(c.screen(QStringLiteral("body"))->properties.value(QStringLiteral("dwellTime")),
+    ASSERT_TRUE(c.screen(QStringLiteral("painmap")));
+    EXPECT_EQ(c.screen(QStringLiteral("painmap"))->properties.value(QStringLiteral("dwellTime")),
               QStringLiteral("1200"));
 }
 
@@ -250,10 +250,11 @@ TEST_F(ConfigModelTest, ReportsValidationErrorsPerField) {
     model.setScreenAttribute(0, QStringLiteral("list"), QStringLiteral("lists/missing.xml"));
     EXPECT_TRUE(hasError(model.validate(), QStringLiteral("screen:0.list")));
     model.setScreenAttribute(0, QStringLiteral("list"), QStringLiteral("lists/main.xml"));
+    const QString originalId = model.screenAttribute(2, QStringLiteral("id"));
     model.setScreenAttribute(2, QStringLiteral("id"), QStringLiteral("main"));
     EXPECT_TRUE(hasError(model.validate(), QStringLiteral("screen:2.id")))
         << describe(model.validate()).toStdString();
-    model.setScreenAttribute(2, QStringLiteral("id"), QStringLiteral("yesno"));
+    model.setScreenAttribute(2, QStringLiteral("id"), originalId);
 
     // A fuser that is not a fuser; an unknown plugin is only a warning (not installed here).
     model.setFuserPlugin(QStringLiteral("AutoScroll"));

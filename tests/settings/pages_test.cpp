@@ -220,19 +220,20 @@ TEST_F(PagesTest, ScreensAndStylePageByKeyboard) {
 
     // A new screen of a type this program knows nothing about, with its own attribute.
     ASSERT_TRUE(tabTo(QStringLiteral("newScreenId")));
-    type(QStringLiteral("body"));
+    const int screensBefore = m_window->model()->screenCount();
+    type(QStringLiteral("painmap"));
     ASSERT_TRUE(tabTo(QStringLiteral("newScreenType")));
     press(Qt::Key_A, Qt::ControlModifier);
     type(QStringLiteral("CustomList"));
     ASSERT_TRUE(tabTo(QStringLiteral("addScreen")));
     press(Qt::Key_Space);
-    ASSERT_EQ(m_window->model()->screenCount(), 4);
+    ASSERT_EQ(m_window->model()->screenCount(), screensBefore + 1);
     ASSERT_TRUE(tabTo(QStringLiteral("newAttribute")));
     type(QStringLiteral("dwellTime"));
     press(Qt::Key_Return); // adds it and opens its value for editing
     type(QStringLiteral("1200"));
     press(Qt::Key_Return);
-    EXPECT_EQ(m_window->model()->screenAttribute(3, QStringLiteral("dwellTime")),
+    EXPECT_EQ(m_window->model()->screenAttribute(screensBefore, QStringLiteral("dwellTime")),
               QStringLiteral("1200"));
     shot(QStringLiteral("screens"));
 
@@ -244,9 +245,9 @@ TEST_F(PagesTest, ScreensAndStylePageByKeyboard) {
     ASSERT_TRUE(saved.config) << m_window->statusText().toStdString();
     EXPECT_EQ(saved.config->style.fontSize, 60);
     EXPECT_EQ(saved.config->style.highlightColor, QStringLiteral("#123456"));
-    ASSERT_TRUE(saved.config->screen(QStringLiteral("body")));
-    EXPECT_EQ(saved.config->screen(QStringLiteral("body"))->type, QStringLiteral("CustomList"));
-    EXPECT_EQ(saved.config->screen(QStringLiteral("body"))->properties.value(QStringLiteral("dwellTime")),
+    ASSERT_TRUE(saved.config->screen(QStringLiteral("painmap")));
+    EXPECT_EQ(saved.config->screen(QStringLiteral("painmap"))->type, QStringLiteral("CustomList"));
+    EXPECT_EQ(saved.config->screen(QStringLiteral("painmap"))->properties.value(QStringLiteral("dwellTime")),
               QStringLiteral("1200"));
     EXPECT_TRUE(saved.config->logging.viewerTypes.contains(QStringLiteral("info")));
 }
@@ -382,7 +383,7 @@ TEST_F(PagesTest, CustomListRegionsByKeyboard) {
                 "  <item name=\"Feet\"/>\n"
                 "</list>\n");
     }
-    const int screen = m_window->model()->addScreen(QStringLiteral("body"), QStringLiteral("CustomList"));
+    const int screen = m_window->model()->addScreen(QStringLiteral("painmap"), QStringLiteral("CustomList"));
     m_window->model()->setScreenAttribute(screen, QStringLiteral("list"), QStringLiteral("lists/body.xml"));
 
     press(Qt::Key_3, Qt::ControlModifier);
