@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-quadrobot_add_gtest(app_e2e_test SOURCES app_e2e_test.cpp LIBS Qt6::Core)
+quadrobot_add_gtest(app_e2e_test SOURCES app_e2e_test.cpp apprun.h LIBS Qt6::Core)
 add_dependencies(app_e2e_test quadrobot naivefuser scriptedinput keyswitch autoscroll)
 # The thesis 5.2 tasks on the screens of issue 3 (T9 "chest", cell 12).
-quadrobot_add_gtest(screens_e2e_test SOURCES screens_e2e_test.cpp LIBS Qt6::Core)
+quadrobot_add_gtest(screens_e2e_test SOURCES screens_e2e_test.cpp apprun.h LIBS Qt6::Core)
 add_dependencies(screens_e2e_test quadrobot naivefuser scriptedinput)

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // End to end: the real quadrobot executable, offscreen, driven by a ScriptedInput device.
+#include "apprun.h"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -13,54 +15,10 @@
 
 namespace {
 
-const QString kApp = QStringLiteral(QUADROBOT_BINARY_DIR "/bin/quadrobot");
+using e2e::AppRun;
+using e2e::ofType;
+using e2e::runApp;
 const QString kLists = QStringLiteral(QUADROBOT_SOURCE_DIR "/config/lists/main.xml");
-
-struct AppRun {
-    int exitCode = -1;
-    QString output;
-    QList<QJsonObject> events;
-    QString sessionLog;
-    QStringList screenshots;
-};
-
-AppRun runApp(const QTemporaryDir &dir, const QString &configText, double seconds,
-           const QStringList &extra = {}) {
-    const QString configPath = dir.filePath(QStringLiteral("quadrobot.xml"));
-    QFile config(configPath);
-    EXPECT_TRUE(config.open(QIODevice::WriteOnly));
-    config.write(configText.toUtf8());
-    config.close();
-    const QString logDir = dir.filePath(QStringLiteral("logs"));
-    QProcess app;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
-    app.setProcessEnvironment(env);
-    app.setProcessChannelMode(QProcess::MergedChannels);
-    app.start(kApp, QStringList{QStringLiteral("--config"), configPath, QStringLiteral("--log-dir"),
-                                logDir, QStringLiteral("--duration"), QString::number(seconds)} +
-                        extra);
-    AppRun run;
-    EXPECT_TRUE(app.waitForStarted(10000)) << kApp.toStdString();
-    EXPECT_TRUE(app.waitForFinished(static_cast<int>(seconds * 1000) + 30000));
-    run.exitCode = app.exitCode();
-    run.output = QString::fromUtf8(app.readAll());
-    const QDir logs(logDir);
-    for (const QString &name : logs.entryList({QStringLiteral("events-*.jsonl")})) {
-        QFile f(logs.filePath(name));
-        EXPECT_TRUE(f.open(QIODevice::ReadOnly));
-        for (const QByteArray &line : f.readAll().split('\n')) {
-            if (!line.isEmpty())
-                run.events.append(QJsonDocument::fromJson(line).object());
-        }
-    }
-    for (const QString &name : logs.entryList({QStringLiteral("session-*.log")})) {
-        QFile f(logs.filePath(name));
-        EXPECT_TRUE(f.open(QIODevice::ReadOnly));
-        run.sessionLog += QString::fromUtf8(f.readAll());
-    }
-    return run;
-}
 
 QString mainConfig(const QString &commands) {
     return QStringLiteral(R"(<?xml version="1.0"?>
@@ -80,15 +38,6 @@ QString mainConfig(const QString &commands) {
 </quadrobot>
 )")
         .arg(commands, kLists);
-}
-
-QList<QJsonObject> ofType(const QList<QJsonObject> &events, const char *type) {
-    QList<QJsonObject> out;
-    for (const auto &e : events) {
-        if (e.value("type").toString() == QLatin1String(type))
-            out.append(e);
-    }
-    return out;
 }
 
 } // namespace

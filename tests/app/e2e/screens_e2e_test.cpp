@@ -2,6 +2,8 @@
 // The two tasks of thesis 5.2 end to end, on the real executable driven by ScriptedInput:
 // type "chest" on the T9 keyboard, leave with Exit, and select cell 12 of the 4x4 grid.
 // Asserts on the event stream, as the analyst's report does.
+#include "apprun.h"
+
 #include <QDir>
 #include <QFile>
 #include <QJsonDocument>
@@ -13,47 +15,8 @@
 
 namespace {
 
-const QString kApp = QStringLiteral(QUADROBOT_BINARY_DIR "/bin/quadrobot");
+using e2e::ofType;
 const QString kConfig = QStringLiteral(QUADROBOT_SOURCE_DIR "/config");
-
-QList<QJsonObject> runApp(const QTemporaryDir &dir, const QString &configText, double seconds,
-                          QString *output) {
-    const QString configPath = dir.filePath(QStringLiteral("quadrobot.xml"));
-    QFile config(configPath);
-    EXPECT_TRUE(config.open(QIODevice::WriteOnly));
-    config.write(configText.toUtf8());
-    config.close();
-    const QString logDir = dir.filePath(QStringLiteral("logs"));
-    QProcess app;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
-    app.setProcessEnvironment(env);
-    app.setProcessChannelMode(QProcess::MergedChannels);
-    app.start(kApp, {QStringLiteral("--config"), configPath, QStringLiteral("--log-dir"), logDir,
-                     QStringLiteral("--duration"), QString::number(seconds)});
-    EXPECT_TRUE(app.waitForStarted(10000));
-    EXPECT_TRUE(app.waitForFinished(static_cast<int>(seconds * 1000) + 30000));
-    EXPECT_EQ(app.exitCode(), 0);
-    *output = QString::fromUtf8(app.readAll());
-    QList<QJsonObject> events;
-    const QDir logs(logDir);
-    for (const QString &name : logs.entryList({QStringLiteral("events-*.jsonl")})) {
-        QFile f(logs.filePath(name));
-        EXPECT_TRUE(f.open(QIODevice::ReadOnly));
-        for (const QByteArray &line : f.readAll().split('\n'))
-            if (!line.isEmpty())
-                events.append(QJsonDocument::fromJson(line).object());
-    }
-    return events;
-}
-
-QList<QJsonObject> ofType(const QList<QJsonObject> &events, const char *type) {
-    QList<QJsonObject> out;
-    for (const auto &e : events)
-        if (e.value("type").toString() == QLatin1String(type))
-            out.append(e);
-    return out;
-}
 
 QString config(const QString &commands) {
     return QStringLiteral(R"(<?xml version="1.0"?>
@@ -98,8 +61,10 @@ TEST(ThesisTasks, TypeChestOnT9ThenSelectCellTwelve) {
                                     {1, "moveForward"}, {1, "selectCurrent"},   // t
                                     {5, "moveForward"}, {1, "selectCurrent"},   // Exit
                                     {11, "moveForward"}, {1, "selectCurrent"}}); // cell 12
-    QString output;
-    const auto events = runApp(dir, config(commands), 7.0, &output);
+    const e2e::AppRun run = e2e::runApp(dir, config(commands), 7.0);
+    EXPECT_EQ(run.exitCode, 0);
+    const QString &output = run.output;
+    const auto &events = run.events;
     ASSERT_FALSE(events.isEmpty()) << output.toStdString();
 
     EXPECT_EQ(ofType(events, "command_received").size(), 27 + 12);
