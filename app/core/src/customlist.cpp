@@ -49,27 +49,18 @@ namespace {
 const bool kRegistered = ScreenRegistry::registerType(
     QStringLiteral("CustomList"),
     [](const ScreenConfig &config, const AppConfig &app, QString *error) -> std::unique_ptr<Screen> {
-        const QString listPath = config.path(QStringLiteral("list"), app.baseDir);
-        if (listPath.isEmpty()) {
-            *error = QStringLiteral("%1: CustomList \"%2\" needs list=\"...\"")
-                         .arg(config.where.toString(), config.id);
+        auto list = loadScreenList(config, app, error);
+        if (!list)
             return nullptr;
-        }
-        auto loaded = loadItemList(listPath);
-        QStringList messages;
-        for (const auto &e : loaded.errors)
-            messages.append(e.toString());
-        if (loaded.list) {
-            messages += CustomListScreen::validate(*loaded.list);
-            if (!loaded.list->background.isEmpty() && !QFileInfo::exists(loaded.list->background))
-                messages.append(QStringLiteral("%1: background \"%2\" does not exist")
-                                    .arg(listPath, loaded.list->background));
-        }
+        QStringList messages = CustomListScreen::validate(*list);
+        if (!list->background.isEmpty() && !QFileInfo::exists(list->background))
+            messages.append(QStringLiteral("%1: background \"%2\" does not exist")
+                                .arg(config.path(QStringLiteral("list"), app.baseDir), list->background));
         if (!messages.isEmpty()) {
             *error = messages.join(QLatin1Char('\n'));
             return nullptr;
         }
-        return std::make_unique<CustomListScreen>(config, *loaded.list);
+        return std::make_unique<CustomListScreen>(config, *list);
     });
 
 } // namespace

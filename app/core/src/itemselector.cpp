@@ -197,21 +197,10 @@ namespace {
 const bool kRegistered = ScreenRegistry::registerType(
     QStringLiteral("ItemSelector"),
     [](const ScreenConfig &config, const AppConfig &app, QString *error) -> std::unique_ptr<Screen> {
-        const QString listPath = config.path(QStringLiteral("list"), app.baseDir);
-        if (listPath.isEmpty()) {
-            *error = QStringLiteral("%1: ItemSelector \"%2\" needs list=\"...\"")
-                         .arg(config.where.toString(), config.id);
+        auto list = loadScreenList(config, app, error);
+        if (!list)
             return nullptr;
-        }
-        auto loaded = loadItemList(listPath);
-        if (!loaded.list) {
-            QStringList messages;
-            for (const auto &e : loaded.errors)
-                messages.append(e.toString());
-            *error = messages.join(QLatin1Char('\n'));
-            return nullptr;
-        }
-        return std::make_unique<ItemSelectorScreen>(config, *loaded.list);
+        return std::make_unique<ItemSelectorScreen>(config, *list);
     });
 
 } // namespace

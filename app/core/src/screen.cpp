@@ -3,6 +3,7 @@
 
 #include "quadrobot/plugin/eventlog.h"
 #include "quadrobot/plugin/log.h"
+#include "quadrobot/plugin/log.h"
 
 #include <QJsonObject>
 
@@ -93,6 +94,28 @@ void Screen::selectCurrent() {
 }
 
 void Screen::cursorCoordinates(QPointF point) { emit cursorMoved(point); }
+
+std::optional<ItemList> loadScreenList(const ScreenConfig &config, const AppConfig &app,
+                                       QString *error) {
+    const QString listPath = config.path(QStringLiteral("list"), app.baseDir);
+    if (listPath.isEmpty()) {
+        *error = QStringLiteral("%1: %2 \"%3\" needs list=\"...\"")
+                     .arg(config.where.toString(), config.type, config.id);
+        return std::nullopt;
+    }
+    auto loaded = loadItemList(listPath);
+    auto log = log::get("core.config");
+    for (const auto &w : loaded.warnings)
+        log->warn("{}", w.toString().toStdString());
+    if (!loaded.list) {
+        QStringList messages;
+        for (const auto &e : loaded.errors)
+            messages.append(e.toString());
+        *error = messages.join(QLatin1Char('\n'));
+        return std::nullopt;
+    }
+    return loaded.list;
+}
 
 namespace {
 std::map<QString, ScreenRegistry::Factory> &factories() {

@@ -5,9 +5,14 @@
 
 #include "qt_test_env.h"
 #include "quadrobot/plugin/eventlog.h"
+#include "quadrobot/plugin/log.h"
 
 #include <QJsonObject>
+#include <QFile>
 #include <QSignalSpy>
+#include <QTemporaryDir>
+
+#include <spdlog/sinks/ringbuffer_sink.h>
 
 #include <gtest/gtest.h>
 
@@ -163,4 +168,32 @@ TEST(Navigator, ShowsScreensRecordsThemAndReportsUnknownOnes) {
     ASSERT_EQ(shown.size(), 1);
     EXPECT_EQ(shown.first().value("screen_type").toString(), "YesNoSelector");
     EXPECT_EQ(nav.current()->screenId(), "yesno");
+}
+
+TEST(LoadScreenList, NamesTheMissingAttributeAndLogsListWarnings) {
+    ScreenConfig c = screenConfig("menu", "ItemSelector");
+    AppConfig app;
+    app.baseDir = QStringLiteral(QUADROBOT_SOURCE_DIR "/tests/app/core/data");
+    QString error;
+    EXPECT_FALSE(loadScreenList(c, app, &error));
+    EXPECT_TRUE(error.contains("ItemSelector \"menu\" needs list=")) << error.toStdString();
+
+    // A list whose image is missing loads, and the warning reaches the session log.
+    QTemporaryDir dir;
+    QFile list(dir.filePath(QStringLiteral("list.xml")));
+    ASSERT_TRUE(list.open(QIODevice::WriteOnly));
+    list.write("<list>\n  <item name=\"Water\" image=\"nowhere.svg\"/>\n</list>\n");
+    list.close();
+    auto capture = std::make_shared<spdlog::sinks::ringbuffer_sink_mt>(16);
+    const auto previous = log::sinks();
+    log::setSinks({capture});
+    c.properties.insert(QStringLiteral("list"), list.fileName());
+    const auto loaded = loadScreenList(c, app, &error);
+    log::setSinks(previous);
+    ASSERT_TRUE(loaded);
+    EXPECT_EQ(loaded->items.size(), 1);
+    const auto lines = capture->last_formatted();
+    ASSERT_EQ(lines.size(), 1u);
+    EXPECT_NE(lines.front().find("list.xml:2:"), std::string::npos) << lines.front();
+    EXPECT_NE(lines.front().find("nowhere.svg"), std::string::npos) << lines.front();
 }

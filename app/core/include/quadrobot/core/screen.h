@@ -12,6 +12,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 
 namespace quadrobot {
 
@@ -95,6 +96,13 @@ private:
     std::unique_ptr<AccessMethods> m_access;
     bool m_navigated = false; ///< navigateTo was emitted during the last activate()
 };
+
+/// The item list named by a screen's `list` attribute (resolved against the configuration
+/// folder), for screen types that show a list. Warnings (a missing image, an unknown element)
+/// are logged; nullopt and *error (every problem, one per line, with file:line:column) when the
+/// attribute is missing or the list is unusable.
+std::optional<ItemList> loadScreenList(const ScreenConfig &config, const AppConfig &app,
+                                       QString *error);
 
 /// Screen types by name. Each screen registers itself from its own .cpp file, so a new type
 /// needs no change here (QUADROBOT_REGISTER_SCREEN).
