@@ -19,6 +19,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/mainwindow.cpp)
         include/quadrobot/settings/mainwindow.h
         include/quadrobot/settings/profilespage.h
         include/quadrobot/settings/regioncanvas.h
+        include/quadrobot/settings/reportpage.h
         include/quadrobot/settings/screenspage.h
         include/quadrobot/settings/tryitpanel.h)
     list(APPEND _settings_sources
@@ -28,6 +29,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/mainwindow.cpp)
         src/mainwindow.cpp
         src/profilespage.cpp
         src/regioncanvas.cpp
+        src/reportpage.cpp
         src/screenspage.cpp
         src/tryitpanel.cpp)
 endif()
@@ -37,7 +39,7 @@ set_target_properties(quadrobot_settings PROPERTIES AUTOMOC ON)
 target_include_directories(quadrobot_settings PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(quadrobot_settings
-    PUBLIC Quadrobot::core Qt6::Widgets Qt6::SerialPort Qt6::Svg
+    PUBLIC Quadrobot::core Qt6::Widgets Qt6::SerialPort Qt6::Svg quadrobot_report
     PRIVATE Quadrobot::warnings)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)

@@ -5,6 +5,7 @@
 #include "quadrobot/settings/devicespage.h"
 #include "quadrobot/settings/listeditorpage.h"
 #include "quadrobot/settings/profilespage.h"
+#include "quadrobot/settings/reportpage.h"
 #include "quadrobot/settings/profilestore.h"
 #include "quadrobot/settings/screenspage.h"
 #include "quadrobot/settings/tryitpanel.h"
@@ -68,6 +69,8 @@ MainWindow::MainWindow(PluginCatalog *catalog, ProfileStore *profiles, QString t
     m_tabs->addTab(m_lists, tr("3 Lists"));
     m_tabs->addTab(m_tryIt, tr("4 Try it"));
     m_tabs->addTab(m_profilesPage, tr("5 Profiles"));
+    m_reportPage = new ReportPage(m_model, m_tabs);
+    m_tabs->addTab(m_reportPage, tr("6 Report"));
     layout->addWidget(m_tabs, 1);
 
     auto *bottom = new QHBoxLayout;
@@ -92,7 +95,7 @@ MainWindow::MainWindow(PluginCatalog *catalog, ProfileStore *profiles, QString t
     };
     key(QKeySequence::Save, [this] { save(); });
     key(QKeySequence(Qt::Key_F5), [this] { reload(); });
-    for (int i = 0; i < 5; ++i)
+    for (int i = 0; i < m_tabs->count(); ++i)
         key(QKeySequence(Qt::CTRL | Qt::Key(Qt::Key_1 + i)), [this, i] {
             m_tabs->setCurrentIndex(i);
             // The page's first field takes the focus, so the keyboard lands in the page.

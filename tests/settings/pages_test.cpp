@@ -10,6 +10,7 @@
 #include "quadrobot/settings/profilespage.h"
 #include "quadrobot/settings/profilestore.h"
 #include "quadrobot/settings/regioncanvas.h"
+#include "quadrobot/settings/reportpage.h"
 #include "quadrobot/settings/screenspage.h"
 #include "quadrobot/settings/tryitpanel.h"
 
@@ -322,6 +323,33 @@ TEST_F(PagesTest, TryItRefusesAnInvalidConfiguration) {
                                     QStringLiteral("nowhere"));
     EXPECT_FALSE(m_window->tryItPanel()->start());
     EXPECT_FALSE(m_window->tryItPanel()->isRunning());
+}
+
+TEST_F(PagesTest, ReportPageMakesAndOpensTheReportByKeyboard) {
+    // The patient's session logs: one event stream with a selection.
+    const QString logs = QDir(m_config).filePath(QStringLiteral("patient-logs"));
+    QDir().mkpath(logs);
+    QFile events(QDir(logs).filePath(QStringLiteral("events-1.jsonl")));
+    ASSERT_TRUE(events.open(QIODevice::WriteOnly));
+    events.write("{\"v\":1,\"ms\":0,\"seq\":1,\"t\":\"2026-12-13T10:00:00.000Z\",\"type\":\"screen_shown\",\"screen\":\"main\"}\n"
+                 "{\"v\":1,\"ms\":900,\"seq\":2,\"t\":\"2026-12-13T10:00:00.900Z\",\"type\":\"command_received\",\"device\":\"keys\",\"plugin\":\"KeySwitch\",\"command\":\"selectCurrent\"}\n"
+                 "{\"v\":1,\"ms\":900,\"seq\":3,\"t\":\"2026-12-13T10:00:00.900Z\",\"type\":\"item_selected\",\"screen\":\"main\",\"index\":0,\"item\":\"Water\"}\n");
+    events.close();
+    m_window->model()->setAttribute(QStringLiteral("logging"), QStringLiteral("dir"), logs);
+    QString opened;
+    m_window->reportPage()->setOpener([&](const QString &path) { opened = path; });
+
+    press(Qt::Key_6, Qt::ControlModifier);
+    ASSERT_TRUE(tabTo(QStringLiteral("openReport")));
+    press(Qt::Key_Space); // nothing made yet: it says so
+    EXPECT_TRUE(opened.isEmpty());
+    ASSERT_TRUE(tabTo(QStringLiteral("makeReport")));
+    press(Qt::Key_Space);
+    ASSERT_FALSE(opened.isEmpty());
+    EXPECT_TRUE(opened.endsWith(QStringLiteral("report/report.html"))) << opened.toStdString();
+    EXPECT_TRUE(QFile::exists(opened));
+    EXPECT_TRUE(QFile::exists(QFileInfo(opened).dir().filePath(QStringLiteral("devices.csv"))));
+    shot(QStringLiteral("report"));
 }
 
 TEST_F(PagesTest, ProfilesPageCreatesAndSwitchesByKeyboard) {

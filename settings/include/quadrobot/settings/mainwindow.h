@@ -19,6 +19,7 @@ namespace quadrobot::settings {
 class DevicesPage;
 class ListEditorPage;
 class ProfilesPage;
+class ReportPage;
 class ProfileStore;
 class ScreensPage;
 class TryItPanel;
@@ -46,6 +47,7 @@ public:
     ListEditorPage *listPage() const { return m_lists; }
     TryItPanel *tryItPanel() const { return m_tryIt; }
     ProfilesPage *profilesPage() const { return m_profilesPage; }
+    ReportPage *reportPage() const { return m_reportPage; }
     QTabWidget *tabs() const { return m_tabs; }
 
     /// Saves the configuration and every edited list. Refuses while there are errors or a
@@ -79,6 +81,7 @@ private:
     ListEditorPage *m_lists = nullptr;
     TryItPanel *m_tryIt = nullptr;
     ProfilesPage *m_profilesPage = nullptr;
+    ReportPage *m_reportPage = nullptr;
     QLabel *m_status = nullptr;
     QLabel *m_file = nullptr;
     QWidget *m_conflict = nullptr;
