@@ -8,6 +8,7 @@
 #include <QLineF>
 
 #include <algorithm>
+#include <type_traits>
 
 namespace quadrobot {
 
@@ -19,16 +20,26 @@ constexpr int kDwellTickMs = 40;
 constexpr int kMinDwellMs = 200;
 constexpr int kMaxDwellMs = 20000;
 
-int readInt(const QMap<QString, QString> &p, const char *key, int fallback, int lo, int hi,
-            QStringList *errors) {
+/// Reads a numeric screen attribute; a missing one is the fallback, an unusable one is the
+/// fallback plus a message naming what was expected.
+template <typename T>
+T readNumber(const QMap<QString, QString> &p, const char *key, T fallback, T lo, T hi,
+             QStringList *errors) {
     const QString k = QLatin1String(key);
     if (!p.contains(k))
         return fallback;
     bool ok = false;
-    const int v = p.value(k).trimmed().toInt(&ok);
+    const QString text = p.value(k).trimmed();
+    T v{};
+    if constexpr (std::is_integral_v<T>)
+        v = text.toInt(&ok);
+    else
+        v = text.toDouble(&ok);
     if (!ok || v < lo || v > hi) {
-        errors->append(QStringLiteral("%1=\"%2\": expected a whole number from %3 to %4; using %5")
-                           .arg(k, p.value(k))
+        errors->append(QStringLiteral("%1=\"%2\": expected %3 from %4 to %5; using %6")
+                           .arg(k, p.value(k),
+                                std::is_integral_v<T> ? QStringLiteral("a whole number")
+                                                      : QStringLiteral("a number"))
                            .arg(lo)
                            .arg(hi)
                            .arg(fallback));
@@ -37,22 +48,14 @@ int readInt(const QMap<QString, QString> &p, const char *key, int fallback, int 
     return v;
 }
 
+int readInt(const QMap<QString, QString> &p, const char *key, int fallback, int lo, int hi,
+            QStringList *errors) {
+    return readNumber(p, key, fallback, lo, hi, errors);
+}
+
 double readDouble(const QMap<QString, QString> &p, const char *key, double fallback, double lo,
                   double hi, QStringList *errors) {
-    const QString k = QLatin1String(key);
-    if (!p.contains(k))
-        return fallback;
-    bool ok = false;
-    const double v = p.value(k).trimmed().toDouble(&ok);
-    if (!ok || v < lo || v > hi) {
-        errors->append(QStringLiteral("%1=\"%2\": expected a number from %3 to %4; using %5")
-                           .arg(k, p.value(k))
-                           .arg(lo)
-                           .arg(hi)
-                           .arg(fallback));
-        return fallback;
-    }
-    return v;
+    return readNumber(p, key, fallback, lo, hi, errors);
 }
 
 } // namespace
