@@ -7,6 +7,7 @@
 #include "synthetic_pair.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -373,3 +374,36 @@ INSTANTIATE_TEST_SUITE_P(Configurations, CyclopsMiddlebury,
                                            RealCase{"Tuned", "cyclops", 15.0, 30.0},
                                            RealCase{"Sgbm", "sgbm", 8.0, 14.0}),
                          [](const auto &paramInfo) { return paramInfo.param.name; });
+
+// The tuned configuration never makes full-size grey copies of a colour pair (it converts
+// band by band and strip by strip to keep the peak memory down, issue 8), and that must not
+// change a single disparity: a colour pair gives exactly what its grey conversion gives.
+TEST(CyclopsMemory, ColourPairGivesExactlyTheGreyResult) {
+    const StereoScene scene = loadStereoScene(std::string(QUADROBOT_SHARED_DATA_DIR) +
+                                              "/middlebury2014/trainingQ/Vintage");
+    ASSERT_EQ(scene.left.channels(), 3);
+    ASSERT_EQ(scene.left.rows % 2, 0); // the banded path needs sizes divisible by the scale
+    cv::Mat leftGrey;
+    cv::Mat rightGrey;
+    cv::cvtColor(scene.left, leftGrey, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(scene.right, rightGrey, cv::COLOR_BGR2GRAY);
+    CyclopsParams params = tunedCyclopsParams();
+    params.numDisparities = scene.numDisparities;
+    Cyclops colour(params);
+    Cyclops grey(params);
+    const cv::Mat a = colour.compute(scene.left, scene.right);
+    const cv::Mat b = grey.compute(leftGrey, rightGrey);
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_EQ(a.type(), b.type());
+    int differing = 0;
+    int valid = 0;
+    for (int y = 0; y < a.rows; ++y)
+        for (int x = 0; x < a.cols; ++x) {
+            const float u = a.at<float>(y, x);
+            const float v = b.at<float>(y, x);
+            differing += !(u == v || (std::isinf(u) && std::isinf(v)));
+            valid += std::isfinite(u);
+        }
+    EXPECT_EQ(differing, 0);
+    EXPECT_GT(valid, a.rows * a.cols / 2); // and it is a real disparity map
+}

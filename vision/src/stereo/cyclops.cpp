@@ -307,14 +307,21 @@ cv::Mat Cyclops::compute(const cv::Mat &left, const cv::Mat &right) {
     m_stats = {};
 
     auto start = Clock::now();
+    // Greyscale unless colour MSER was asked for. With the strip matcher and a downsampled
+    // front end no full-size grey copy is made: the front end is converted and downsampled
+    // band by band and each SGBM strip converts its own rows (computeStrips), which keeps two
+    // full-size 8-bit images out of the peak memory (issue 8 memory target, thesis 5.5.1).
+    // The result is the same as for a grey input (cvtColor works pixel by pixel).
+    const bool toGrey = !p.useColour && left.channels() == 3;
+    const int scale = 1 << std::max(0, p.frontEndLevels);
+    const bool stripMatcher = p.finalMatcher == CyclopsFinalMatcher::SgbmStrip;
     cv::Mat leftWork = left;
     cv::Mat rightWork = right;
-    if (!p.useColour && left.channels() == 3) {
+    if (toGrey && !(stripMatcher && scale > 1)) {
         cv::cvtColor(left, leftWork, cv::COLOR_BGR2GRAY);
         cv::cvtColor(right, rightWork, cv::COLOR_BGR2GRAY);
     }
     // Front-end parameters and images (the pyramid option; identity when frontEndLevels = 0).
-    const int scale = 1 << std::max(0, p.frontEndLevels);
     Params fp = p;
     cv::Mat leftFront = leftWork;
     cv::Mat rightFront = rightWork;
@@ -327,15 +334,40 @@ cv::Mat Cyclops::compute(const cv::Mat &left, const cv::Mat &right) {
         fp.mserMinArea = std::max(8, p.mserMinArea / (scale * scale));
         fp.mserMaxArea = std::max(fp.mserMinArea + 1, p.mserMaxArea / (scale * scale));
         const cv::Size small((left.cols + scale - 1) / scale, (left.rows + scale - 1) / scale);
-        cv::resize(leftWork, leftFront, small, 0, 0, cv::INTER_AREA);
-        cv::resize(rightWork, rightFront, small, 0, 0, cv::INTER_AREA);
+        auto shrink = [&](const cv::Mat &image, cv::Mat &out) {
+            if (!(toGrey && image.channels() == 3)) {
+                cv::resize(image, out, small, 0, 0, cv::INTER_AREA);
+                return;
+            }
+            // Grey, then area-downsampled, as the full-size path does, but band by band:
+            // with sizes divisible by the scale each output row depends only on its own
+            // `scale` input rows, so the bands give exactly the full-image result.
+            if (image.rows % scale != 0 || image.cols % scale != 0) {
+                cv::Mat grey;
+                cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+                cv::resize(grey, out, small, 0, 0, cv::INTER_AREA);
+                return;
+            }
+            out.create(small, CV_8UC1);
+            constexpr int kBandRows = 32; // output rows per band: a few KB of grey buffer
+            cv::Mat grey;
+            for (int y = 0; y < small.height; y += kBandRows) {
+                const int rows = std::min(kBandRows, small.height - y);
+                cv::cvtColor(image.rowRange(y * scale, (y + rows) * scale), grey,
+                             cv::COLOR_BGR2GRAY);
+                cv::Mat band = out.rowRange(y, y + rows);
+                cv::resize(grey, band, band.size(), 0, 0, cv::INTER_AREA);
+            }
+        };
+        shrink(leftWork, leftFront);
+        shrink(rightWork, rightFront);
     }
     m_times.mser = secondsSince(start);
 
     // Stages 1-3 run sub-image by sub-image (thesis 4.3.1: each is processed independently),
     // so only one sub-image's regions and pixel lists are alive at a time; the left regions
     // that found a partner are kept for stage 4, with their pixels only if it needs them.
-    const bool keepPoints = p.finalMatcher != CyclopsFinalMatcher::SgbmStrip;
+    const bool keepPoints = !stripMatcher;
     auto mser = createMser(fp);
     std::vector<CyclopsRegion> leftRegions; // matched left regions, full resolution
     std::vector<CyclopsMatch> matches;
@@ -436,8 +468,9 @@ cv::Mat Cyclops::compute(const cv::Mat &left, const cv::Mat &right) {
         return false;
     };
     if (p.finalMatcher == CyclopsFinalMatcher::SgbmStrip) {
-        computeStrips(leftWork, rightWork, leftRegions, matches, fp.subImageHeight * scale,
-                      (fp.subImageHeight - fp.subImageOverlap) * scale, disparity);
+        computeStrips(leftWork, rightWork, toGrey, leftRegions, matches,
+                      fp.subImageHeight * scale, (fp.subImageHeight - fp.subImageOverlap) * scale,
+                      disparity);
     } else if (p.finalMatcher == CyclopsFinalMatcher::Sgbm) {
         SgbmParams sp;
         sp.blockSize = p.sgbmBlockSize;
@@ -585,7 +618,7 @@ cv::Mat Cyclops::compute(const cv::Mat &left, const cv::Mat &right) {
     return disparity;
 }
 
-void Cyclops::computeStrips(const cv::Mat &left, const cv::Mat &right,
+void Cyclops::computeStrips(const cv::Mat &left, const cv::Mat &right, bool toGrey,
                             const std::vector<CyclopsRegion> &regions,
                             const std::vector<CyclopsMatch> &matches, int stripHeight,
                             int stripStep, cv::Mat &disparity) const {
@@ -621,10 +654,12 @@ void Cyclops::computeStrips(const cv::Mat &left, const cv::Mat &right,
     }
     SgbmParams sp;
     sp.blockSize = p.sgbmBlockSize;
-    auto sgbm = createSgbm(sp, left.channels());
+    auto sgbm = createSgbm(sp, toGrey ? 1 : left.channels());
     if (p.sgbmThreeWay)
         sgbm->setMode(cv::StereoSGBM::MODE_SGBM_3WAY);
     cv::Mat stripDisparity;
+    cv::Mat leftGrey;
+    cv::Mat rightGrey;
     for (std::size_t cell = 0; cell < cells; ++cell) {
         const int s = static_cast<int>(cell) / tiles;
         const int t = static_cast<int>(cell) % tiles;
@@ -649,8 +684,14 @@ void Cyclops::computeStrips(const cv::Mat &left, const cv::Mat &right,
         if (y0 >= y1 || a + count >= x1)
             continue;
         sgbm->setNumDisparities(count);
-        const cv::Mat l = left(cv::Range(y0, y1), cv::Range(a, x1));
-        const cv::Mat r = right(cv::Range(y0, y1), cv::Range(a - low, x1 - low));
+        cv::Mat l = left(cv::Range(y0, y1), cv::Range(a, x1));
+        cv::Mat r = right(cv::Range(y0, y1), cv::Range(a - low, x1 - low));
+        if (toGrey) { // only this strip's rows, into buffers reused from strip to strip
+            cv::cvtColor(l, leftGrey, cv::COLOR_BGR2GRAY);
+            cv::cvtColor(r, rightGrey, cv::COLOR_BGR2GRAY);
+            l = leftGrey;
+            r = rightGrey;
+        }
         sgbm->compute(l, r, stripDisparity);
         const int lowest = 16 * p.rangeBorderReject;
         const int highest = 16 * (count - 1 - p.rangeBorderReject);

@@ -184,7 +184,9 @@ public:
     const CyclopsStats &lastStats() const { return m_stats; }
 
 private:
-    void computeStrips(const cv::Mat &left, const cv::Mat &right,
+    // Stage 4 with the strip matcher; `toGrey`: left/right are BGR and each strip is
+    // converted to grey before matching.
+    void computeStrips(const cv::Mat &left, const cv::Mat &right, bool toGrey,
                        const std::vector<CyclopsRegion> &regions,
                        const std::vector<CyclopsMatch> &matches, int stripHeight, int stripStep,
                        cv::Mat &disparity) const;
