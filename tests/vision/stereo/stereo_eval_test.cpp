@@ -51,3 +51,36 @@ TEST(StereoEvalTool, ReportsTheBrokenSceneByFileAndEvaluatesTheOthers) {
     EXPECT_NE(readText(root / "stdout.txt").find("| Good | sgbm |"), std::string::npos);
     fs::remove_all(root);
 }
+
+// --memory massif: the thesis's measurement (5.5.1 item 2) through Valgrind's Massif. The
+// CSV's baseline is the heap right after loading (the scene's images are on it) and the peak
+// adds what the algorithm allocated: BM at least its CV_16S and CV_32F disparity maps.
+TEST(StereoEvalTool, MeasuresTheHeapIncrementWithMassif) {
+    if (std::system("valgrind --version > /dev/null 2>&1") != 0)
+        GTEST_SKIP() << "valgrind is not installed (scripts/debian-packages.txt lists it)";
+    const fs::path root = fs::temp_directory_path() / "quadrobot_stereo_eval_massif_test";
+    fs::remove_all(root);
+    fs::create_directories(root);
+    const fs::path teddy = fs::path(QUADROBOT_SHARED_DATA_DIR) / "middlebury2014/trainingQ/Teddy";
+    const fs::path tool = fs::path(QUADROBOT_BINARY_DIR) / "bin" / "stereo_eval";
+    const std::string command = "'" + tool.string() + "' --data '" + teddy.string() +
+                                "' --algorithms bm --memory massif --repeat 1 --csv '" +
+                                (root / "out.csv").string() + "' > '" +
+                                (root / "stdout.txt").string() + "' 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << readText(root / "stdout.txt");
+    EXPECT_NE(readText(root / "stdout.txt").find("heap incr / peak MiB (Massif)"),
+              std::string::npos);
+    std::istringstream csv(readText(root / "out.csv"));
+    std::string line;
+    std::getline(csv, line); // header
+    ASSERT_TRUE(std::getline(csv, line));
+    const std::size_t last = line.rfind(',');
+    const std::size_t before = line.rfind(',', last - 1);
+    const long baselineKib = std::stol(line.substr(before + 1, last - before - 1));
+    const long peakKib = std::stol(line.substr(last + 1));
+    // Teddy Q is 450 x 375: two BGR images are 0.97 MiB, both disparity maps 0.97 MiB.
+    EXPECT_GT(baselineKib, 900) << line;
+    EXPECT_GT(peakKib - baselineKib, 900) << line;
+    EXPECT_LT(peakKib - baselineKib, 20 * 1024) << line;
+    fs::remove_all(root);
+}

@@ -4,13 +4,17 @@
 // algorithms interleaved run by run, so the SGBM anchor sees the same machine load. Peak memory
 // comes from a child process per scene and algorithm (this program re-executed with
 // --memory-probe), as the VmHWM increment over the same process's high-water mark right after
-// loading the images.
+// loading the images, or (--memory massif) as the heap increment Valgrind's Massif measures
+// over the heap right after loading (the thesis's tool, 5.5.1 item 2), which leaves out code
+// pages and the allocator's unreturned free memory that VmHWM includes.
 #include "quadrobot/vision/middlebury.h"
 #include "quadrobot/vision/pfm.h"
 #include "quadrobot/vision/stereo_algorithm.h"
 #include "quadrobot/vision/stereo_metrics.h"
 
 #include <opencv2/core/utility.hpp>
+#include <unistd.h>
+#include <valgrind/valgrind.h>
 
 #include <algorithm>
 #include <chrono>
@@ -36,8 +40,9 @@ struct Options {
     fs::path saveDir;
     int repeat = 3;
     int threads = 1;
-    bool memory = true;
+    enum class Memory { None, VmHwm, Massif } memory = Memory::VmHwm;
     std::string probeAlgorithm; // --memory-probe (child mode)
+    fs::path massifMarker;      // --massif-marker (child mode under Massif)
 };
 
 std::vector<std::string> splitList(const std::string &text) {
@@ -52,7 +57,8 @@ std::vector<std::string> splitList(const std::string &text) {
 
 void usage() {
     std::cerr << "usage: stereo_eval --data DIR [--algorithms cyclops,sgbm,bm] [--scenes A,B]\n"
-                 "                   [--csv FILE] [--repeat N] [--threads N] [--no-memory]\n"
+                 "                   [--csv FILE] [--repeat N] [--threads N]\n"
+                 "                   [--memory vmhwm|massif|none] [--no-memory]\n"
                  "                   [--save-disparity DIR]\n"
                  "  DIR: a Middlebury 2014 / 2001-2003 scene folder, a folder of them, or the\n"
                  "       OpenCV samples folder (Aloe). Algorithms: sgbm, bm, cyclops[:opts],\n"
@@ -75,6 +81,11 @@ int runMemoryProbe(const Options &o) {
         const StereoScene scene = loadStereoScene(o.data);
         auto algorithm = createStereoAlgorithm(o.probeAlgorithm, scene.numDisparities);
         const long before = readVmHwmKib();
+        if (!o.massifMarker.empty() && RUNNING_ON_VALGRIND) {
+            // Massif snapshot of the heap right after loading: the baseline for the increment.
+            const std::string command = "snapshot " + o.massifMarker.string();
+            VALGRIND_MONITOR_COMMAND(command.c_str());
+        }
         const cv::Mat disparity = algorithm->compute(scene.left, scene.right);
         const long after = readVmHwmKib();
         std::cout << "MEMORY " << before << ' ' << after << '\n';
@@ -90,11 +101,45 @@ struct MemoryResult {
     long peakKib = -1;
 };
 
-MemoryResult probeMemory(const fs::path &sceneDir, const std::string &algorithm, int threads) {
+// One Massif snapshot file: (time, heap + allocator overhead bytes) per snapshot.
+std::vector<std::pair<long long, long long>> readMassifSnapshots(const fs::path &file) {
+    std::vector<std::pair<long long, long long>> snapshots;
+    std::ifstream in(file);
+    std::string line;
+    long long time = 0;
+    long long heap = 0;
+    while (std::getline(in, line)) {
+        if (line.rfind("time=", 0) == 0)
+            time = std::stoll(line.substr(5));
+        else if (line.rfind("mem_heap_B=", 0) == 0)
+            heap = std::stoll(line.substr(11));
+        else if (line.rfind("mem_heap_extra_B=", 0) == 0)
+            snapshots.emplace_back(time, heap + std::stoll(line.substr(17)));
+    }
+    return snapshots;
+}
+
+MemoryResult probeMemory(const fs::path &sceneDir, const std::string &algorithm, int threads,
+                         Options::Memory kind) {
     const fs::path self = fs::read_symlink("/proc/self/exe");
-    const std::string command = "'" + self.string() + "' --memory-probe '" + algorithm +
-                                "' --threads " + std::to_string(threads) + " --data '" +
-                                sceneDir.string() + "'";
+    std::string command = "'" + self.string() + "' --memory-probe '" + algorithm +
+                          "' --threads " + std::to_string(threads) + " --data '" +
+                          sceneDir.string() + "'";
+    fs::path massifOut;
+    fs::path marker;
+    if (kind == Options::Memory::Massif) {
+        const std::string stem = (fs::temp_directory_path() / ("stereo_eval_massif_" +
+                                                               std::to_string(::getpid())))
+                                     .string();
+        massifOut = stem + ".out";
+        marker = stem + ".marker";
+        // Every allocation counted at its size (no sampling gaps near the peak: the peak
+        // snapshot is exact with --peak-inaccuracy=0).
+        command = "valgrind --quiet --tool=massif --peak-inaccuracy=0 --max-snapshots=1000 "
+                  "--massif-out-file='" +
+                  massifOut.string() + "' " + command + " --massif-marker '" + marker.string() +
+                  "'";
+    }
     MemoryResult result;
     FILE *pipe = popen(command.c_str(), "r");
     if (!pipe)
@@ -107,7 +152,25 @@ MemoryResult probeMemory(const fs::path &sceneDir, const std::string &algorithm,
         if (tag == "MEMORY")
             line >> result.baselineKib >> result.peakKib;
     }
-    pclose(pipe);
+    const int status = pclose(pipe);
+    if (kind == Options::Memory::Massif) {
+        result = {};
+        const auto base = readMassifSnapshots(marker);
+        const auto all = readMassifSnapshots(massifOut);
+        if (status == 0 && base.size() == 1 && !all.empty()) {
+            long long peak = base.front().second;
+            for (const auto &[time, bytes] : all)
+                if (time >= base.front().first)
+                    peak = std::max(peak, bytes);
+            result.baselineKib = static_cast<long>(base.front().second / 1024);
+            result.peakKib = static_cast<long>(peak / 1024);
+        } else {
+            std::cerr << "error: Massif measurement of " << algorithm << " on "
+                      << sceneDir.string() << " failed (is valgrind installed?)\n";
+        }
+        fs::remove(marker);
+        fs::remove(massifOut);
+    }
     return result;
 }
 
@@ -163,7 +226,21 @@ int main(int argc, char **argv) {
         else if (arg == "--threads")
             o.threads = std::max(1, std::stoi(next()));
         else if (arg == "--no-memory")
-            o.memory = false;
+            o.memory = Options::Memory::None;
+        else if (arg == "--memory") {
+            const std::string kind = next();
+            if (kind == "vmhwm")
+                o.memory = Options::Memory::VmHwm;
+            else if (kind == "massif")
+                o.memory = Options::Memory::Massif;
+            else if (kind == "none")
+                o.memory = Options::Memory::None;
+            else {
+                usage();
+                return 2;
+            }
+        } else if (arg == "--massif-marker")
+            o.massifMarker = next();
         else if (arg == "--memory-probe")
             o.probeAlgorithm = next();
         else {
@@ -267,15 +344,18 @@ int main(int argc, char **argv) {
                 std::replace(file.begin(), file.end(), ':', '_');
                 writePfm(o.saveDir / file, job.disparity);
             }
-            if (o.memory)
-                row.memory = probeMemory(dir, row.algorithm, o.threads);
+            if (o.memory != Options::Memory::None)
+                row.memory = probeMemory(dir, row.algorithm, o.threads, o.memory);
             rows.push_back(row);
         }
     }
 
     // Markdown table: per scene, then the per-algorithm means over scenes (thesis 5.4/5.5).
     std::cout << "| scene | algorithm | time s (min) | x SGBM | bad % | invalid % | bad+inv % | "
-                 "avg bad err px | mem incr / peak MiB |\n"
+                 "avg bad err px | "
+              << (o.memory == Options::Memory::Massif ? "heap incr / peak MiB (Massif)"
+                                                      : "mem incr / peak MiB (VmHWM)")
+              << " |\n"
                  "|---|---|---|---|---|---|---|---|---|\n";
     std::map<std::string, double> sgbmTime;
     for (const Row &r : rows)
