@@ -3,11 +3,13 @@
 # 3.3 "Settings executable"), linked by the thin quadrobot-settings executable and the tests.
 set(_settings_headers
     include/quadrobot/settings/configmodel.h
+    include/quadrobot/settings/layoutmodel.h
     include/quadrobot/settings/listmodel.h
     include/quadrobot/settings/profilestore.h
     include/quadrobot/settings/watchedfile.h)
 set(_settings_sources
     src/configmodel.cpp
+    src/layoutmodel.cpp
     src/listmodel.cpp
     src/profilestore.cpp
     src/watchedfile.cpp)
@@ -15,6 +17,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/mainwindow.cpp)
     list(APPEND _settings_headers
         include/quadrobot/settings/devicespage.h
         include/quadrobot/settings/fieldeditors.h
+        include/quadrobot/settings/keyboardcanvas.h
+        include/quadrobot/settings/keyboardpreview.h
+        include/quadrobot/settings/layouteditorpage.h
         include/quadrobot/settings/listeditorpage.h
         include/quadrobot/settings/mainwindow.h
         include/quadrobot/settings/profilespage.h
@@ -25,6 +30,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/mainwindow.cpp)
     list(APPEND _settings_sources
         src/devicespage.cpp
         src/fieldeditors.cpp
+        src/keyboardcanvas.cpp
+        src/keyboardpreview.cpp
+        src/layouteditorpage.cpp
         src/listeditorpage.cpp
         src/mainwindow.cpp
         src/profilespage.cpp

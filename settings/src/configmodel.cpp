@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "quadrobot/settings/configmodel.h"
 
+#include "quadrobot/core/keyboardlayout.h"
 #include "quadrobot/core/plugincatalog.h"
 
 #include <QFileInfo>
@@ -570,6 +571,25 @@ QList<FieldError> ConfigModel::validate() const {
         const ListLoadResult loaded = loadItemList(sc.path(QStringLiteral("list"), baseDir()));
         for (const auto &e : loaded.errors)
             out.append({QStringLiteral("screen:%1.list").arg(i), e.toString()});
+    }
+    // Likewise a keyboard whose layout does not load: the app skips the TextInput screen.
+    for (int i = 0; i < screenCount(); ++i) {
+        if (screenAttribute(i, QStringLiteral("type")) != QLatin1String("TextInput"))
+            continue;
+        const QString field = QStringLiteral("screen:%1.layout").arg(i);
+        const QString layout = screenAttribute(i, QStringLiteral("layout"));
+        if (layout.isEmpty()) {
+            out.append({field, QStringLiteral("TextInput \"%1\" needs layout=\"...\" (page 7 "
+                                              "Keyboards: Use this layout)")
+                                   .arg(screenAttribute(i, QStringLiteral("id")))});
+            continue;
+        }
+        ScreenConfig sc;
+        sc.properties.insert(QStringLiteral("layout"), layout);
+        const LayoutLoadResult loaded =
+            loadKeyboardLayout(sc.path(QStringLiteral("layout"), baseDir()));
+        for (const auto &e : loaded.errors)
+            out.append({field, e.toString()});
     }
     return out;
 }

@@ -3,6 +3,7 @@
 
 #include "quadrobot/core/plugincatalog.h"
 #include "quadrobot/settings/devicespage.h"
+#include "quadrobot/settings/layouteditorpage.h"
 #include "quadrobot/settings/listeditorpage.h"
 #include "quadrobot/settings/profilespage.h"
 #include "quadrobot/settings/reportpage.h"
@@ -71,6 +72,9 @@ MainWindow::MainWindow(PluginCatalog *catalog, ProfileStore *profiles, QString t
     m_tabs->addTab(m_profilesPage, tr("5 Profiles"));
     m_reportPage = new ReportPage(m_model, m_tabs);
     m_tabs->addTab(m_reportPage, tr("6 Report"));
+    m_layouts = new LayoutEditorPage(m_model, m_tabs);
+    m_tabs->addTab(m_layouts, tr("7 Keyboards"));
+    connect(m_layouts, &LayoutEditorPage::modifiedChanged, this, &MainWindow::onModelChanged);
     layout->addWidget(m_tabs, 1);
 
     auto *bottom = new QHBoxLayout;
@@ -115,6 +119,7 @@ MainWindow::MainWindow(PluginCatalog *catalog, ProfileStore *profiles, QString t
         if (m_model->isModified() && !save())
             return; // keep the unsaved edits on screen with the reason
         m_lists->closeAll();
+        m_layouts->closeAll();
         openConfig(path);
     });
     m_watcher = new QFileSystemWatcher(this);
@@ -139,6 +144,7 @@ bool MainWindow::openConfig(const QString &path) {
     m_devices->refresh();
     m_screens->refresh();
     m_lists->refresh();
+    m_layouts->refresh();
     m_screenSignature.clear();
     onModelChanged();
     return true;
@@ -153,13 +159,30 @@ void MainWindow::onModelChanged() {
     QStringList signature = m_model->screenIds();
     for (int i = 0; i < m_model->screenCount(); ++i)
         signature.append(m_model->screenAttribute(i, QStringLiteral("list")));
+    // The keyboard page lists the layouts the TextInput screens name.
+    QStringList layouts;
+    for (int i = 0; i < m_model->screenCount(); ++i)
+        layouts.append(m_model->screenAttribute(i, QStringLiteral("type")) + QLatin1Char(':') +
+                       m_model->screenAttribute(i, QStringLiteral("layout")));
     if (signature != m_screenSignature) {
         m_screenSignature = signature;
         m_lists->refresh();
     }
+    if (layouts != m_layoutSignature) {
+        m_layoutSignature = layouts;
+        m_layouts->refresh();
+    } else {
+        m_layouts->refreshScreens();
+    }
     int bad = 0;
     int notes = 0;
     QString first;
+    // A layout that would not save counts as a problem of the whole (Save writes it too).
+    for (const QString &problem : m_layouts->problems()) {
+        if (!bad)
+            first = problem;
+        ++bad;
+    }
     for (const auto &e : errors) {
         if (e.warning) {
             ++notes;
@@ -177,7 +200,8 @@ void MainWindow::onModelChanged() {
 }
 
 void MainWindow::updateTitle() {
-    const bool modified = m_model->isModified() || !m_lists->modifiedLists().isEmpty();
+    const bool modified = m_model->isModified() || !m_lists->modifiedLists().isEmpty() ||
+                          !m_layouts->modifiedLayouts().isEmpty();
     setWindowTitle(tr("Quadrobot Settings — %1%2")
                        .arg(QFileInfo(m_model->path()).fileName(), modified ? tr(" (unsaved)") : QString()));
     m_file->setText(tr("Editing %1").arg(QDir::toNativeSeparators(m_model->path())));
@@ -220,7 +244,19 @@ bool MainWindow::saveOverwriting() { return saveImpl(true); }
 
 bool MainWindow::saveImpl(bool overwrite) {
     QString message;
-    // Lists first: a configuration that names a list is only saved with a valid list.
+    // Layouts and lists first: a configuration that names one is only saved with a valid one.
+    for (LayoutModel *layout : m_layouts->modifiedLayouts()) {
+        const auto r = layout->save(overwrite, &message);
+        if (r != LayoutModel::SaveResult::Saved) {
+            if (r == LayoutModel::SaveResult::ChangedOnDisk) {
+                m_conflictText->setText(message);
+                m_conflict->show();
+            }
+            setStatus(message, true);
+            updateTitle();
+            return false;
+        }
+    }
     for (ListModel *list : m_lists->modifiedLists()) {
         const auto r = list->save(overwrite, &message);
         if (r != ListModel::SaveResult::Saved) {
@@ -260,6 +296,7 @@ bool MainWindow::saveImpl(bool overwrite) {
 bool MainWindow::reload() {
     m_tryIt->stop();
     m_lists->closeAll();
+    m_layouts->closeAll();
     const bool ok = openConfig(m_model->path());
     if (ok)
         setStatus(tr("Reloaded %1 from disk.").arg(QFileInfo(m_model->path()).fileName()), false);
@@ -269,7 +306,8 @@ bool MainWindow::reload() {
 QStringList MainWindow::saveScreenshots(const QString &dir) {
     static const QStringList kNames{QStringLiteral("devices"), QStringLiteral("screens"),
                                     QStringLiteral("lists"), QStringLiteral("tryit"),
-                                    QStringLiteral("profiles")};
+                                    QStringLiteral("profiles"), QStringLiteral("report"),
+                                    QStringLiteral("keyboards")};
     QDir().mkpath(dir);
     QStringList written;
     const int keep = m_tabs->currentIndex();
@@ -286,7 +324,8 @@ QStringList MainWindow::saveScreenshots(const QString &dir) {
 
 void MainWindow::closeEvent(QCloseEvent *event) {
     m_tryIt->stop();
-    if (!m_model->isModified() && m_lists->modifiedLists().isEmpty()) {
+    if (!m_model->isModified() && m_lists->modifiedLists().isEmpty() &&
+        m_layouts->modifiedLayouts().isEmpty()) {
         event->accept();
         return;
     }

@@ -17,6 +17,7 @@ class PluginCatalog;
 namespace quadrobot::settings {
 
 class DevicesPage;
+class LayoutEditorPage;
 class ListEditorPage;
 class ProfilesPage;
 class ReportPage;
@@ -25,7 +26,7 @@ class ScreensPage;
 class TryItPanel;
 
 /// The Settings window (thesis 3.3 "Settings executable"): one tab per page, a status line
-/// with the validation summary, Save (Ctrl+S) and Reload (F5). Ctrl+1..5 or Ctrl+Tab change
+/// with the validation summary, Save (Ctrl+S) and Reload (F5). Ctrl+1..7 or Ctrl+Tab change
 /// the page. When the file changes on disk a bar offers "Reload from disk" or "Keep my
 /// version"; nothing is overwritten silently.
 class MainWindow : public QMainWindow {
@@ -40,7 +41,7 @@ public:
     bool openConfig(const QString &path);
     ConfigModel *model() const { return m_model; }
 
-    enum class Page { Devices, Screens, Lists, TryIt, Profiles };
+    enum class Page { Devices, Screens, Lists, TryIt, Profiles, Report, Keyboards };
     QWidget *page(Page page) const;
     DevicesPage *devicesPage() const { return m_devices; }
     ScreensPage *screensPage() const { return m_screens; }
@@ -48,6 +49,7 @@ public:
     TryItPanel *tryItPanel() const { return m_tryIt; }
     ProfilesPage *profilesPage() const { return m_profilesPage; }
     ReportPage *reportPage() const { return m_reportPage; }
+    LayoutEditorPage *layoutPage() const { return m_layouts; }
     QTabWidget *tabs() const { return m_tabs; }
 
     /// Saves the configuration and every edited list. Refuses while there are errors or a
@@ -82,12 +84,14 @@ private:
     TryItPanel *m_tryIt = nullptr;
     ProfilesPage *m_profilesPage = nullptr;
     ReportPage *m_reportPage = nullptr;
+    LayoutEditorPage *m_layouts = nullptr;
     QLabel *m_status = nullptr;
     QLabel *m_file = nullptr;
     QWidget *m_conflict = nullptr;
     QLabel *m_conflictText = nullptr;
     QFileSystemWatcher *m_watcher = nullptr;
     QStringList m_screenSignature; ///< screen ids and list files last shown by the Lists page
+    QStringList m_layoutSignature; ///< screen types and layout files last shown by Keyboards
 };
 
 } // namespace quadrobot::settings
