@@ -49,6 +49,9 @@ target_include_directories(quadrobot_settings PUBLIC
 target_link_libraries(quadrobot_settings
     PUBLIC Quadrobot::core Qt6::Widgets Qt6::SerialPort Qt6::Svg quadrobot_report
     PRIVATE Quadrobot::warnings)
+# The hidDevice parameter editor lists the machine's HID devices with the same hidapi
+# back end the SipPuff plugin opens them with.
+target_link_libraries(quadrobot_settings PRIVATE PkgConfig::hidapi)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
     add_executable(quadrobot-settings main.cpp)

@@ -17,7 +17,32 @@
 
 #include <limits>
 
+#include <hidapi.h>
+
 namespace quadrobot::settings {
+
+QList<HidDeviceEntry> hidDevices() {
+    QList<HidDeviceEntry> out;
+    if (hid_init() != 0)
+        return out;
+    hid_device_info *all = hid_enumerate(0, 0); // 0, 0: every vendor and product
+    for (const hid_device_info *d = all; d; d = d->next) {
+        const auto text = [](const wchar_t *w) {
+            return w ? QString::fromWCharArray(w).trimmed() : QString();
+        };
+        QString name = (text(d->manufacturer_string) + QLatin1Char(' ') +
+                        text(d->product_string)).trimmed();
+        if (name.isEmpty())
+            name = QStringLiteral("HID device");
+        out.append({QString::fromLocal8Bit(d->path),
+                    QStringLiteral("%1 (%2:%3)")
+                        .arg(name)
+                        .arg(d->vendor_id, 4, 16, QLatin1Char('0'))
+                        .arg(d->product_id, 4, 16, QLatin1Char('0'))});
+    }
+    hid_free_enumeration(all);
+    return out;
+}
 
 QString keyName(int key) {
     // KeySwitch reads names with QKeySequence::fromString(PortableText), so this is the
@@ -124,11 +149,23 @@ ParameterEditor::ParameterEditor(const ParameterSpec &spec, const QString &value
         m_main = box;
         break;
     }
+    case T::HidDevice: {
+        // The machine's HID devices as the SipPuff plugin opens them (a hidraw path); still
+        // editable, as for serial ports, because the switch may be unplugged now.
+        auto *box = new QComboBox(this);
+        box->setEditable(true);
+        for (const HidDeviceEntry &d : hidDevices()) {
+            box->addItem(d.path, d.description);
+            box->setItemData(box->count() - 1, d.description, Qt::ToolTipRole);
+        }
+        box->lineEdit()->setPlaceholderText(tr("device path, e.g. /dev/hidraw3"));
+        connect(box, &QComboBox::currentTextChanged, this, &ParameterEditor::emitValue);
+        m_main = box;
+        break;
+    }
     default: {
         auto *line = new QLineEdit(this);
-        if (spec.type == T::HidDevice)
-            line->setPlaceholderText(tr("vendor:product in hex, e.g. 04d8:f372"));
-        else if (spec.type == T::Host)
+        if (spec.type == T::Host)
             line->setPlaceholderText(tr("host:port, e.g. 127.0.0.1:6555"));
         connect(line, &QLineEdit::textEdited, this, &ParameterEditor::emitValue);
         m_main = line;

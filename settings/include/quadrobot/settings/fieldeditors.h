@@ -50,6 +50,15 @@ public:
     void clearMessage();
 };
 
+/// One HID device of this machine: the path the SipPuff plugin opens ("/dev/hidraw3") and
+/// what it is ("Origin Instruments Breeze (04d8:f372)").
+struct HidDeviceEntry {
+    QString path;
+    QString description;
+};
+/// The machine's HID devices (hidapi's hid_enumerate), for the hidDevice parameter editor.
+QList<HidDeviceEntry> hidDevices();
+
 /// The Qt key name of a key event as KeySwitch parses it ("Space", "Return", "F5").
 QString keyName(int key);
 
