@@ -6,6 +6,8 @@
 #include "qt_test_env.h"
 
 #include <QDir>
+#include <QDirIterator>
+#include <QFileInfo>
 #include <QFile>
 #include <QTemporaryDir>
 
@@ -47,6 +49,47 @@ TEST(ListModel, RoundTripsTheShippedListsUnchanged) {
     auto reread = XmlDocument::load(path, &error);
     ASSERT_TRUE(reread);
     EXPECT_TRUE(sameDocument(*original, *reread));
+}
+
+// Every list the product ships (main grid, body map), with the images beside it, as a profile
+// copied from config/ has them: the tree and what the app loads are unchanged by a save.
+TEST(ListModel, RoundTripsEveryShippedList) {
+    testing_env::ensureApp();
+    QTemporaryDir dir;
+    const QDir src(QStringLiteral(QUADROBOT_SOURCE_DIR "/config"));
+    QDirIterator it(src.path(), QDir::Files, QDirIterator::Subdirectories);
+    while (it.hasNext()) {
+        const QString f = it.next();
+        const QString to = QDir(dir.path()).filePath(src.relativeFilePath(f));
+        QDir().mkpath(QFileInfo(to).absolutePath());
+        QFile::copy(f, to);
+    }
+    const QDir lists(dir.filePath(QStringLiteral("lists")));
+    const QStringList files = lists.entryList({QStringLiteral("*.xml")}, QDir::Files);
+    ASSERT_GE(files.size(), 2);
+    for (const QString &name : files) {
+        const QString path = lists.filePath(name);
+        const ListLoadResult before = loadItemList(path);
+        ASSERT_TRUE(before.list) << name.toStdString();
+        ConfigError error;
+        auto original = XmlDocument::load(path, &error);
+        ASSERT_TRUE(original);
+        ListModel model;
+        ASSERT_TRUE(model.load(path, &error)) << error.toString().toStdString();
+        bool hasErrors = true;
+        const QStringList problems = model.validate(&hasErrors);
+        EXPECT_FALSE(hasErrors) << problems.join('\n').toStdString();
+        EXPECT_TRUE(problems.isEmpty()) << name.toStdString() << ": " << problems.join('\n').toStdString();
+        QString message;
+        ASSERT_EQ(model.save(false, &message), ListModel::SaveResult::Saved) << message.toStdString();
+        auto reread = XmlDocument::load(path, &error);
+        ASSERT_TRUE(reread);
+        EXPECT_TRUE(sameDocument(*original, *reread)) << name.toStdString();
+        const ListLoadResult after = loadItemList(path);
+        ASSERT_TRUE(after.list);
+        EXPECT_EQ(names(after.list->items), names(before.list->items)) << name.toStdString();
+        EXPECT_EQ(after.list->background, before.list->background);
+    }
 }
 
 // Build a hierarchical list by keyboard-sized operations and check what the app will load.
