@@ -7,3 +7,13 @@ if(QUADROBOT_SANITIZE)
     add_link_options(-fsanitize=${QUADROBOT_SANITIZE})
     message(STATUS "sanitizers: ${QUADROBOT_SANITIZE}")
 endif()
+
+# QUADROBOT_FUZZ (fuzz preset, clang only): every library gets libFuzzer's coverage
+# instrumentation; the fuzz targets themselves link -fsanitize=fuzzer (tests/fuzz).
+option(QUADROBOT_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(QUADROBOT_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "QUADROBOT_FUZZ needs clang (cmake --preset fuzz)")
+    endif()
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
