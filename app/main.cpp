@@ -61,13 +61,20 @@ int main(int argc, char *argv[]) {
         QStringLiteral("exit-after-first-frame"),
         QStringLiteral("Print the time from start to the first rendered frame and quit "
                        "(start-up benchmark)."));
-    parser.addOptions({configOpt, screenOpt, logOpt, shotOpt, durationOpt, firstFrameOpt});
+    // Set by the app itself when it restarts without a plugin that blocked while starting.
+    QCommandLineOption skipOpt(QStringLiteral("skip-handler"),
+                               QStringLiteral("Do not create this instance id (repeatable)."),
+                               QStringLiteral("ID"));
+    skipOpt.setFlags(QCommandLineOption::HiddenFromHelp);
+    parser.addOptions({configOpt, screenOpt, logOpt, shotOpt, durationOpt, firstFrameOpt, skipOpt});
     parser.process(app);
 
     quadrobot::Application::Options options;
     options.configPath = parser.value(configOpt);
     options.startScreen = parser.value(screenOpt);
     options.logDir = parser.value(logOpt);
+    options.skipInstances = parser.values(skipOpt);
+    options.restartOnBlockedPlugin = true;
     auto quadrobot = std::make_unique<quadrobot::Application>(options);
     QString fatal;
     if (!quadrobot->start(&fatal)) {

@@ -6,15 +6,127 @@
 #include "quadrobot/plugin/itexthandler.h"
 #include "quadrobot/plugin/log.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QJsonObject>
+#include <QTimer>
+
+#include <spdlog/spdlog.h>
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
 
 namespace quadrobot {
 
 Application::Application(Options options, QObject *parent)
     : QObject(parent), m_options(std::move(options)) {}
 
+void Application::installBlockedPluginRestart() {
+    if (!m_options.restartOnBlockedPlugin)
+        return;
+    // Captured now: the handler runs on the watchdog thread while the GUI thread is stuck.
+    const QString exe = QCoreApplication::applicationFilePath();
+    const QStringList args = QCoreApplication::arguments();
+    PluginCatalog::setConstructionTimeoutHandler([exe, args](const PluginError &e) {
+        if (args.count(QStringLiteral("--skip-handler")) >= 8)
+            return; // something else blocks every time: do not restart for ever
+        EventLog::record(QStringLiteral("plugin_failed"),
+                         {{QStringLiteral("device"), e.instanceId},
+                          {QStringLiteral("plugin"), e.plugin},
+                          {QStringLiteral("reason"), PluginError::kindName(e.kind)},
+                          {QStringLiteral("message"), e.message}});
+        log::get("core.app")->critical("restarting without {} ({}): {}",
+                                       e.instanceId.toStdString(), e.plugin.toStdString(),
+                                       e.message.toStdString());
+        spdlog::apply_all([](const std::shared_ptr<spdlog::logger> &l) { l->flush(); });
+        // The blocked call cannot be cancelled; a fresh process image without that
+        // instance is the only way back to a working interface (same pid, same window slot).
+        std::vector<std::string> storage;
+        for (const QString &a : args.mid(1))
+            storage.push_back(a.toStdString());
+        storage.emplace_back("--skip-handler");
+        storage.push_back((e.instanceId.isEmpty() ? e.plugin : e.instanceId).toStdString());
+        std::vector<char *> argv;
+        const std::string program = exe.toStdString();
+        argv.push_back(const_cast<char *>(program.c_str()));
+        for (auto &a : storage)
+            argv.push_back(a.data());
+        argv.push_back(nullptr);
+        ::execv(program.c_str(), argv.data());
+        log::get("core.app")->critical("restart failed: {}", std::strerror(errno));
+    });
+}
+
+void Application::dropSkippedInstances() {
+    const auto skipped = [this](const PluginInstanceConfig &c) {
+        return m_options.skipInstances.contains(c.id.isEmpty() ? c.plugin : c.id);
+    };
+    QStringList names;
+    for (auto it = m_config.handlers.begin(); it != m_config.handlers.end();) {
+        if (skipped(*it)) {
+            names.append(it->id);
+            it = m_config.handlers.erase(it);
+        } else {
+            ++it;
+        }
+    }
+    if (skipped(m_config.fuser)) {
+        m_config.fuser.enabled = false; // HandlerManager forwards every command instead
+        names.append(m_config.fuser.plugin);
+    }
+    if (m_config.textHandler && skipped(*m_config.textHandler)) {
+        names.append(m_config.textHandler->plugin);
+        m_config.textHandler.reset();
+    }
+    if (names.isEmpty())
+        return;
+    log::get("core.app")->error("not started because they blocked while starting: {}",
+                                names.join(QStringLiteral(", ")).toStdString());
+    addProblem(QStringLiteral("%1 stopped responding while starting and was switched off. "
+                              "Everything else works (details in the session log).")
+                   .arg(names.join(QStringLiteral(", "))));
+}
+
+void Application::watchLogWrites() {
+    // A full disk or a removed log folder must not stop the patient's input, but the
+    // caregiver must learn that the usage record has a gap. Both writers report from
+    // whichever thread logged; the message is shown from the GUI thread.
+    const auto report = [this](const QString &what) {
+        QMetaObject::invokeMethod(
+            this,
+            [this, what] {
+                if (m_logWriteFailed)
+                    return;
+                m_logWriteFailed = true;
+                const QString msg = QStringLiteral("The usage log cannot be written (%1). "
+                                                   "Everything else keeps working; please tell "
+                                                   "the caregiver (is the disk full?).")
+                                        .arg(what);
+                std::fprintf(stderr, "quadrobot: %s\n", qPrintable(msg));
+                addProblem(msg);
+            },
+            Qt::QueuedConnection);
+    };
+    m_eventObserver = EventLog::addObserver([report](const QJsonObject &fields) {
+        const QString error = fields.value(QStringLiteral("write_error")).toString();
+        if (!error.isEmpty())
+            report(QStringLiteral("event stream: %1").arg(error));
+    });
+    connect(m_log.get(), &SessionLog::writeFailed, this, [report](const QString &message) {
+        report(QStringLiteral("session log: %1").arg(message));
+    });
+}
+
 Application::~Application() {
+    if (m_eventObserver >= 0)
+        EventLog::removeObserver(m_eventObserver);
+    if (m_options.restartOnBlockedPlugin)
+        PluginCatalog::setConstructionTimeoutHandler({});
     // Screens disconnect from the fuser before handlers and fuser go away.
     m_navigator.reset();
     m_textHandler.reset();
@@ -45,9 +157,13 @@ bool Application::start(QString *fatal) {
 
     m_log = std::make_unique<SessionLog>();
     QString logError;
-    if (!m_log->open(m_config.logging, m_options.logDir, &logError))
-        addProblem(logError);
+    const bool logOpen = m_log->open(m_config.logging, m_options.logDir, &logError);
+    watchLogWrites();
     auto log = log::get("core.app");
+    if (!logOpen) {
+        log->error("{}", logError.toStdString()); // at least the console and the viewer say so
+        addProblem(logError);
+    }
     log->info("Quadrobot starting with {}", m_options.configPath.toStdString());
     for (const auto &e : configErrors) {
         log->error("configuration: {}", e.toString().toStdString());
@@ -67,6 +183,8 @@ bool Application::start(QString *fatal) {
     for (const auto &w : configWarnings)
         log->warn("configuration: {}", w.toString().toStdString());
 
+    dropSkippedInstances();
+    installBlockedPluginRestart();
     m_catalog = std::make_unique<PluginCatalog>(
         m_options.pluginDirs.isEmpty() ? PluginCatalog::defaultDirectories() : m_options.pluginDirs);
     m_catalog->scan();
@@ -89,6 +207,8 @@ bool Application::start(QString *fatal) {
         case PluginError::Kind::LoadFailed: why = QStringLiteral("its program would not load"); break;
         case PluginError::Kind::ParametersRejected:
         case PluginError::Kind::FactoryRefused: why = QStringLiteral("its settings are not valid"); break;
+        case PluginError::Kind::Threw: why = QStringLiteral("its program failed while starting"); break;
+        case PluginError::Kind::TimedOut: why = QStringLiteral("its program stopped responding"); break;
         default: why = QStringLiteral("its program is broken"); break;
         }
         const QString instance = e.instanceId.isEmpty() ? e.plugin : e.instanceId;
@@ -206,7 +326,9 @@ void Application::onDeviceHealth(const QString &id, DeviceHealth health, const Q
         // so the patient knows which device to use now.
         QStringList working;
         for (auto *h : m_handlers->handlers()) {
-            if (h->instanceId() != id && (h->health() == DeviceHealth::Connected ||
+            if (h->instanceId() != id &&
+                h->instanceId() != QLatin1String(HandlerManager::kFallbackScanId) &&
+                (h->health() == DeviceHealth::Connected ||
                                           h->health() == DeviceHealth::Starting))
                 working.append(h->instanceId());
         }
@@ -219,11 +341,46 @@ void Application::onDeviceHealth(const QString &id, DeviceHealth health, const Q
                                        .arg(id)
                                  : QStringLiteral("Keep going with %1; %2 keeps retrying.")
                                        .arg(working.join(QStringLiteral(", ")), id);
-        m_deviceAlerts.insert(id, QStringLiteral("%1 — %2").arg(what, next));
+        // Lost or unavailable engages the fallback scan (updateFallbackScan below).
+        const bool scanOn = m_handlers->scanning() || health != DeviceHealth::PoorSignal;
+        m_deviceAlerts.insert(id, QStringLiteral("%1 — %2%3")
+                                      .arg(what, next,
+                                           scanOn && !working.isEmpty()
+                                               ? QStringLiteral(" Auto-scan is on: select when "
+                                                                "your item is highlighted.")
+                                               : QString()));
     } else {
         m_deviceAlerts.remove(id);
     }
+    updateFallbackScan(id, health);
     emit alertChanged();
+}
+
+void Application::updateFallbackScan(const QString &id, DeviceHealth health) {
+    if (id == QLatin1String(HandlerManager::kFallbackScanId))
+        return;
+    if (health == DeviceHealth::Lost || health == DeviceHealth::Unavailable) {
+        if (m_fallbackCauses.contains(id) || (m_handlers->scanning() && m_fallbackCauses.isEmpty()))
+            return; // already scanning: a configured scanner, or ours for another device
+        m_fallbackCauses.insert(id);
+        // Queued: this runs inside the handler's healthChanged (often from its start()), and
+        // adding a handler must not happen while the manager walks its list.
+        QTimer::singleShot(0, this, [this, id] {
+            if (!m_fallbackCauses.contains(id))
+                return;
+            QString error;
+            if (!m_handlers->engageFallbackScan(&error)) {
+                log::get("core.app")->error("cannot switch auto-scan on: {}", error.toStdString());
+                addProblem(QStringLiteral("Auto-scan could not be switched on: %1").arg(error));
+            }
+        });
+    } else if (health == DeviceHealth::Connected && m_fallbackCauses.remove(id) &&
+               m_fallbackCauses.isEmpty()) {
+        QTimer::singleShot(0, this, [this] {
+            if (m_fallbackCauses.isEmpty())
+                m_handlers->releaseFallbackScan();
+        });
+    }
 }
 
 } // namespace quadrobot

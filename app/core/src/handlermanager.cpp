@@ -68,11 +68,21 @@ HandlerManager::Report HandlerManager::loadHandlers(const AppConfig &config) {
             report.errors.append(*created.error);
             continue;
         }
-        adopt(static_cast<IControlHandler *>(created.object), hc.plugin);
+        // A configured AutoScroll scans unless enabled=false (then it waits to be woken).
+        const bool scans = hc.plugin == QLatin1String("AutoScroll") &&
+                           hc.params.value(QStringLiteral("enabled")) != QLatin1String("false");
+        adopt(static_cast<IControlHandler *>(created.object), hc.plugin, scans);
         log->info("handler {} ({}) created", hc.id.toStdString(), hc.plugin.toStdString());
     }
 
-    auto created = m_catalog->createFuser(config.fuser);
+    auto created = config.fuser.enabled
+                       ? m_catalog->createFuser(config.fuser)
+                       : PluginCatalog::Created{nullptr,
+                                                PluginError{PluginError::Kind::TimedOut,
+                                                            config.fuser.plugin, config.fuser.id,
+                                                            QStringLiteral("skipped: it blocked "
+                                                                           "in the previous run")},
+                                                {}};
     if (created.error) {
         log->error("fuser {} unavailable, forwarding every command instead: {}",
                    config.fuser.plugin.toStdString(), created.error->toString().toStdString());
@@ -87,8 +97,9 @@ HandlerManager::Report HandlerManager::loadHandlers(const AppConfig &config) {
     return report;
 }
 
-void HandlerManager::adopt(IControlHandler *handler, const QString &plugin) {
+void HandlerManager::adopt(IControlHandler *handler, const QString &plugin, bool scans) {
     handler->setProperty("quadrobotPlugin", plugin);
+    handler->setProperty("quadrobotScans", scans);
     const QString id = handler->instanceId();
     connect(handler, &IControlHandler::healthChanged, this,
             [this, id, plugin](DeviceHealth health, const QString &message) {
@@ -117,7 +128,8 @@ void HandlerManager::setFuser(IFuser *fuser) {
             [this](IControlHandler *source, const Command &command) {
                 EventLog::record(QStringLiteral("command_forwarded"),
                                  commandFields(source, command));
-                for (const auto &h : m_handlers)
+                // A copy: a handler may be added or removed (fallback scan) meanwhile.
+                for (IControlHandler *h : handlers())
                     h->onCommandForwarded(command);
             });
     connect(fuser, &IFuser::commandSuppressed, this,
@@ -128,8 +140,61 @@ void HandlerManager::setFuser(IFuser *fuser) {
             });
 }
 
+bool HandlerManager::scanning() const {
+    for (const auto &h : m_handlers) {
+        if (h->property("quadrobotScans").toBool())
+            return true;
+    }
+    return false;
+}
+
+bool HandlerManager::fallbackScanEngaged() const {
+    return handler(QLatin1String(kFallbackScanId)) != nullptr;
+}
+
+bool HandlerManager::engageFallbackScan(QString *error) {
+    if (scanning() || !m_fuser)
+        return true;
+    PluginInstanceConfig scan;
+    scan.plugin = QStringLiteral("AutoScroll");
+    scan.id = QLatin1String(kFallbackScanId);
+    scan.params.insert(QStringLiteral("interval"), QString::number(kFallbackScanIntervalMs));
+    auto created = m_catalog->createHandler(scan);
+    if (created.error) {
+        *error = created.error->toString();
+        return false;
+    }
+    auto *h = static_cast<IControlHandler *>(created.object);
+    adopt(h, scan.plugin, true);
+    m_fuser->addHandler(h);
+    h->start();
+    EventLog::record(QStringLiteral("fallback_scan"),
+                     {{QStringLiteral("state"), QStringLiteral("engaged")},
+                      {QStringLiteral("interval"), kFallbackScanIntervalMs}});
+    log::get("core.handlers")->warn("auto-scan switched on as the fallback input ({} ms)",
+                                    kFallbackScanIntervalMs);
+    return true;
+}
+
+void HandlerManager::releaseFallbackScan() {
+    for (auto it = m_handlers.begin(); it != m_handlers.end(); ++it) {
+        if ((*it)->instanceId() != QLatin1String(kFallbackScanId))
+            continue;
+        if (m_fuser)
+            m_fuser->removeHandler(it->get());
+        // Called from another handler's healthChanged: delete after that signal returns.
+        it->release()->deleteLater();
+        m_handlers.erase(it);
+        EventLog::record(QStringLiteral("fallback_scan"),
+                         {{QStringLiteral("state"), QStringLiteral("released")}});
+        log::get("core.handlers")->info("fallback auto-scan switched off: the device is back");
+        return;
+    }
+}
+
 void HandlerManager::startAll() {
-    for (const auto &h : m_handlers)
+    // A copy: a device reporting itself unavailable from start() may engage the fallback scan.
+    for (IControlHandler *h : handlers())
         h->start();
 }
 

@@ -10,6 +10,12 @@
 #include <QLibrary>
 #include <QPluginLoader>
 
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+
 namespace quadrobot {
 namespace {
 
@@ -61,6 +67,10 @@ QString PluginError::kindName(Kind kind) {
         return QStringLiteral("parameters_rejected");
     case Kind::FactoryRefused:
         return QStringLiteral("factory_refused");
+    case Kind::Threw:
+        return QStringLiteral("threw");
+    case Kind::TimedOut:
+        return QStringLiteral("timed_out");
     }
     return QStringLiteral("unknown");
 }
@@ -236,6 +246,51 @@ Factory *PluginCatalog::factory(const PluginInstanceConfig &config, PluginKind k
 
 namespace {
 
+std::mutex g_timeoutMutex;
+PluginCatalog::TimeoutHandler g_timeoutHandler;
+
+/// Watches one factory call from another thread: a plugin that blocks in its constructor
+/// freezes the GUI thread, so only a second thread can notice and act.
+class ConstructionWatchdog {
+public:
+    explicit ConstructionWatchdog(PluginError timedOut)
+        : m_error(std::move(timedOut)), m_thread([this] { watch(); }) {}
+    ~ConstructionWatchdog() {
+        {
+            std::lock_guard lock(m_mutex);
+            m_done = true;
+        }
+        m_wake.notify_all();
+        m_thread.join();
+    }
+    ConstructionWatchdog(const ConstructionWatchdog &) = delete;
+    ConstructionWatchdog &operator=(const ConstructionWatchdog &) = delete;
+
+private:
+    void watch() {
+        const auto timeout = std::chrono::milliseconds(PluginCatalog::constructionTimeoutMs());
+        std::unique_lock lock(m_mutex);
+        if (m_wake.wait_for(lock, timeout, [this] { return m_done; }))
+            return;
+        lock.unlock();
+        log::get("core.plugins")
+            ->critical("{}", m_error.toString().toStdString());
+        PluginCatalog::TimeoutHandler handler;
+        {
+            std::lock_guard hl(g_timeoutMutex);
+            handler = g_timeoutHandler;
+        }
+        if (handler)
+            handler(m_error);
+    }
+
+    PluginError m_error;
+    std::mutex m_mutex;
+    std::condition_variable m_wake;
+    bool m_done = false;
+    std::thread m_thread; // last: starts after the members it reads
+};
+
 template <typename MakeFn>
 PluginCatalog::Created makeInstance(const PluginInstanceConfig &config, const PluginInfo &info,
                                     MakeFn make) {
@@ -248,7 +303,24 @@ PluginCatalog::Created makeInstance(const PluginInstanceConfig &config, const Pl
         return created;
     }
     QString error;
-    created.object = make(resolved.values, &error);
+    // A plugin is third-party code: an exception or a hang in its factory must cost only
+    // this instance, never the patient's whole interface.
+    try {
+        ConstructionWatchdog watchdog(PluginError{
+            PluginError::Kind::TimedOut, config.plugin, config.id,
+            QStringLiteral("its factory did not return within %1 ms")
+                .arg(PluginCatalog::constructionTimeoutMs())});
+        created.object = make(resolved.values, &error);
+    } catch (const std::exception &e) {
+        created.error = PluginError{PluginError::Kind::Threw, config.plugin, config.id,
+                                    QStringLiteral("it failed while starting: %1")
+                                        .arg(QString::fromLocal8Bit(e.what()))};
+        return created;
+    } catch (...) {
+        created.error = PluginError{PluginError::Kind::Threw, config.plugin, config.id,
+                                    QStringLiteral("it failed while starting (unknown exception)")};
+        return created;
+    }
     if (!created.object) {
         created.error = PluginError{PluginError::Kind::FactoryRefused, config.plugin, config.id,
                                     error.isEmpty() ? QStringLiteral("the plugin refused to start")
@@ -258,6 +330,17 @@ PluginCatalog::Created makeInstance(const PluginInstanceConfig &config, const Pl
 }
 
 } // namespace
+
+int PluginCatalog::constructionTimeoutMs() {
+    bool ok = false;
+    const int fromEnv = qEnvironmentVariableIntValue("QUADROBOT_PLUGIN_TIMEOUT_MS", &ok);
+    return ok && fromEnv > 0 ? fromEnv : kDefaultConstructionTimeoutMs;
+}
+
+void PluginCatalog::setConstructionTimeoutHandler(TimeoutHandler handler) {
+    std::lock_guard lock(g_timeoutMutex);
+    g_timeoutHandler = std::move(handler);
+}
 
 PluginCatalog::Created PluginCatalog::createHandler(const PluginInstanceConfig &config) {
     const PluginInfo *info = nullptr;

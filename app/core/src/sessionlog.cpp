@@ -8,6 +8,7 @@
 #include <QDateTime>
 #include <QDir>
 #include <QMetaObject>
+#include <QPointer>
 #include <QStandardPaths>
 
 #include <spdlog/sinks/base_sink.h>
@@ -23,10 +24,63 @@ namespace {
 // normal use (a command is ~100 bytes).
 constexpr std::size_t kRotateBytes = 10 * 1024 * 1024;
 constexpr std::size_t kRotateFiles = 3;
+
+/// QUADROBOT_LOG_ROTATE_BYTES lets the soak test rotate within minutes instead of days.
+std::size_t rotateBytes() {
+    bool ok = false;
+    const qint64 fromEnv = qEnvironmentVariableIntValue("QUADROBOT_LOG_ROTATE_BYTES", &ok);
+    return ok && fromEnv >= 4096 ? static_cast<std::size_t>(fromEnv) : kRotateBytes;
+}
 constexpr int kRecentMessages = 64;
 
 /// Hands every message to the SessionLog on its own thread (queued), so spdlog calls from
 /// device worker threads never touch QML objects directly.
+/// The rotating file sink, made to survive a full disk: spdlog throws from a failed write,
+/// which its logger only prints to stderr. This reports the first failure once (the app
+/// shows it) and keeps trying, so logging resumes when space is freed.
+class FailureReportingSink : public spdlog::sinks::base_sink<std::mutex> {
+public:
+    FailureReportingSink(spdlog::sink_ptr inner, SessionLog *owner)
+        : m_inner(std::move(inner)), m_owner(owner) {}
+
+protected:
+    void sink_it_(const spdlog::details::log_msg &msg) override {
+        try {
+            m_inner->log(msg);
+            m_failed = false;
+        } catch (const spdlog::spdlog_ex &e) {
+            fail(e.what());
+        }
+    }
+    void flush_() override {
+        try {
+            m_inner->flush();
+        } catch (const spdlog::spdlog_ex &e) {
+            fail(e.what());
+        }
+    }
+    void set_pattern_(const std::string &pattern) override { m_inner->set_pattern(pattern); }
+    void set_formatter_(std::unique_ptr<spdlog::formatter> formatter) override {
+        m_inner->set_formatter(std::move(formatter));
+    }
+
+private:
+    void fail(const std::string &what) {
+        if (m_failed)
+            return;
+        m_failed = true;
+        QPointer<SessionLog> owner(m_owner);
+        const QString message = QString::fromStdString(what);
+        QMetaObject::invokeMethod(
+            m_owner, [owner, message] { if (owner) emit owner->writeFailed(message); },
+            Qt::QueuedConnection);
+    }
+
+    spdlog::sink_ptr m_inner;
+    SessionLog *m_owner;
+    bool m_failed = false;
+};
+
 class ViewerSink : public spdlog::sinks::base_sink<std::mutex> {
 public:
     explicit ViewerSink(SessionLog *target) : m_target(target) {}
@@ -101,8 +155,10 @@ bool SessionLog::open(const LoggingConfig &config, const QString &dirOverride, Q
         m_logPath = QDir(m_dir).filePath(QStringLiteral("session-%1.log").arg(stamp));
         m_eventPath = QDir(m_dir).filePath(QStringLiteral("events-%1.jsonl").arg(stamp));
         try {
-            sinks.push_back(std::make_shared<spdlog::sinks::rotating_file_sink_mt>(
-                m_logPath.toStdString(), kRotateBytes, kRotateFiles));
+            sinks.push_back(std::make_shared<FailureReportingSink>(
+                std::make_shared<spdlog::sinks::rotating_file_sink_mt>(
+                    m_logPath.toStdString(), rotateBytes(), kRotateFiles),
+                this));
         } catch (const spdlog::spdlog_ex &e) {
             ok = false;
             *error = QStringLiteral("cannot write the session log %1 (%2); logging to the "

@@ -8,6 +8,7 @@
 #include "quadrobot/core/sessionlog.h"
 
 #include <QObject>
+#include <QSet>
 #include <QStringList>
 #include <QVariantMap>
 
@@ -34,6 +35,12 @@ public:
         QString startScreen; ///< overrides the configured start screen
         QString logDir;      ///< overrides the configured log folder
         QStringList pluginDirs; ///< empty: PluginCatalog::defaultDirectories()
+        /// Instance ids (handlers, fuser, textHandler) not to create: their factory blocked
+        /// in the previous run of this process, which restarted itself (--skip-handler).
+        QStringList skipInstances;
+        /// Restart without a plugin whose factory blocks (off in tests that only build an
+        /// Application in-process: they have no command line to restart with).
+        bool restartOnBlockedPlugin = false;
     };
 
     explicit Application(Options options, QObject *parent = nullptr);
@@ -63,6 +70,14 @@ signals:
 private:
     void addProblem(const QString &message);
     void onDeviceHealth(const QString &id, DeviceHealth health, const QString &message);
+    /// Turns auto-scan on when a device is lost and nothing scans (fallback input), off again
+    /// when every device that caused it is back.
+    void updateFallbackScan(const QString &id, DeviceHealth health);
+    /// Removes the skipped instances from m_config, recording and showing why.
+    void dropSkippedInstances();
+    void installBlockedPluginRestart();
+    /// Shows one problem when the session log or the event stream cannot be written.
+    void watchLogWrites();
     /// Creates the configured textHandler and gives it to every TextInput screen.
     void connectTextHandler();
 
@@ -76,6 +91,9 @@ private:
     std::unique_ptr<ITextHandler> m_textHandler; ///< word prediction; nullptr: none
     QStringList m_problems;
     QMap<QString, QString> m_deviceAlerts; ///< instance id -> message, while unhealthy
+    QSet<QString> m_fallbackCauses; ///< lost devices for which the fallback scan runs
+    int m_eventObserver = -1;
+    bool m_logWriteFailed = false;
 };
 
 } // namespace quadrobot

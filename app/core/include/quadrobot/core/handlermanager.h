@@ -43,6 +43,22 @@ public:
     void connectGUI(QObject *screen);
     QObject *currentGUI() const { return m_gui; }
 
+    /// Fallback input (thesis 3.5.4): when a device is lost, auto-scan lets the patient go on
+    /// choosing with any switch that still works. True when a scanning AutoScroll runs (a
+    /// configured enabled one, or the fallback).
+    bool scanning() const;
+    /// Adds and starts an AutoScroll instance (id kFallbackScanId) if nothing scans yet.
+    /// Returns false with *error when AutoScroll is not installed.
+    bool engageFallbackScan(QString *error);
+    /// Removes the fallback scanner again (the device is back); configured ones stay.
+    void releaseFallbackScan();
+    bool fallbackScanEngaged() const;
+    static constexpr const char *kFallbackScanId = "fallback-scan";
+    /// The scan interval of the fallback: the safe configuration's 2 s (AppConfig::safeDefault),
+    /// slower than the usual 1.5 s because the patient did not choose to scan and must first
+    /// notice that the highlight moves by itself.
+    static constexpr int kFallbackScanIntervalMs = 2000;
+
     IFuser *fuser() const { return m_fuser.get(); }
     QList<IControlHandler *> handlers() const;
     IControlHandler *handler(const QString &instanceId) const;
@@ -52,7 +68,7 @@ signals:
                              const QString &message);
 
 private:
-    void adopt(IControlHandler *handler, const QString &plugin);
+    void adopt(IControlHandler *handler, const QString &plugin, bool scans);
     void setFuser(IFuser *fuser);
 
     PluginCatalog *m_catalog;

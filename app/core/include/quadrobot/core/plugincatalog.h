@@ -10,6 +10,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <functional>
 #include <memory>
 
 class QPluginLoader;
@@ -40,6 +41,8 @@ struct PluginError {
         WrongInterface,     ///< another interface, or another major version of ours
         ParametersRejected, ///< configured parameters fail the metadata's types/ranges
         FactoryRefused,     ///< the factory refused to create an instance
+        Threw,              ///< the factory threw an exception while creating it
+        TimedOut,           ///< the factory did not return within the construction timeout
     };
     Kind kind = Kind::NotFound;
     QString plugin;
@@ -79,6 +82,20 @@ public:
     /// the configuration file), as list and image paths are.
     PluginInstanceConfig resolveFileParameters(PluginInstanceConfig config,
                                                const QString &baseDir) const;
+
+    /// A plugin's factory that has not returned after this long is blocked (a driver call
+    /// that never comes back, a network lookup without a timeout). The slowest real one,
+    /// TextHandler loading two language models, takes well under 1 s on the 2-core machine;
+    /// 10 s leaves room for a loaded machine and is still short enough for a caregiver to
+    /// wait for. QUADROBOT_PLUGIN_TIMEOUT_MS overrides it (tests).
+    static constexpr int kDefaultConstructionTimeoutMs = 10000;
+    static int constructionTimeoutMs();
+    /// Called on a watchdog thread when a factory is still running after
+    /// constructionTimeoutMs(), with the TimedOut error. The GUI thread is blocked inside the
+    /// plugin, so the handler cannot use it: the Application records the failure and restarts
+    /// the process without that instance. Without a handler the hang is only logged.
+    using TimeoutHandler = std::function<void(const PluginError &)>;
+    static void setConstructionTimeoutHandler(TimeoutHandler handler);
 
     Created createHandler(const PluginInstanceConfig &config);
     Created createFuser(const PluginInstanceConfig &config);

@@ -47,6 +47,8 @@ public:
 
 signals:
     void messageShown(const QString &type, const QString &message);
+    /// The session log file could not be written (disk full, folder removed); once per spell.
+    void writeFailed(const QString &message);
 
 private slots:
     /// Called on this object's thread for every spdlog message.
