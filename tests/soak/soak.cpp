@@ -1,0 +1,518 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// quadrobot-soak: runs the real quadrobot executable (offscreen) with the shipped screens for
+// a configurable time while simulated devices feed it random but valid input at their real
+// rates, and checks what a patient relying on it for hours needs:
+//  - no crash: the process runs until its --duration and exits 0;
+//  - no stall: AutoScroll steps every second through the GUI thread (fuser, screen, event
+//    log); a gap of more than kStallMs in the event stream is a stall;
+//  - memory: resident size sampled every 5 s; the growth after warm-up (least-squares slope)
+//    stays below --max-growth-mb-per-hour (0: report only);
+//  - every command in the event log: each deliberate MindWave attention rise and each
+//    EyeTribe blink the simulators produce is one selectCurrent command_received, and every
+//    command_received is followed by a command_forwarded or command_suppressed;
+//  - logs rotated and intact: with a small rotation size the session log rotates, every line
+//    of every file is a whole timestamped line, every event line is valid JSON in seq order.
+//   quadrobot-soak [--minutes N] [--warmup MIN] [--max-growth-mb-per-hour MB] [--keep DIR]
+#include "faketrackerserver.h"
+#include "ptypair.h"
+#include "thinkgearbytes.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRandomGenerator>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTimer>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <vector>
+
+namespace {
+
+using quadrobot::testing::eSensePacket;
+using quadrobot::testing::rawPacket;
+
+/// AutoScroll steps every 1000 ms; five missed steps is a frozen GUI thread, not jitter
+/// from a loaded 2-core CI machine (whose scheduler delays stay below 100 ms, docs/devices.md).
+constexpr qint64 kStallMs = 5000;
+/// MindWave: attention rises above 70 at most every 6-10 s, far beyond the 2 s refractory
+/// time, so each rise must give exactly one command.
+constexpr int kAttentionThreshold = 70;
+/// Rotation size for the soak: small enough to rotate several times in 10 minutes.
+constexpr int kRotateBytes = 64 * 1024;
+
+struct Sample {
+    double minutes;
+    double rssMb;
+};
+
+double rssMb(qint64 pid) {
+    QFile status(QStringLiteral("/proc/%1/status").arg(pid));
+    if (!status.open(QIODevice::ReadOnly))
+        return -1;
+    for (const QByteArray &line : status.readAll().split('\n')) {
+        if (line.startsWith("VmRSS:"))
+            return line.mid(6).trimmed().split(' ').first().toDouble() / 1024.0;
+    }
+    return -1;
+}
+
+/// Least-squares slope of RSS over time, MB per hour.
+double slopeMbPerHour(const std::vector<Sample> &samples) {
+    if (samples.size() < 3)
+        return 0;
+    double mx = 0, my = 0;
+    for (const auto &s : samples) {
+        mx += s.minutes;
+        my += s.rssMb;
+    }
+    mx /= double(samples.size());
+    my /= double(samples.size());
+    double num = 0, den = 0;
+    for (const auto &s : samples) {
+        num += (s.minutes - mx) * (s.rssMb - my);
+        den += (s.minutes - mx) * (s.minutes - mx);
+    }
+    return den > 0 ? num / den * 60.0 : 0;
+}
+
+QString configFor(const QString &ptyPath, quint16 trackerPort) {
+    // The shipped configuration's screens, lists, layouts and word prediction, with the
+    // simulated devices as its handlers.
+    QFile shipped(QStringLiteral(QUADROBOT_SOURCE_DIR "/config/quadrobot.xml"));
+    if (!shipped.open(QIODevice::ReadOnly))
+        return {};
+    QString text = QString::fromUtf8(shipped.readAll());
+    const QString handlers = QStringLiteral(R"(<handlers>
+        <handler plugin="AutoScroll" id="heartbeat"><param name="interval" value="1000"/></handler>
+        <handler plugin="MindWave" id="eeg">
+            <param name="port" value="%1"/><param name="baud" value="57600"/>
+            <param name="dongle" value="off"/>
+            <param name="attentionThreshold" value="%3"/>
+            <param name="meditationThreshold" value="100"/>
+        </handler>
+        <handler plugin="EyeTribe" id="eyes">
+            <param name="host" value="127.0.0.1"/><param name="port" value="%2"/>
+            <param name="blinkMin" value="100"/><param name="blinkMax" value="600"/>
+        </handler>
+        <handler plugin="ScriptedInput" id="switch">
+            <param name="script" value="soak-switch.txt"/><param name="loop" value="true"/>
+        </handler>
+    </handlers>)")
+                                 .arg(ptyPath)
+                                 .arg(trackerPort)
+                                 .arg(kAttentionThreshold);
+    text.replace(QRegularExpression(QStringLiteral("<handlers>.*</handlers>"),
+                                    QRegularExpression::DotMatchesEverythingOption),
+                 handlers);
+    text.replace(QRegularExpression(QStringLiteral("<logging [^>]*/>")),
+                 QStringLiteral(R"(<logging level="debug" viewer="warning,error,critical"/>)"));
+    text.replace(QStringLiteral("fullScreen=\"true\""), QStringLiteral("fullScreen=\"false\""));
+    return text;
+}
+
+bool copyTree(const QString &from, const QString &to) {
+    QDir src(from);
+    if (!QDir().mkpath(to))
+        return false;
+    for (const QFileInfo &fi : src.entryInfoList(QDir::Files | QDir::Dirs | QDir::NoDotAndDotDot)) {
+        const QString target = QDir(to).filePath(fi.fileName());
+        if (fi.isDir()) {
+            if (!copyTree(fi.filePath(), target))
+                return false;
+        } else if (!QFile::copy(fi.filePath(), target)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+class Soak : public QObject {
+public:
+    Soak(double minutes, double warmupMinutes, double maxGrowth, QString keep)
+        : m_minutes(minutes), m_warmup(warmupMinutes), m_maxGrowth(maxGrowth),
+          m_keep(std::move(keep)) {}
+
+    int run() {
+        const QString root = m_keep.isEmpty() ? m_tmp.path() : m_keep;
+        m_configDir = QDir(root).filePath(QStringLiteral("config"));
+        m_logDir = QDir(root).filePath(QStringLiteral("logs"));
+        if (!copyTree(QStringLiteral(QUADROBOT_SOURCE_DIR "/config"), m_configDir))
+            return fail("cannot copy config/");
+        if (!m_pty.isValid() || !m_tracker.listen())
+            return fail("cannot create the simulated devices");
+        writeSwitchScript();
+        const QString config = QDir(m_configDir).filePath(QStringLiteral("soak.xml"));
+        QFile f(config);
+        if (!f.open(QIODevice::WriteOnly))
+            return fail("cannot write soak.xml");
+        f.write(configFor(m_pty.slavePath(), m_tracker.port()).toUtf8());
+        f.close();
+
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+        env.insert(QStringLiteral("QUADROBOT_LOG_ROTATE_BYTES"), QString::number(kRotateBytes));
+        m_app.setProcessEnvironment(env);
+        m_app.setProcessChannelMode(QProcess::MergedChannels);
+        m_app.setStandardOutputFile(QDir(root).filePath(QStringLiteral("app-output.txt")));
+        const double seconds = m_minutes * 60.0;
+        m_app.start(QStringLiteral(QUADROBOT_BINARY_DIR "/bin/quadrobot"),
+                    {QStringLiteral("--config"), config, QStringLiteral("--log-dir"), m_logDir,
+                     QStringLiteral("--duration"), QString::number(seconds, 'f', 1)});
+        if (!m_app.waitForStarted(20000))
+            return fail("the app did not start");
+        m_pid = m_app.processId();
+        std::printf("soak: %.1f min, app pid %lld, logs in %s\n", m_minutes,
+                    static_cast<long long>(m_pid), qPrintable(m_logDir));
+        std::fflush(stdout);
+        m_clock.start();
+
+        QTimer raw, esense, frames, monitor, memory;
+        connect(&raw, &QTimer::timeout, this, [this] { sendRaw(); });
+        connect(&esense, &QTimer::timeout, this, [this] { sendESense(); });
+        connect(&frames, &QTimer::timeout, this, [this] { sendFrame(); });
+        connect(&monitor, &QTimer::timeout, this, [this] { readEvents(); });
+        connect(&memory, &QTimer::timeout, this, [this] { sampleMemory(); });
+        raw.start(20);      // 512 raw samples/s, sent as ~10 packets every 20 ms
+        esense.start(1000); // the headset's once-a-second eSense packet
+        frames.start(33);   // the tracker's 30 Hz frames
+        monitor.start(500);
+        memory.start(5000);
+        QEventLoop loop;
+        connect(&m_app, &QProcess::finished, &loop, &QEventLoop::quit);
+        loop.exec();
+        readEvents();
+        return report();
+    }
+
+private:
+    int fail(const char *what) {
+        std::fprintf(stderr, "soak: FAIL: %s\n", what);
+        return 1;
+    }
+
+    void writeSwitchScript() {
+        // A caregiver's switch pressed at random moments (2-15 s apart), moving or selecting.
+        QFile script(QDir(m_configDir).filePath(QStringLiteral("soak-switch.txt")));
+        if (!script.open(QIODevice::WriteOnly))
+            return;
+        auto *rng = QRandomGenerator::global();
+        for (int i = 0; i < 40; ++i) {
+            const char *command = rng->bounded(3) == 0 ? "selectCurrent" : "moveForward";
+            script.write(QStringLiteral("%1 %2\n").arg(rng->bounded(2000, 15000)).arg(
+                                                          QLatin1String(command))
+                             .toUtf8());
+        }
+    }
+
+    qint64 nowMs() const { return m_clock.elapsed(); }
+
+    void sendRaw() {
+        if (!m_appReady)
+            return; // nobody reads the pty yet: its buffer would fill and block us
+        QByteArray bytes;
+        auto *rng = QRandomGenerator::global();
+        for (int i = 0; i < 10; ++i)
+            bytes += rawPacket(static_cast<std::int16_t>(rng->bounded(-300, 300)));
+        m_pty.write(bytes);
+    }
+
+    void sendESense() {
+        if (!m_appReady)
+            return;
+        auto *rng = QRandomGenerator::global();
+        // Attention wanders at 20-55 and rises to 80-99 for one packet every 6-10 s: one
+        // deliberate rise, one command. Poor signal stays 0 (a good contact).
+        int attention = rng->bounded(20, 55);
+        if (m_eegConnected && nowMs() >= m_nextRiseMs && nowMs() < endOfInputMs()) {
+            attention = rng->bounded(80, 100);
+            ++m_attentionRises;
+            m_nextRiseMs = nowMs() + rng->bounded(6000, 10000);
+        }
+        m_pty.write(eSensePacket(0, attention, rng->bounded(10, 50)));
+    }
+
+    void sendFrame() {
+        auto *rng = QRandomGenerator::global();
+        m_frameTime += 33;
+        // Gaze wanders over the screen; every 5-9 s the eyes close for 200-400 ms (a blink
+        // inside the 100-600 ms window), frames during it are STATE_TRACKING_LOST.
+        if (m_blinkUntil > 0 && m_frameTime < m_blinkUntil) {
+            m_tracker.sendFrame(m_frameTime, 16, 0, 0);
+            return;
+        }
+        if (m_blinkUntil > 0) {
+            m_blinkUntil = 0;
+            ++m_blinks;
+        }
+        if (m_eyesConnected && m_frameTime >= m_nextBlinkFrameTime && nowMs() < endOfInputMs()) {
+            m_blinkUntil = m_frameTime + rng->bounded(200, 400);
+            m_nextBlinkFrameTime = m_frameTime + rng->bounded(5000, 9000);
+            m_tracker.sendFrame(m_frameTime, 16, 0, 0);
+            return;
+        }
+        m_gx = std::clamp(m_gx + rng->bounded(-20, 21), 0.0, 1280.0);
+        m_gy = std::clamp(m_gy + rng->bounded(-20, 21), 0.0, 800.0);
+        m_tracker.sendFrame(m_frameTime, 7, m_gx, m_gy);
+    }
+
+    /// Deliberate input stops 15 s before the app quits so every command sent is recorded.
+    qint64 endOfInputMs() const { return static_cast<qint64>(m_minutes * 60000.0) - 15000; }
+
+    void sampleMemory() {
+        const double mb = rssMb(m_pid);
+        if (mb > 0)
+            m_samples.push_back({nowMs() / 60000.0, mb});
+    }
+
+    void readEvents() {
+        if (m_eventsPath.isEmpty()) {
+            const QStringList files =
+                QDir(m_logDir).entryList({QStringLiteral("events-*.jsonl")}, QDir::Files);
+            if (files.isEmpty())
+                return;
+            m_eventsPath = QDir(m_logDir).filePath(files.first());
+        }
+        QFile f(m_eventsPath);
+        if (!f.open(QIODevice::ReadOnly) || !f.seek(m_eventsOffset))
+            return;
+        const QByteArray chunk = f.readAll();
+        const qsizetype lastNl = chunk.lastIndexOf('\n');
+        if (lastNl < 0)
+            return;
+        m_eventsOffset += lastNl + 1;
+        for (const QByteArray &line : chunk.left(lastNl).split('\n')) {
+            if (line.isEmpty())
+                continue;
+            QJsonParseError error;
+            const QJsonObject e = QJsonDocument::fromJson(line, &error).object();
+            if (error.error != QJsonParseError::NoError) {
+                ++m_badEventLines;
+                continue;
+            }
+            onEvent(e);
+        }
+    }
+
+    void onEvent(const QJsonObject &e) {
+        const QString type = e.value(QStringLiteral("type")).toString();
+        const QString device = e.value(QStringLiteral("device")).toString();
+        const qint64 seq = e.value(QStringLiteral("seq")).toInteger(-1);
+        if (m_lastSeq >= 0 && seq != m_lastSeq + 1)
+            ++m_seqGaps;
+        m_lastSeq = seq;
+        const qint64 ms = e.value(QStringLiteral("ms")).toInteger();
+        if (m_lastEventMs >= 0)
+            m_longestEventGapMs = std::max(m_longestEventGapMs, ms - m_lastEventMs);
+        m_lastEventMs = ms;
+        m_lastEventAtMs = nowMs();
+        ++m_events;
+        const QString command = e.value(QStringLiteral("command")).toString();
+        if (type == QLatin1String("screen_shown")) {
+            m_appReady = true; // handlers start right after the first screen
+        } else if (type == QLatin1String("device_health")) {
+            const bool connected = e.value(QStringLiteral("health")).toString() ==
+                                   QLatin1String("connected");
+            if (device == QLatin1String("eeg"))
+                m_eegConnected = connected;
+            else if (device == QLatin1String("eyes"))
+                m_eyesConnected = connected;
+            if (!connected && m_appReady)
+                std::printf("soak: %s health %s: %s\n", qPrintable(device),
+                            qPrintable(e.value(QStringLiteral("health")).toString()),
+                            qPrintable(e.value(QStringLiteral("message")).toString()));
+        } else if (type == QLatin1String("command_received")) {
+            ++m_received;
+            ++m_pending;
+            ++m_byDevice[device];
+            if (command == QLatin1String("selectCurrent")) {
+                if (device == QLatin1String("eeg"))
+                    ++m_eegSelects;
+                else if (device == QLatin1String("eyes"))
+                    ++m_eyeSelects;
+            }
+        } else if (type == QLatin1String("command_forwarded") ||
+                   type == QLatin1String("command_suppressed")) {
+            --m_pending;
+        } else if (type == QLatin1String("item_selected")) {
+            ++m_selections;
+        }
+    }
+
+    bool logsIntact(int *files, int *lines) {
+        static const QRegularExpression stamp(
+            QStringLiteral("^\\d{4}-\\d\\d-\\d\\dT\\d\\d:\\d\\d:\\d\\d\\.\\d{3}[+-]\\d\\d:\\d\\d \\["));
+        bool ok = true;
+        for (const QString &name :
+             QDir(m_logDir).entryList({QStringLiteral("session-*.log")}, QDir::Files)) {
+            ++*files;
+            QFile f(QDir(m_logDir).filePath(name));
+            if (!f.open(QIODevice::ReadOnly))
+                return false;
+            const QList<QByteArray> all = f.readAll().split('\n');
+            for (int i = 0; i < all.size(); ++i) {
+                if (all[i].isEmpty())
+                    continue;
+                ++*lines;
+                // Continuation lines of a multi-line message are indented or start without
+                // a timestamp only when the previous line carried one.
+                if (!stamp.match(QString::fromUtf8(all[i])).hasMatch() && !all[i].startsWith(' ')) {
+                    std::printf("soak: malformed log line in %s: %s\n", qPrintable(name),
+                                all[i].left(120).constData());
+                    ok = false;
+                }
+            }
+        }
+        return ok;
+    }
+
+    int report() {
+        bool ok = true;
+        const auto check = [&ok](bool pass, const QString &what) {
+            std::printf("soak: %s %s\n", pass ? "ok  " : "FAIL", qPrintable(what));
+            ok = ok && pass;
+        };
+        const double ranMin = nowMs() / 60000.0;
+        check(m_app.exitStatus() == QProcess::NormalExit && m_app.exitCode() == 0,
+              QStringLiteral("no crash: exit status %1, code %2 after %3 min")
+                  .arg(m_app.exitStatus() == QProcess::NormalExit ? "normal" : "CRASH")
+                  .arg(m_app.exitCode())
+                  .arg(ranMin, 0, 'f', 2));
+        check(m_longestEventGapMs <= kStallMs,
+              QStringLiteral("no stall: longest gap between events %1 ms (limit %2 ms)")
+                  .arg(m_longestEventGapMs)
+                  .arg(kStallMs));
+        check(m_badEventLines == 0 && m_seqGaps == 0,
+              QStringLiteral("event stream intact: %1 events, %2 unparsable lines, %3 seq gaps")
+                  .arg(m_events)
+                  .arg(m_badEventLines)
+                  .arg(m_seqGaps));
+        check(m_pending == 0,
+              QStringLiteral("every command_received forwarded or suppressed: %1 received, "
+                             "%2 unanswered")
+                  .arg(m_received)
+                  .arg(m_pending));
+        check(m_eegSelects == m_attentionRises,
+              QStringLiteral("MindWave: %1 attention rises sent, %2 selectCurrent recorded")
+                  .arg(m_attentionRises)
+                  .arg(m_eegSelects));
+        check(m_eyeSelects == m_blinks,
+              QStringLiteral("EyeTribe: %1 blinks sent, %2 selectCurrent recorded")
+                  .arg(m_blinks)
+                  .arg(m_eyeSelects));
+        QStringList perDevice;
+        for (const auto &[device, n] : m_byDevice)
+            perDevice.append(QStringLiteral("%1 %2").arg(device).arg(n));
+        std::printf("soak: commands by device: %s; items selected: %d\n",
+                    qPrintable(perDevice.join(QStringLiteral(", "))), m_selections);
+
+        int files = 0, lines = 0;
+        const bool intact = logsIntact(&files, &lines);
+        check(intact && files >= 2,
+              QStringLiteral("session log rotated and intact: %1 files, %2 lines (rotation at "
+                             "%3 KiB)")
+                  .arg(files)
+                  .arg(lines)
+                  .arg(kRotateBytes / 1024));
+
+        std::vector<Sample> afterWarmup;
+        for (const auto &s : m_samples) {
+            if (s.minutes >= m_warmup)
+                afterWarmup.push_back(s);
+        }
+        std::printf("soak: memory (minutes, RSS MiB):");
+        for (std::size_t i = 0; i < m_samples.size(); i += std::max<std::size_t>(1, m_samples.size() / 12))
+            std::printf(" %.1f:%.1f", m_samples[i].minutes, m_samples[i].rssMb);
+        std::printf("\n");
+        const double slope = slopeMbPerHour(afterWarmup);
+        const double first = afterWarmup.empty() ? 0 : afterWarmup.front().rssMb;
+        const double last = afterWarmup.empty() ? 0 : afterWarmup.back().rssMb;
+        const QString memory = QStringLiteral("memory after %1 min warm-up: %2 -> %3 MiB, slope "
+                                              "%4 MiB/h (limit %5)")
+                                   .arg(m_warmup)
+                                   .arg(first, 0, 'f', 1)
+                                   .arg(last, 0, 'f', 1)
+                                   .arg(slope, 0, 'f', 2)
+                                   .arg(m_maxGrowth > 0 ? QString::number(m_maxGrowth)
+                                                        : QStringLiteral("none"));
+        check(m_maxGrowth <= 0 || slope < m_maxGrowth, memory);
+        std::printf("soak: %s\n", ok ? "PASSED" : "FAILED");
+        return ok ? 0 : 1;
+    }
+
+    double m_minutes;
+    double m_warmup;
+    double m_maxGrowth;
+    QString m_keep;
+    QTemporaryDir m_tmp;
+    QString m_configDir;
+    QString m_logDir;
+    quadrobot::testing::PtyPair m_pty;
+    quadrobot::testing::FakeTrackerServer m_tracker;
+    QProcess m_app;
+    qint64 m_pid = 0;
+    QElapsedTimer m_clock;
+
+    bool m_appReady = false;
+    bool m_eegConnected = false;
+    bool m_eyesConnected = false;
+    qint64 m_nextRiseMs = 8000;
+    int m_attentionRises = 0;
+    qint64 m_frameTime = 100000;
+    qint64 m_nextBlinkFrameTime = 100000 + 8000;
+    qint64 m_blinkUntil = 0;
+    int m_blinks = 0;
+    double m_gx = 640, m_gy = 400;
+
+    QString m_eventsPath;
+    qint64 m_eventsOffset = 0;
+    qint64 m_events = 0;
+    qint64 m_lastSeq = -1;
+    qint64 m_lastEventMs = -1;
+    qint64 m_lastEventAtMs = -1;
+    qint64 m_longestEventGapMs = 0;
+    int m_badEventLines = 0;
+    int m_seqGaps = 0;
+    qint64 m_received = 0;
+    qint64 m_pending = 0;
+    int m_eegSelects = 0;
+    int m_eyeSelects = 0;
+    int m_selections = 0;
+    std::map<QString, qint64> m_byDevice;
+    std::vector<Sample> m_samples;
+};
+
+} // namespace
+
+int main(int argc, char **argv) {
+    QCoreApplication app(argc, argv);
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Quadrobot soak test (docs/reliability.md)"));
+    parser.addHelpOption();
+    const QCommandLineOption minutes(QStringLiteral("minutes"), QStringLiteral("Run time."),
+                                     QStringLiteral("N"), QStringLiteral("10"));
+    const QCommandLineOption warmup(QStringLiteral("warmup"),
+                                    QStringLiteral("Minutes before memory growth is measured."),
+                                    QStringLiteral("MIN"), QStringLiteral("2"));
+    const QCommandLineOption growth(QStringLiteral("max-growth-mb-per-hour"),
+                                    QStringLiteral("Resident memory growth limit (0: none)."),
+                                    QStringLiteral("MB"), QStringLiteral("5"));
+    const QCommandLineOption keep(QStringLiteral("keep"),
+                                  QStringLiteral("Keep config and logs in DIR."),
+                                  QStringLiteral("DIR"));
+    parser.addOptions({minutes, warmup, growth, keep});
+    parser.process(app);
+    Soak soak(parser.value(minutes).toDouble(), parser.value(warmup).toDouble(),
+              parser.value(growth).toDouble(), parser.value(keep));
+    return soak.run();
+}
