@@ -48,8 +48,12 @@ constexpr qint64 kStallMs = 5000;
 /// MindWave: attention rises above 70 at most every 6-10 s, far beyond the 2 s refractory
 /// time, so each rise must give exactly one command.
 constexpr int kAttentionThreshold = 70;
-/// Rotation size for the soak: small enough to rotate several times in 10 minutes.
-constexpr int kRotateBytes = 64 * 1024;
+/// Rotation size for the soak: the smallest the app accepts. The session log grows by about
+/// 1.5 KiB a minute in this setup (health changes, selections; commands go to the event
+/// stream), so it rotates every few minutes.
+constexpr int kRotateBytes = 4096;
+/// Runs shorter than this are not expected to fill one rotation.
+constexpr double kRotationExpectedMinutes = 5.0;
 
 struct Sample {
     double minutes;
@@ -270,6 +274,10 @@ private:
     qint64 endOfInputMs() const { return static_cast<qint64>(m_minutes * 60000.0) - 15000; }
 
     void sampleMemory() {
+        // The last seconds are the app shutting down (freeing everything): not a sample of
+        // the running app.
+        if (nowMs() > static_cast<qint64>(m_minutes * 60000.0) - 5000)
+            return;
         const double mb = rssMb(m_pid);
         if (mb > 0)
             m_samples.push_back({nowMs() / 60000.0, mb});
@@ -418,7 +426,7 @@ private:
 
         int files = 0, lines = 0;
         const bool intact = logsIntact(&files, &lines);
-        check(intact && files >= 2,
+        check(intact && (files >= 2 || m_minutes < kRotationExpectedMinutes),
               QStringLiteral("session log rotated and intact: %1 files, %2 lines (rotation at "
                              "%3 KiB)")
                   .arg(files)
@@ -501,9 +509,12 @@ int main(int argc, char **argv) {
     parser.addHelpOption();
     const QCommandLineOption minutes(QStringLiteral("minutes"), QStringLiteral("Run time."),
                                      QStringLiteral("N"), QStringLiteral("10"));
+    // Half the run by default: the first visits to each screen (QML components, glyph
+    // caches, the word predictor's learning store) grow memory for the first minutes.
     const QCommandLineOption warmup(QStringLiteral("warmup"),
-                                    QStringLiteral("Minutes before memory growth is measured."),
-                                    QStringLiteral("MIN"), QStringLiteral("2"));
+                                    QStringLiteral("Minutes before memory growth is measured "
+                                                   "(default: half the run)."),
+                                    QStringLiteral("MIN"));
     const QCommandLineOption growth(QStringLiteral("max-growth-mb-per-hour"),
                                     QStringLiteral("Resident memory growth limit (0: none)."),
                                     QStringLiteral("MB"), QStringLiteral("5"));
@@ -512,7 +523,9 @@ int main(int argc, char **argv) {
                                   QStringLiteral("DIR"));
     parser.addOptions({minutes, warmup, growth, keep});
     parser.process(app);
-    Soak soak(parser.value(minutes).toDouble(), parser.value(warmup).toDouble(),
+    const double runMinutes = parser.value(minutes).toDouble();
+    Soak soak(runMinutes,
+              parser.isSet(warmup) ? parser.value(warmup).toDouble() : runMinutes / 2.0,
               parser.value(growth).toDouble(), parser.value(keep));
     return soak.run();
 }
