@@ -22,6 +22,16 @@ Window {
         onLoaded: item.screen = Qt.binding(function() { return quadrobot.navigator.currentScreen })
     }
 
+    // What a selection did outside the screen (app/actions); the context property "actions"
+    // is set by the executable, absent in tools that show screens without acting.
+    ActionFeedback {
+        anchors { left: parent.left; right: parent.right; top: parent.top; margins: 16 }
+        z: 10
+        lines: typeof actions !== "undefined" && actions ? actions.feedback : []
+        state_: typeof actions !== "undefined" && actions ? actions.feedbackState : ""
+        fontSize: quadrobot.style.fontSize
+    }
+
     AlertBanner {
         id: alertBanner
         objectName: "alertBanner"

@@ -48,7 +48,8 @@ target_link_libraries(quadrobot_core
 
 # The screens' QML views, compiled into the library (qrc:/qml/...).
 set(_qml_files Main.qml AlertBanner.qml LogViewer.qml ItemSelector.qml YesNoSelector.qml
-    TextInput.qml CustomList.qml ObjectSelector.qml DwellRing.qml UndoBanner.qml ScanPaused.qml)
+    TextInput.qml CustomList.qml ObjectSelector.qml DwellRing.qml UndoBanner.qml ScanPaused.qml
+    ActionFeedback.qml)
 list(TRANSFORM _qml_files PREPEND "${PROJECT_SOURCE_DIR}/qml/" OUTPUT_VARIABLE _qml_paths)
 qt_add_resources(quadrobot_core quadrobot_qml
     PREFIX "/qml"

@@ -154,7 +154,8 @@ ConfigLoadResult validateAppConfig(XmlDocument document, const QString &path) {
                           .arg(kConfigVersion));
     v.unknownChildren(root, {QStringLiteral("logging"), QStringLiteral("style"),
                              QStringLiteral("handlers"), QStringLiteral("fuser"),
-                             QStringLiteral("textHandler"), QStringLiteral("screens")});
+                             QStringLiteral("textHandler"), QStringLiteral("screens"),
+                             QStringLiteral("actions")});
 
     if (const XmlNode *logging = root.firstElement(QStringLiteral("logging"))) {
         c.logging.dir = resolvePath(logging->attribute(QStringLiteral("dir")), c.baseDir);
@@ -271,9 +272,13 @@ namespace {
 void readItems(const XmlNode &node, const QString &baseDir, QList<ListItem> *out, Validator &v,
                int depth) {
     for (const XmlNode *e : node.elements()) {
+        if (e->name == QLatin1String("action")) {
+            // Item actions (depth > 0) are collected by the caller; list-level ones in
+            // loadItemList. Both are parsed by Quadrobot::actions.
+            continue;
+        }
         if (e->name != QLatin1String("item")) {
-            if (depth == 0 || e->name != QLatin1String("action"))
-                v.warn(*e, QStringLiteral("<%1> is not known in a list; kept as it is").arg(e->name));
+            v.warn(*e, QStringLiteral("<%1> is not known in a list; kept as it is").arg(e->name));
             continue;
         }
         ListItem item;
@@ -284,6 +289,8 @@ void readItems(const XmlNode &node, const QString &baseDir, QList<ListItem> *out
         item.say = e->attribute(QStringLiteral("say"));
         for (const auto &a : e->attributes)
             item.properties.insert(a.first, a.second);
+        for (const XmlNode *action : e->elements(QStringLiteral("action")))
+            item.actions.append(std::shared_ptr<const XmlNode>(action->clone()));
         if (!item.image.isEmpty() && !item.image.startsWith(QLatin1String("qrc:")) &&
             !QFileInfo::exists(item.image))
             v.warn(*e, QStringLiteral("image \"%1\" does not exist; the name is shown instead")
@@ -327,6 +334,8 @@ ListLoadResult loadItemList(const QString &path) {
     list.columns = v.integer(root, QStringLiteral("columns"), 0, 0, 50);
     list.background = resolvePath(root.attribute(QStringLiteral("background")), baseDir);
     readItems(root, baseDir, &list.items, v, 0);
+    for (const XmlNode *action : root.elements(QStringLiteral("action")))
+        list.actions.append(std::shared_ptr<const XmlNode>(action->clone()));
     if (list.items.isEmpty())
         v.error(root, QStringLiteral("the list has no <item>"));
     if (list.rows > 0 && list.columns > 0 && list.rows * list.columns < list.items.size())

@@ -22,6 +22,8 @@ std::optional<KeyboardKey::Action> parseAction(const QString &name) {
         return A::Clear;
     if (name == QLatin1String("exit"))
         return A::Exit;
+    if (name == QLatin1String("speak"))
+        return A::Speak;
     return std::nullopt;
 }
 
@@ -31,6 +33,7 @@ QString defaultLabel(KeyboardKey::Action action) {
     case KeyboardKey::Action::Delete: return QStringLiteral("Delete");
     case KeyboardKey::Action::Clear: return QStringLiteral("Clear");
     case KeyboardKey::Action::Exit: return QStringLiteral("Exit");
+    case KeyboardKey::Action::Speak: return QStringLiteral("Speak");
     case KeyboardKey::Action::Text: break;
     }
     return {};
@@ -45,6 +48,7 @@ QString KeyboardKey::actionName(Action action) {
     case Action::Delete: return QStringLiteral("delete");
     case Action::Clear: return QStringLiteral("clear");
     case Action::Exit: return QStringLiteral("exit");
+    case Action::Speak: return QStringLiteral("speak");
     }
     return {};
 }
@@ -99,7 +103,7 @@ LayoutLoadResult loadKeyboardLayout(const QString &path) {
             key.where = k->where;
             const auto action = parseAction(k->attribute(QStringLiteral("action")));
             if (!action) {
-                fail(*k, QStringLiteral("action=\"%1\": expected text, space, delete, clear or exit")
+                fail(*k, QStringLiteral("action=\"%1\": expected text, space, delete, clear, exit or speak")
                              .arg(k->attribute(QStringLiteral("action"))));
                 continue;
             }

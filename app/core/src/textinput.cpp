@@ -295,6 +295,14 @@ void TextInputScreen::activate(int index) {
             h->learn(m_text);
         emit navigateTo(m_exit);
         return;
+    case KeyboardKey::Action::Speak:
+        // Thesis use case 3: typed text extended with text to speech. The text stays, so the
+        // patient can say it again or go on writing.
+        commitPending();
+        EventLog::record(QStringLiteral("speak_requested"),
+                         {{QStringLiteral("screen"), screenId()}, {QStringLiteral("text"), m_text}});
+        emit speakRequested(m_text);
+        break;
     }
     if (m_deleteFollows && m_deleteKey >= 0 && id != m_deleteKey && m_deleteAfter != id) {
         // Thesis 3.5.16: Delete re-placed right after the last selected key, one step away.

@@ -57,11 +57,14 @@ public:
     QString alert() const;
     QStringList problems() const { return m_problems; }
 
+    /// Adds a message to the alert banner and problems() (another library's configuration
+    /// error, e.g. a bad <action>); the run goes on.
+    void addProblem(const QString &message);
+
 signals:
     void alertChanged();
 
 private:
-    void addProblem(const QString &message);
     void onDeviceHealth(const QString &id, DeviceHealth health, const QString &message);
     /// Creates the configured textHandler and gives it to every TextInput screen.
     void connectTextHandler();

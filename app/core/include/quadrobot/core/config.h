@@ -8,6 +8,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <memory>
 #include <optional>
 
 namespace quadrobot {
@@ -89,6 +90,8 @@ struct ListItem {
     bool isBack = false; ///< the Back entry of a sub-list (added by the loader)
     QList<ListItem> children;
     QMap<QString, QString> properties; ///< every attribute (x, y, width, height for CustomList)
+    /// Its <action> elements, as written (parsed and run by Quadrobot::actions).
+    QList<std::shared_ptr<const XmlNode>> actions;
     SourceLocation where;
 };
 
@@ -98,6 +101,9 @@ struct ItemList {
     int columns = 0; ///< 0: computed from the item count
     QString background; ///< absolute image path (CustomList)
     QList<ListItem> items;
+    /// <action> elements directly under <list>: run for every item chosen in it (forwarding a
+    /// body-map region to a caregiver), after the item's own.
+    QList<std::shared_ptr<const XmlNode>> actions;
 };
 
 struct ListLoadResult {

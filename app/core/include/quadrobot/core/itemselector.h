@@ -42,6 +42,10 @@ public:
     ItemSelectorScreen(const ScreenConfig &config, ItemList list, QObject *parent = nullptr);
 
     QObject *model() { return &m_model; }
+    /// The items shown now (the opened sub-list, or the top level).
+    const QList<ListItem> &items() const { return m_model.items(); }
+    /// The whole list as loaded.
+    const ItemList &list() const { return m_list; }
     int rows() const { return m_rows; }
     int columns() const { return m_columns; }
     QString title() const;

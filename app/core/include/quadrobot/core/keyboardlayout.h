@@ -12,7 +12,8 @@ namespace quadrobot {
 
 /// One key of an on-screen keyboard (thesis 3.5.16).
 struct KeyboardKey {
-    enum class Action { Text, Space, Delete, Clear, Exit };
+    /// Speak: says the typed text aloud (issue 12; the app's action service does the speaking).
+    enum class Action { Text, Space, Delete, Clear, Exit, Speak };
     Action action = Action::Text;
     QString label; ///< what the key shows ("abc 2", "Delete")
     /// Text keys: the characters. On a multi-tap layout each tap cycles through them

@@ -62,6 +62,8 @@ signals:
     void textChanged();
     void predictionsChanged();
     void keysChanged();
+    /// The Speak key was selected: \a text (the whole typed text) should be said aloud.
+    void speakRequested(const QString &text);
 
 protected:
     void activate(int index) override;
