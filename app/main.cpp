@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // quadrobot [--config FILE] [--screen ID] [--log-dir DIR] [--screenshots DIR]
 //           [--duration SECONDS] [--exit-after-first-frame] [--version]
+#include "quadrobot/actions/actionservice.h"
 #include "quadrobot/core/application.h"
 #include "quadrobot/core/screenshots.h"
 #include "quadrobot/plugin/log.h"
@@ -75,8 +76,12 @@ int main(int argc, char *argv[]) {
         return 1;
     }
 
+    // What selections do outside the screen: MQTT, HTTP, serial, programs, speech (issue 12).
+    quadrobot::actions::ActionService actions(quadrobot.get());
+
     QQmlApplicationEngine engine;
     engine.rootContext()->setContextProperty(QStringLiteral("quadrobot"), quadrobot.get());
+    engine.rootContext()->setContextProperty(QStringLiteral("actions"), &actions);
     engine.load(QUrl(QStringLiteral("qrc:/qml/Main.qml")));
     if (engine.rootObjects().isEmpty()) {
         std::fprintf(stderr, "quadrobot: the main window could not be created\n");

@@ -50,3 +50,8 @@ set_target_properties(PkgConfig::PocketSphinx PROPERTIES
     INTERFACE_LINK_LIBRARIES "${PocketSphinx_LINK_LIBRARIES}")
 pkg_check_modules(SndFile REQUIRED IMPORTED_TARGET sndfile)
 pkg_get_variable(QUADROBOT_POCKETSPHINX_MODELDIR pocketsphinx modeldir)
+
+# actions (issue 12): MQTT publishing with libmosquitto, speech output with espeak-ng; both
+# have pkg-config files only.
+pkg_check_modules(Mosquitto REQUIRED IMPORTED_TARGET libmosquitto)
+pkg_check_modules(EspeakNg REQUIRED IMPORTED_TARGET espeak-ng)

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "quadrobot/actions/action.h"
+#include "quadrobot/actions/actionrunner.h"
+
+#include <QJsonObject>
+#include <QObject>
+#include <QPointer>
+#include <QStringList>
+#include <QTimer>
+
+#include <memory>
+
+class QAbstractItemModel;
+
+namespace quadrobot {
+class Application;
+class Screen;
+} // namespace quadrobot
+
+namespace quadrobot::actions {
+
+/// Connects a running Application's screens to the outside world (thesis 3.1 req. 12, use
+/// cases 3, 5, 7): a selected list item runs its <action>s (and its list's), the Speak key
+/// and Yes/No answers are spoken, a selected tabletop object is handed to a robotic arm over
+/// MQTT. Results are shown briefly on screen (the `feedback` properties, ActionFeedback.qml),
+/// and logged by the ActionRunner. Nothing here blocks the GUI thread.
+///
+/// Hold-to-run items (<action hold="true" repeat="250" deadman="1000">) repeat while the
+/// patient keeps selecting the item; the dead-man timer, moving to another item or leaving
+/// the screen stops them and runs the item's <action when="stop"> actions.
+class ActionService : public QObject {
+    Q_OBJECT
+    /// Lines shown over the screen, newest last: "Light on: done", "Call nurse: failed - ...".
+    Q_PROPERTY(QStringList feedback READ feedback NOTIFY feedbackChanged)
+    /// "ok", "failed", "running" or "message": the colour of the feedback box.
+    Q_PROPERTY(QString feedbackState READ feedbackState NOTIFY feedbackChanged)
+    Q_PROPERTY(bool holding READ holding NOTIFY holdingChanged)
+public:
+    /// Reads <actions> from the application's configuration file; problems (file:line:column)
+    /// are logged and shown in the application's alert banner.
+    explicit ActionService(Application *app, QObject *parent = nullptr);
+    ~ActionService() override;
+
+    ActionRunner *runner() { return &m_runner; }
+    QStringList feedback() const { return m_feedback; }
+    QString feedbackState() const { return m_feedbackState; }
+    bool holding() const { return m_hold.active; }
+    /// Every configuration problem found (also in the log and the banner).
+    QStringList problems() const { return m_problems; }
+
+    /// The object hand-off message for model row \a row: {"id","class","shape","pose":{camera
+    /// frame, m},"size","table":{table frame, m} or null,"screen","time"}.
+    static QJsonObject objectMessage(const QAbstractItemModel &model, int row, const QString &screen);
+
+signals:
+    void feedbackChanged();
+    void holdingChanged();
+
+private:
+    struct ParsedItem {
+        QList<Action> onSelect;
+        QList<Action> onStop;
+    };
+    void attach(Screen *screen);
+    void onItemSelected(Screen *screen, int index, const QString &name);
+    void onObjectSelected(Screen *screen, int row, const QString &name);
+    void runAll(const QList<Action> &actions, const ActionContext &context);
+    void startHold(Screen *screen, int index, const ParsedItem &item, const ActionContext &context);
+    void stopHold(const QString &reason);
+    void onResult(const ActionResult &result);
+    void show(const QString &line, const QString &state);
+    void problem(const ConfigError &error);
+    ParsedItem parse(const QList<std::shared_ptr<const XmlNode>> &nodes, bool report);
+
+    QPointer<Application> m_app;
+    QList<ConfigError> m_settingsErrors; ///< from reading <actions>; reported by the constructor
+    ActionSettings m_settings;
+    ActionRunner m_runner;
+    QStringList m_feedback;
+    QString m_feedbackState;
+    QTimer m_feedbackTimer;
+    QStringList m_problems;
+
+    struct Hold {
+        bool active = false;
+        QPointer<Screen> screen;
+        int index = -1;
+        QList<Action> repeat;
+        QList<Action> onStop;
+        ActionContext context;
+        QList<int> inFlight; ///< run ids not finished yet (a tick never piles runs up)
+        QTimer repeatTimer;
+        QTimer deadman;
+    } m_hold;
+};
+
+} // namespace quadrobot::actions

@@ -1,0 +1,357 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "quadrobot/actions/actionservice.h"
+
+#include "quadrobot/core/application.h"
+#include "quadrobot/core/itemselector.h"
+#include "quadrobot/core/objectselector.h"
+#include "quadrobot/core/textinput.h"
+#include "quadrobot/core/yesnoselector.h"
+#include "quadrobot/plugin/eventlog.h"
+#include "quadrobot/plugin/log.h"
+
+#include <QAbstractItemModel>
+#include <QDateTime>
+#include <QJsonDocument>
+#include <QVector3D>
+
+#include <functional>
+
+namespace quadrobot::actions {
+namespace {
+
+// Three lines of results fit above the screen's content at the configured font size without
+// covering more than a third of a 1280x800 screen.
+constexpr int kMaxFeedbackLines = 3;
+// Object hand-off uses QoS 1: an arm controller must get the selection once it is up; a
+// duplicate is harmless (the message carries the object id).
+constexpr int kObjectQos = 1;
+
+ActionSettings loadSettings(Application *app, QList<ConfigError> *errors) {
+    if (!app || app->usingSafeConfig() || app->config().path.isEmpty())
+        return {};
+    ConfigError error;
+    auto doc = XmlDocument::load(app->config().path, &error);
+    if (!doc || !doc->root)
+        return {}; // the Application has reported it already
+    return parseActionSettings(doc->root->firstElement(QStringLiteral("actions")), errors);
+}
+
+int roleOf(const QAbstractItemModel &model, const char *name) {
+    const auto roles = model.roleNames();
+    for (auto it = roles.begin(); it != roles.end(); ++it) {
+        if (it.value() == name)
+            return it.key();
+    }
+    return -1;
+}
+
+QJsonObject vector(const QVector3D &v, const QString &frame) {
+    return {{QStringLiteral("frame"), frame},
+            {QStringLiteral("x"), static_cast<double>(v.x())},
+            {QStringLiteral("y"), static_cast<double>(v.y())},
+            {QStringLiteral("z"), static_cast<double>(v.z())}};
+}
+
+QString doneWord(Action::Type type) {
+    switch (type) {
+    case Action::Type::Speak: return QStringLiteral("spoken");
+    case Action::Type::Sound: return QStringLiteral("sound played");
+    case Action::Type::Program: return QStringLiteral("done");
+    case Action::Type::Message: return QStringLiteral("shown");
+    default: return QStringLiteral("sent");
+    }
+}
+
+} // namespace
+
+ActionService::ActionService(Application *app, QObject *parent)
+    : QObject(parent), m_app(app), m_settings(loadSettings(app, &m_settingsErrors)),
+      m_runner(m_settings) {
+    for (const auto &e : m_settingsErrors)
+        problem(e);
+
+    m_feedbackTimer.setSingleShot(true);
+    connect(&m_feedbackTimer, &QTimer::timeout, this, [this] {
+        m_feedback.clear();
+        m_feedbackState.clear();
+        emit feedbackChanged();
+    });
+    connect(&m_runner, &ActionRunner::finished, this, &ActionService::onResult);
+    connect(&m_runner, &ActionRunner::messageShown, this,
+            [this](const QString &text) { show(text, QStringLiteral("message")); });
+
+    m_hold.repeatTimer.setSingleShot(false);
+    m_hold.deadman.setSingleShot(true);
+    connect(&m_hold.repeatTimer, &QTimer::timeout, this, [this] {
+        if (!m_hold.active || !m_hold.inFlight.isEmpty())
+            return; // the previous repeat is still on its way: never pile commands up
+        for (const Action &a : m_hold.repeat)
+            m_hold.inFlight.append(m_runner.run(a, m_hold.context));
+    });
+    connect(&m_hold.deadman, &QTimer::timeout, this, [this] {
+        stopHold(QStringLiteral("deadman"));
+    });
+
+    if (!app || !app->navigator())
+        return;
+    Navigator *nav = app->navigator();
+    for (const QString &id : nav->screenIds())
+        attach(nav->screen(id));
+    connect(nav, &Navigator::currentScreenChanged, this, [this, nav] {
+        if (m_hold.active && nav->current() != m_hold.screen.data())
+            stopHold(QStringLiteral("left_screen"));
+    });
+}
+
+ActionService::~ActionService() {
+    if (m_hold.active)
+        stopHold(QStringLiteral("shutdown"));
+}
+
+void ActionService::problem(const ConfigError &error) {
+    m_problems.append(error.toString());
+    log::get("actions")->error("configuration: {}", error.toString().toStdString());
+    if (m_app)
+        m_app->addProblem(error.toString());
+}
+
+ActionService::ParsedItem ActionService::parse(const QList<std::shared_ptr<const XmlNode>> &nodes,
+                                               bool report) {
+    ParsedItem p;
+    QList<ConfigError> errors;
+    for (const auto &node : nodes) {
+        auto a = parseAction(*node, &errors);
+        if (!a)
+            continue;
+        if (node->attribute(QStringLiteral("when"), QStringLiteral("select")) ==
+            QLatin1String("stop"))
+            p.onStop.append(*a);
+        else
+            p.onSelect.append(*a);
+    }
+    for (const auto &node : nodes) {
+        const QString when = node->attribute(QStringLiteral("when"), QStringLiteral("select"));
+        if (when != QLatin1String("select") && when != QLatin1String("stop"))
+            errors.append({node->where, QStringLiteral("when=\"%1\": expected select or stop").arg(when)});
+    }
+    if (report) {
+        for (const auto &e : errors)
+            problem(e);
+    }
+    return p;
+}
+
+void ActionService::attach(Screen *screen) {
+    if (!screen)
+        return;
+    if (auto *items = qobject_cast<ItemSelectorScreen *>(screen)) {
+        // Report every bad <action> once, at start-up, with its file:line:column.
+        std::function<void(const QList<ListItem> &)> check = [&](const QList<ListItem> &list) {
+            for (const ListItem &i : list) {
+                parse(i.actions, true);
+                check(i.children);
+            }
+        };
+        parse(items->list().actions, true);
+        check(items->list().items);
+        connect(items, &Screen::itemSelected, this,
+                [this, items](int index, const QString &name) { onItemSelected(items, index, name); });
+        connect(items, &Screen::currentIndexChanged, this, [this, items] {
+            if (m_hold.active && m_hold.screen == items && items->currentIndex() != m_hold.index)
+                stopHold(QStringLiteral("moved"));
+        });
+    } else if (auto *yesNo = qobject_cast<YesNoScreen *>(screen)) {
+        connect(yesNo, &YesNoScreen::answeredChanged, this, [this, yesNo] {
+            if (yesNo->answered() && m_settings.speech.speakAnswers)
+                m_runner.speak(yesNo->answer(), {yesNo->answer(), yesNo->answer(), yesNo->screenId()});
+        });
+    } else if (auto *keyboard = qobject_cast<TextInputScreen *>(screen)) {
+        connect(keyboard, &TextInputScreen::speakRequested, this, [this, keyboard](const QString &text) {
+            if (text.trimmed().isEmpty()) {
+                show(QStringLiteral("Nothing to say yet: type first"), QStringLiteral("message"));
+                return;
+            }
+            m_runner.speak(text, {QStringLiteral("Speak"), text, keyboard->screenId()});
+        });
+    } else if (auto *objects = qobject_cast<ObjectSelectorScreen *>(screen)) {
+        connect(objects, &ObjectSelectorScreen::objectSelected, this,
+                [this, objects](int row, const QString &name) { onObjectSelected(objects, row, name); });
+    }
+}
+
+void ActionService::onItemSelected(Screen *screen, int index, const QString &name) {
+    auto *is = qobject_cast<ItemSelectorScreen *>(screen);
+    if (!is || index < 0 || index >= is->items().size())
+        return;
+    const ListItem item = is->items().at(index);
+    if (item.isBack || !item.children.isEmpty())
+        return; // opening or leaving a sub-list changes nothing outside the screen
+    const ActionContext context{name, item.say.isEmpty() ? name : item.say, screen->screenId()};
+    if (m_hold.active && m_hold.screen == screen && m_hold.index == index) {
+        // Still held: the patient's next select keeps it going (dead-man re-armed).
+        m_hold.deadman.start();
+        return;
+    }
+    const ParsedItem own = parse(item.actions, false);
+    const ParsedItem list = parse(is->list().actions, false);
+    QList<Action> now;
+    QList<Action> held;
+    bool speaks = false;
+    for (const QList<Action> *group : {&own.onSelect, &list.onSelect}) {
+        for (const Action &a : *group) {
+            (a.hold ? held : now).append(a);
+            speaks = speaks || a.type == Action::Type::Speak;
+        }
+    }
+    if (m_settings.speech.speakItems && !speaks)
+        m_runner.speak(context.say, context);
+    runAll(now, context);
+    if (!held.isEmpty()) {
+        ParsedItem hold;
+        hold.onSelect = held;
+        hold.onStop = own.onStop;
+        startHold(screen, index, hold, context);
+    } else if (!own.onStop.isEmpty()) {
+        runAll(own.onStop, context);
+    }
+}
+
+void ActionService::runAll(const QList<Action> &actions, const ActionContext &context) {
+    for (const Action &a : actions)
+        m_runner.run(a, context);
+}
+
+void ActionService::startHold(Screen *screen, int index, const ParsedItem &item,
+                              const ActionContext &context) {
+    if (m_hold.active)
+        stopHold(QStringLiteral("another_item"));
+    m_hold.active = true;
+    m_hold.screen = screen;
+    m_hold.index = index;
+    m_hold.repeat = item.onSelect;
+    m_hold.onStop = item.onStop;
+    m_hold.context = context;
+    m_hold.inFlight.clear();
+    // The first hold action sets the pace; one item drives one device.
+    m_hold.repeatTimer.start(item.onSelect.first().repeatMs);
+    m_hold.deadman.start(item.onSelect.first().deadmanMs);
+    EventLog::record(QStringLiteral("action_hold"),
+                     {{QStringLiteral("state"), QStringLiteral("started")},
+                      {QStringLiteral("item"), context.item},
+                      {QStringLiteral("screen"), context.screen},
+                      {QStringLiteral("repeat_ms"), item.onSelect.first().repeatMs},
+                      {QStringLiteral("deadman_ms"), item.onSelect.first().deadmanMs}});
+    log::get("actions")->info("hold-to-run \"{}\" started", context.item.toStdString());
+    for (const Action &a : m_hold.repeat)
+        m_hold.inFlight.append(m_runner.run(a, context));
+    show(QStringLiteral("%1: running - keep selecting").arg(context.item), QStringLiteral("running"));
+    emit holdingChanged();
+}
+
+void ActionService::stopHold(const QString &reason) {
+    if (!m_hold.active)
+        return;
+    m_hold.active = false;
+    m_hold.repeatTimer.stop();
+    m_hold.deadman.stop();
+    const ActionContext context = m_hold.context;
+    EventLog::record(QStringLiteral("action_hold"),
+                     {{QStringLiteral("state"), QStringLiteral("stopped")},
+                      {QStringLiteral("reason"), reason},
+                      {QStringLiteral("item"), context.item},
+                      {QStringLiteral("screen"), context.screen}});
+    log::get("actions")->info("hold-to-run \"{}\" stopped: {}", context.item.toStdString(),
+                              reason.toStdString());
+    runAll(m_hold.onStop, context);
+    m_hold.inFlight.clear();
+    if (reason != QLatin1String("shutdown")) {
+        show(QStringLiteral("%1: stopped").arg(context.item), QStringLiteral("ok"));
+        emit holdingChanged();
+    }
+}
+
+QJsonObject ActionService::objectMessage(const QAbstractItemModel &model, int row,
+                                         const QString &screen) {
+    const QModelIndex index = model.index(row, 0);
+    auto value = [&](const char *role) {
+        const int r = roleOf(model, role);
+        return r < 0 ? QVariant() : model.data(index, r);
+    };
+    QJsonObject m;
+    if (const QVariant id = value("id"); id.isValid())
+        m.insert(QStringLiteral("id"), id.toInt());
+    m.insert(QStringLiteral("class"), value("name").toString());
+    if (const QVariant shape = value("shape"); shape.isValid())
+        m.insert(QStringLiteral("shape"), shape.toString());
+    // Camera frame (thesis 3.5.9): x right, y down, z forward, metres.
+    if (const QVariant pose = value("pose"); pose.canConvert<QVector3D>() && pose.isValid())
+        m.insert(QStringLiteral("pose"), vector(pose.value<QVector3D>(), QStringLiteral("camera")));
+    else if (value("x").isValid())
+        m.insert(QStringLiteral("pose"), vector(QVector3D(value("x").toFloat(), value("y").toFloat(),
+                                                          value("z").toFloat()),
+                                                QStringLiteral("camera")));
+    if (const QVariant size = value("size"); size.isValid() && size.canConvert<QVector3D>())
+        m.insert(QStringLiteral("size"), vector(size.value<QVector3D>(), QStringLiteral("object")));
+    // Table frame only when the camera has been calibrated to the table (a model role
+    // "tablePose"); an arm controller must not guess it from the camera frame.
+    if (const QVariant table = value("tablePose"); table.isValid() && table.canConvert<QVector3D>())
+        m.insert(QStringLiteral("table"), vector(table.value<QVector3D>(), QStringLiteral("table")));
+    else
+        m.insert(QStringLiteral("table"), QJsonValue::Null);
+    m.insert(QStringLiteral("screen"), screen);
+    m.insert(QStringLiteral("time"), QDateTime::currentDateTime()
+                                         .toOffsetFromUtc(QDateTime::currentDateTime().offsetFromUtc())
+                                         .toString(Qt::ISODateWithMs));
+    return m;
+}
+
+void ActionService::onObjectSelected(Screen *screen, int row, const QString &name) {
+    auto *os = qobject_cast<ObjectSelectorScreen *>(screen);
+    if (!os || !os->model())
+        return;
+    if (m_settings.mqtt.objectTopic.isEmpty()) {
+        log::get("actions")->info("object \"{}\" selected; no <mqtt objectTopic> to hand it to",
+                                  name.toStdString());
+        return;
+    }
+    const QJsonObject message = objectMessage(*os->model(), row, screen->screenId());
+    m_runner.publish(m_settings.mqtt.objectTopic,
+                     QJsonDocument(message).toJson(QJsonDocument::Compact), kObjectQos,
+                     {name, name, screen->screenId()});
+}
+
+void ActionService::onResult(const ActionResult &result) {
+    m_hold.inFlight.removeAll(result.id);
+    if (result.type == Action::Type::Message && result.status == ActionResult::Status::Ok)
+        return; // the message itself is on screen already
+    const QString label = result.item.isEmpty() ? Action::typeName(result.type) : result.item;
+    switch (result.status) {
+    case ActionResult::Status::Ok:
+        if (m_hold.active && result.item == m_hold.context.item)
+            return; // repeats of a held action: "running" stays up, no flicker per repeat
+        show(QStringLiteral("\u2714 %1: %2").arg(label, doneWord(result.type)), QStringLiteral("ok"));
+        break;
+    case ActionResult::Status::Failed:
+        show(QStringLiteral("\u2716 %1: failed - %2").arg(label, result.message), QStringLiteral("failed"));
+        break;
+    case ActionResult::Status::TimedOut:
+        show(QStringLiteral("\u2716 %1: no answer - %2").arg(label, result.message),
+             QStringLiteral("failed"));
+        break;
+    }
+}
+
+void ActionService::show(const QString &line, const QString &state) {
+    m_feedback.append(line);
+    while (m_feedback.size() > kMaxFeedbackLines)
+        m_feedback.removeFirst();
+    // A failure stays red until the box clears: the patient must not miss it behind a later ok.
+    if (m_feedbackState != QLatin1String("failed") || m_feedback.size() == 1)
+        m_feedbackState = state;
+    // Messages for the caregiver stay twice as long: they are read from across the room.
+    m_feedbackTimer.start(state == QLatin1String("message") ? m_settings.feedbackMs * 2
+                                                            : m_settings.feedbackMs);
+    emit feedbackChanged();
+}
+
+} // namespace quadrobot::actions

@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// MQTT actions against a real Mosquitto broker started by the test on a loopback port, with
+// a libmosquitto subscriber asserting the exact messages; broker down -> clear error, retry.
+#include "quadrobot/actions/actionrunner.h"
+#include "quadrobot/actions/mqttclient.h"
+
+#include "broker.h"
+
+#include <gtest/gtest.h>
+
+#include <optional>
+
+using namespace quadrobot;
+using namespace quadrobot::actions;
+using namespace testing_env;
+
+namespace {
+
+ActionSettings settingsFor(int port) {
+    ActionSettings s;
+    s.mqtt.host = QStringLiteral("127.0.0.1");
+    s.mqtt.port = port;
+    s.mqtt.clientId = QStringLiteral("quadrobot-test-%1").arg(port);
+    return s;
+}
+
+Action mqtt(const QString &topic, const QString &payload, int qos, bool retain, int timeoutMs = 5000) {
+    Action a;
+    a.type = Action::Type::Mqtt;
+    a.topic = topic;
+    a.payload = payload;
+    a.qos = qos;
+    a.retain = retain;
+    a.timeoutMs = timeoutMs;
+    return a;
+}
+
+class MqttActions : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ensureApp();
+        if (MosquittoBroker::program().isEmpty())
+            GTEST_SKIP() << "mosquitto is not installed (Debian package mosquitto)";
+    }
+};
+
+} // namespace
+
+TEST_F(MqttActions, PublishesExactTopicPayloadQosAndRetain) {
+    MosquittoBroker broker;
+    ASSERT_TRUE(broker.start()) << broker.output().toStdString();
+    Subscriber sub(broker.port());
+    ASSERT_TRUE(sub.waitSubscribed());
+    ActionRunner runner(settingsFor(broker.port()));
+    QList<ActionResult> results;
+    QObject::connect(&runner, &ActionRunner::finished, [&](const ActionResult &r) { results.append(r); });
+    const ActionContext context{QStringLiteral("Light on"), {}, QStringLiteral("home")};
+    runner.run(mqtt("home/bedroom/light/set", "ON", 1, false), context);
+    runner.run(mqtt("quadrobot/selected", R"({"item":"{item}","screen":"{screen}"})", 0, false), context);
+    runner.run(mqtt("home/bedroom/fan/set", "OFF", 2, true), context);
+    ASSERT_TRUE(waitFor([&] { return results.size() == 3; }));
+    for (const auto &r : results)
+        EXPECT_EQ(r.status, ActionResult::Status::Ok) << r.message.toStdString();
+    ASSERT_TRUE(sub.waitCount(3));
+    auto m = sub.messages();
+    std::sort(m.begin(), m.end(), [](const auto &a, const auto &b) { return a.topic < b.topic; });
+    EXPECT_EQ(m[0].topic, "home/bedroom/fan/set");
+    EXPECT_EQ(m[0].payload, "OFF");
+    EXPECT_EQ(m[0].qos, 2);
+    EXPECT_EQ(m[1].topic, "home/bedroom/light/set");
+    EXPECT_EQ(m[1].payload, "ON");
+    EXPECT_EQ(m[1].qos, 1);
+    EXPECT_FALSE(m[1].retain);
+    EXPECT_EQ(m[2].topic, "quadrobot/selected");
+    EXPECT_EQ(m[2].payload, R"({"item":"Light on","screen":"home"})");
+
+    // Retained: a subscriber that connects later (a caregiver's phone) still gets the state.
+    Subscriber late(broker.port());
+    ASSERT_TRUE(late.waitSubscribed());
+    ASSERT_TRUE(late.waitCount(1));
+    EXPECT_EQ(late.messages()[0].topic, "home/bedroom/fan/set");
+    EXPECT_TRUE(late.messages()[0].retain);
+}
+
+TEST_F(MqttActions, BrokerDownGivesAClearErrorThenRetriesWhenItComesBack) {
+    const int port = freeLoopbackPort();
+    ActionRunner runner(settingsFor(port));
+    std::optional<ActionResult> result;
+    QObject::connect(&runner, &ActionRunner::finished, [&](const ActionResult &r) { result = r; });
+    runner.run(mqtt("care/alert", "attention", 1, false, 800), {QStringLiteral("Attention"), {}, {}});
+    ASSERT_TRUE(waitFor([&] { return result.has_value(); }, 3000));
+    EXPECT_EQ(result->status, ActionResult::Status::TimedOut);
+    EXPECT_TRUE(result->message.startsWith(QStringLiteral("MQTT broker 127.0.0.1:%1 not reachable").arg(port)))
+        << result->message.toStdString();
+    EXPECT_TRUE(result->message.endsWith("still retrying")) << result->message.toStdString();
+
+    // An alert with a long timeout waits for the broker, which starts 1 s later.
+    result.reset();
+    runner.run(mqtt("care/alert", "attention", 1, false, 15000), {QStringLiteral("Attention"), {}, {}});
+    QTest::qWait(1000);
+    EXPECT_FALSE(result.has_value());
+    MosquittoBroker broker(port);
+    ASSERT_TRUE(broker.start()) << broker.output().toStdString();
+    Subscriber sub(port);
+    ASSERT_TRUE(waitFor([&] { return result.has_value(); }, 14000));
+    EXPECT_EQ(result->status, ActionResult::Status::Ok) << result->message.toStdString();
+    EXPECT_TRUE(runner.mqtt()->isConnected());
+
+    // Broker stops and starts again: the client reconnects by itself.
+    broker.stop();
+    ASSERT_TRUE(waitFor([&] { return !runner.mqtt()->isConnected(); }, 5000));
+    MosquittoBroker again(port);
+    ASSERT_TRUE(again.start());
+    ASSERT_TRUE(waitFor([&] { return runner.mqtt()->isConnected(); }, 10000));
+    Subscriber sub2(port);
+    ASSERT_TRUE(sub2.waitSubscribed());
+    result.reset();
+    runner.run(mqtt("care/alert", "second", 1, false), {});
+    ASSERT_TRUE(waitFor([&] { return result.has_value(); }, 5000));
+    EXPECT_EQ(result->status, ActionResult::Status::Ok);
+    ASSERT_TRUE(sub2.waitCount(1));
+    EXPECT_EQ(sub2.messages()[0].payload, "second");
+}
