@@ -98,9 +98,12 @@ int ActionRunner::begin(const Action &action, const ActionContext &context, cons
     r.target = target;
     r.since.start();
     m_running.emplace(id, std::move(r));
-    log::get("actions")->info("action {} {} {} for \"{}\"{}", id,
+    log::get("actions")->info("action {} {} {}{}{}", id,
                               Action::typeName(action.type).toStdString(),
-                              limited(target).toStdString(), context.item.toStdString(),
+                              limited(target).toStdString(),
+                              context.item.isEmpty()
+                                  ? std::string()
+                                  : " for \"" + context.item.toStdString() + "\"",
                               action.where.file.isEmpty()
                                   ? std::string()
                                   : " (" + action.where.toString().toStdString() + ")");
