@@ -22,8 +22,7 @@ ScreenshotRecorder::ScreenshotRecorder(QQuickWindow *window, QString directory, 
     m_observer = EventLog::addObserver([this](const QJsonObject &e) {
         const QString type = e.value(QLatin1String("type")).toString();
         if (type != QLatin1String("screen_shown") && type != QLatin1String("item_selected") &&
-            type != QLatin1String("item_current") && type != QLatin1String("answer") &&
-            type != QLatin1String("action_result"))
+            type != QLatin1String("item_current") && type != QLatin1String("answer"))
             return;
         QMetaObject::invokeMethod(this, "onEvent", Qt::QueuedConnection, Q_ARG(QString, type),
                                   Q_ARG(QString, e.value(QLatin1String("screen")).toString()),
