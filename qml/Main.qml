@@ -17,16 +17,18 @@ Window {
         objectName: "screenLoader"
         // The alert takes its own space instead of covering the screen's bottom row (the
         // keyboard's Delete/Exit row must stay usable while a device is lost).
-        anchors { left: parent.left; right: parent.right; top: parent.top; bottom: alertBanner.top }
+        anchors { left: parent.left; right: parent.right; top: actionFeedback.bottom
+                  bottom: alertBanner.top }
         source: quadrobot.navigator.currentView
         onLoaded: item.screen = Qt.binding(function() { return quadrobot.navigator.currentScreen })
     }
 
     // What a selection did outside the screen (app/actions); the context property "actions"
-    // is set by the executable, absent in tools that show screens without acting.
+    // is set by the executable, absent in tools that show screens without acting. Like the
+    // alert it takes its own space: over the screen it hid the Yes/No question.
     ActionFeedback {
-        anchors { left: parent.left; right: parent.right; top: parent.top; margins: 16 }
-        z: 10
+        id: actionFeedback
+        anchors { left: parent.left; right: parent.right; top: parent.top }
         lines: typeof actions !== "undefined" && actions ? actions.feedback : []
         state_: typeof actions !== "undefined" && actions ? actions.feedbackState : ""
         fontSize: quadrobot.style.fontSize
