@@ -18,6 +18,13 @@
         </handler>
     </handlers>
     <fuser plugin="NaiveFuser"/>
+    <!-- What selections do outside the screen (docs/actions.md): the home-automation MQTT
+         broker (Home Assistant's Mosquitto add-on, or Debian's mosquitto) and the voice. -->
+    <actions feedback="3000">
+        <mqtt host="127.0.0.1" port="1883" clientId="quadrobot"
+              objectTopic="quadrobot/object/selected"/>
+        <speech language="en" rate="160" volume="100" speakItems="false" speakAnswers="true"/>
+    </actions>
     <!-- Word prediction for the keyboard: the medical topic model plus the standard English
          model; what the patient types is learned in their own store. -->
     <textHandler plugin="TextHandler">

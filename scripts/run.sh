@@ -18,6 +18,14 @@ out="$root/build/demo/$(date +%Y%m%d-%H%M%S)"
 mkdir -p "$out"
 echo "run: no display found: running the simulated-device demo under Xvfb"
 # The scripted device walks to cell 12, selects it, answers Yes and returns (config/scripts/demo.txt).
+# Selecting "Call nurse" publishes the caregiver alert: a broker for it on the demo's port.
+broker_pid=""
+if [[ -x /usr/sbin/mosquitto ]]; then
+    printf 'listener 18830 127.0.0.1\nallow_anonymous true\n' >"$out/mosquitto.conf"
+    /usr/sbin/mosquitto -c "$out/mosquitto.conf" >"$out/mosquitto.log" 2>&1 &
+    broker_pid=$!
+    trap '[[ -n "$broker_pid" ]] && kill "$broker_pid" 2>/dev/null || true' EXIT
+fi
 xvfb-run --auto-servernum --server-args="-screen 0 1280x800x24" \
     "$app" --config "$root/config/demo.xml" --log-dir "$out/logs" \
     --screenshots "$out/screenshots" --duration 12 "$@"

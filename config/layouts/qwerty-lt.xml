@@ -20,5 +20,6 @@
     </row>
     <row>
         <key action="space"/><key action="delete"/><key action="clear"/><key action="exit"/>
+        <key action="speak"/>
     </row>
 </layout>

@@ -4,6 +4,9 @@
      the image. The patient's right is on the viewer's left. Selecting a region goes to the
      Yes/No confirmation; say= is the sentence logged (and spoken, where speech is on). -->
 <list title="Where does it hurt?" background="../images/bodymap.svg">
+    <!-- Every region chosen is forwarded to the caregiver (docs/actions.md, list actions). -->
+    <action type="mqtt" topic="quadrobot/pain" qos="1"
+            payload='{"region":"{item}","say":"{say}","time":"{time}"}'/>
     <item name="Head" say="My head hurts" x="0.4167" y="0.015" width="0.1667" height="0.145" next="confirm"/>
     <item name="Neck" say="My neck hurts" x="0.4667" y="0.16" width="0.0667" height="0.04" next="confirm"/>
     <item name="Right arm" say="My right arm hurts" x="0.19" y="0.2075" width="0.19" height="0.33" next="confirm"/>

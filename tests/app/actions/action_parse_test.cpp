@@ -187,3 +187,27 @@ TEST(ItemListActions, ListFileKeepsItemAndListActions) {
     EXPECT_EQ(a->where.file, path) << "the full path, so relative files resolve";
     EXPECT_EQ(a->where.toString(), "home.xml:3:83");
 }
+
+TEST(ShippedActions, ListsAndMainFilesHaveNoActionErrors) {
+    for (const char *list : {"lists/main.xml", "lists/bodymap.xml"}) {
+        QFile f(QStringLiteral(QUADROBOT_SOURCE_DIR "/config/") + QLatin1String(list));
+        ASSERT_TRUE(f.open(QIODevice::ReadOnly)) << list;
+        QList<ConfigError> errors;
+        const auto actions = parseActionDocument(f.readAll(), f.fileName(), &errors);
+        EXPECT_TRUE(errors.isEmpty()) << messages(errors).join('\n').toStdString();
+        EXPECT_FALSE(actions.isEmpty()) << list;
+        for (const Action &a : actions) {
+            if (a.type == Action::Type::Sound)
+                EXPECT_TRUE(QFile::exists(a.file)) << a.file.toStdString();
+        }
+    }
+    for (const char *main : {"quadrobot.xml", "demo.xml"}) {
+        ConfigError e;
+        auto doc = XmlDocument::load(QStringLiteral(QUADROBOT_SOURCE_DIR "/config/") + QLatin1String(main), &e);
+        ASSERT_TRUE(doc) << main;
+        QList<ConfigError> errors;
+        const auto s = parseActionSettings(doc->root->firstElement("actions"), &errors);
+        EXPECT_TRUE(errors.isEmpty()) << messages(errors).join('\n').toStdString();
+        EXPECT_FALSE(s.mqtt.host.isEmpty()) << main;
+    }
+}
