@@ -197,8 +197,9 @@ TEST(ShippedActions, ListsAndMainFilesHaveNoActionErrors) {
         EXPECT_TRUE(errors.isEmpty()) << messages(errors).join('\n').toStdString();
         EXPECT_FALSE(actions.isEmpty()) << list;
         for (const Action &a : actions) {
-            if (a.type == Action::Type::Sound)
+            if (a.type == Action::Type::Sound) {
                 EXPECT_TRUE(QFile::exists(a.file)) << a.file.toStdString();
+            }
         }
     }
     for (const char *main : {"quadrobot.xml", "demo.xml"}) {
