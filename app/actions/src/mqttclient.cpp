@@ -87,12 +87,22 @@ void MqttClient::networkLoop(std::shared_ptr<Link> link) {
                 continue;
             }
             up = true;
-            delayS = kReconnectMinS;
+            link->accepted = false; // until the broker's CONNACK says otherwise
         }
         // 100 ms: how fast the thread notices a shutdown; publishes are written by
         // mosquitto_publish itself, acknowledgements read here.
-        if (mosquitto_loop(link->mosq, 100, 1) != MOSQ_ERR_SUCCESS)
+        if (mosquitto_loop(link->mosq, 100, 1) != MOSQ_ERR_SUCCESS) {
             up = false; // the disconnect callback has told the GUI thread
+            if (!link->accepted) {
+                // The broker answered but refused (bad login): back off like a refused TCP
+                // connect instead of hammering it.
+                for (unsigned i = 0; i < delayS * 10 && !link->stop; ++i)
+                    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+                delayS = std::min(delayS * 2, kReconnectMaxS);
+            } else {
+                delayS = kReconnectMinS; // it was up: try again at once, then back off
+            }
+        }
     }
     if (up) {
         mosquitto_disconnect(link->mosq);
@@ -126,6 +136,7 @@ bool MqttClient::start(QString *error) {
     // The callbacks run on the network thread; each one is queued to the GUI thread, where a
     // client destroyed meanwhile is simply not there any more (QPointer).
     mosquitto_connect_callback_set(m_mosq, [](mosquitto *, void *obj, int rc) {
+        static_cast<Link *>(obj)->accepted = rc == 0;
         const QPointer<MqttClient> owner = static_cast<Link *>(obj)->owner;
         QMetaObject::invokeMethod(qApp, [owner, rc] {
             if (MqttClient *c = owner.data())
@@ -203,7 +214,9 @@ void MqttClient::onDisconnect(int rc) {
         log::get("actions.mqtt")->warn("lost the MQTT broker {} ({}); reconnecting",
                                        brokerName().toStdString(),
                                        rc == 0 ? "closed" : mosquitto_strerror(rc));
-    if (rc != 0)
+    // A refused login is the reason the patient's alert does not go out; the socket closing
+    // right after it must not replace that reason.
+    if (rc != 0 && m_connected)
         m_lastError = QString::fromUtf8(mosquitto_strerror(rc));
     m_connected = false;
     emit connectedChanged(false);
@@ -271,7 +284,7 @@ void MqttClient::checkTimeouts() {
         const Pending &p = m_pending.at(id);
         QString why;
         if (!m_connected)
-            why = QStringLiteral("MQTT broker %1 not reachable%2; still retrying")
+            why = QStringLiteral("MQTT broker %1 not connected%2; still retrying")
                       .arg(brokerName(),
                            m_lastError.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(m_lastError));
         else

@@ -39,7 +39,9 @@ public:
         return QStandardPaths::findExecutable(QStringLiteral("mosquitto"));
     }
 
-    explicit MosquittoBroker(int port = 0) : m_port(port > 0 ? port : freeLoopbackPort()) {}
+    /// \a extra: more mosquitto.conf lines (authentication).
+    explicit MosquittoBroker(int port = 0, QString extra = QStringLiteral("allow_anonymous true\n"))
+        : m_port(port > 0 ? port : freeLoopbackPort()), m_extra(std::move(extra)) {}
     ~MosquittoBroker() { stop(); }
 
     int port() const { return m_port; }
@@ -50,8 +52,8 @@ public:
         QFile f(conf);
         if (!f.open(QIODevice::WriteOnly))
             return false;
-        f.write(QStringLiteral("listener %1 127.0.0.1\nallow_anonymous true\npersistence false\n")
-                    .arg(m_port).toUtf8());
+        f.write(QStringLiteral("listener %1 127.0.0.1\npersistence false\n%2")
+                    .arg(m_port).arg(m_extra).toUtf8());
         f.close();
         m_process = std::make_unique<QProcess>();
         m_process->setProcessChannelMode(QProcess::MergedChannels);
@@ -79,6 +81,7 @@ public:
 
 private:
     int m_port;
+    QString m_extra;
     QTemporaryDir m_dir;
     std::unique_ptr<QProcess> m_process;
 };

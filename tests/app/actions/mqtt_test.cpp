@@ -90,7 +90,8 @@ TEST_F(MqttActions, BrokerDownGivesAClearErrorThenRetriesWhenItComesBack) {
     runner.run(mqtt("care/alert", "attention", 1, false, 800), {QStringLiteral("Attention"), {}, {}});
     ASSERT_TRUE(waitFor([&] { return result.has_value(); }, 3000));
     EXPECT_EQ(result->status, ActionResult::Status::TimedOut);
-    EXPECT_TRUE(result->message.startsWith(QStringLiteral("MQTT broker 127.0.0.1:%1 not reachable").arg(port)))
+    EXPECT_TRUE(result->message.startsWith(
+        QStringLiteral("MQTT broker 127.0.0.1:%1 not connected (Connection refused)").arg(port)))
         << result->message.toStdString();
     EXPECT_TRUE(result->message.endsWith("still retrying")) << result->message.toStdString();
 
@@ -120,4 +121,40 @@ TEST_F(MqttActions, BrokerDownGivesAClearErrorThenRetriesWhenItComesBack) {
     EXPECT_EQ(result->status, ActionResult::Status::Ok);
     ASSERT_TRUE(sub2.waitCount(1));
     EXPECT_EQ(sub2.messages()[0].payload, "second");
+}
+
+TEST_F(MqttActions, UsernameAndPasswordAreUsedAndARefusedLoginSaysSo) {
+    QTemporaryDir dir;
+    const QString passwords = dir.filePath("passwords");
+    QProcess passwd;
+    passwd.start(QStringLiteral("mosquitto_passwd"), {"-c", "-b", passwords, "bed3", "s3cret"});
+    if (!passwd.waitForFinished(5000) || passwd.exitCode() != 0)
+        GTEST_SKIP() << "mosquitto_passwd is not available";
+    // Started as root, mosquitto reads the password file after dropping to its own user.
+    QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner |
+                                          QFile::ReadOther | QFile::ExeOther);
+    QFile::setPermissions(passwords, QFile::ReadOwner | QFile::WriteOwner | QFile::ReadOther);
+    MosquittoBroker broker(0, QStringLiteral("allow_anonymous false\npassword_file %1\n").arg(passwords));
+    ASSERT_TRUE(broker.start()) << broker.output().toStdString();
+
+    ActionSettings good = settingsFor(broker.port());
+    good.mqtt.username = QStringLiteral("bed3");
+    good.mqtt.password = QStringLiteral("s3cret");
+    ActionRunner runner(good);
+    std::optional<ActionResult> result;
+    QObject::connect(&runner, &ActionRunner::finished, [&](const ActionResult &r) { result = r; });
+    runner.run(mqtt("home/light", "ON", 1, false), {});
+    ASSERT_TRUE(waitFor([&] { return result.has_value(); }, 6000));
+    EXPECT_EQ(result->status, ActionResult::Status::Ok) << result->message.toStdString();
+
+    ActionSettings bad = good;
+    bad.mqtt.password = QStringLiteral("wrong");
+    bad.mqtt.clientId = QStringLiteral("quadrobot-bad");
+    ActionRunner refused(bad);
+    result.reset();
+    QObject::connect(&refused, &ActionRunner::finished, [&](const ActionResult &r) { result = r; });
+    refused.run(mqtt("home/light", "ON", 1, false, 1500), {});
+    ASSERT_TRUE(waitFor([&] { return result.has_value(); }, 6000));
+    EXPECT_EQ(result->status, ActionResult::Status::TimedOut);
+    EXPECT_TRUE(result->message.contains("not authorised")) << result->message.toStdString();
 }

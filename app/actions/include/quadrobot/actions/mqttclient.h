@@ -76,6 +76,7 @@ private:
         int port = 0;
         int keepaliveS = 0;
         std::atomic<bool> stop{false};
+        std::atomic<bool> accepted{false}; ///< the broker accepted the last connection
         std::atomic<bool> done{false};
     };
     /// The network thread: connect (blocking, on this thread only), loop, reconnect.
