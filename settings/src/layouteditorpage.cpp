@@ -100,7 +100,8 @@ LayoutEditorPage::LayoutEditorPage(ConfigModel *config, QWidget *parent)
     const QList<QPair<QString, QString>> specialKeys{{QStringLiteral("space"), tr("&Space")},
                                                      {QStringLiteral("delete"), tr("&Delete")},
                                                      {QStringLiteral("clear"), tr("&Clear")},
-                                                     {QStringLiteral("exit"), tr("E&xit")}};
+                                                     {QStringLiteral("exit"), tr("E&xit")},
+                                                     {QStringLiteral("speak"), tr("S&peak")}};
     for (const auto &[action, text] : specialKeys) {
         auto *box = new QCheckBox(text, this);
         box->setObjectName(QStringLiteral("special.") + action);
@@ -158,6 +159,7 @@ LayoutEditorPage::LayoutEditorPage(ConfigModel *config, QWidget *parent)
     m_action->addItem(tr("Delete"), QStringLiteral("delete"));
     m_action->addItem(tr("Clear"), QStringLiteral("clear"));
     m_action->addItem(tr("Exit"), QStringLiteral("exit"));
+    m_action->addItem(tr("Speak"), QStringLiteral("speak"));
     keyForm->addRow(tr("Act&ion:"), m_action);
     m_chars = new QLineEdit(keyBox);
     m_chars->setObjectName(QStringLiteral("key.chars"));
@@ -551,6 +553,7 @@ void LayoutEditorPage::showCurrentKey() {
         taps = key.action == QLatin1String("space")   ? tr("Types a space")
                : key.action == QLatin1String("delete") ? tr("Removes the last character")
                : key.action == QLatin1String("clear")  ? tr("Removes all the text")
+               : key.action == QLatin1String("speak")  ? tr("Says the typed text aloud")
                                                        : tr("Leaves the keyboard (the text is kept)");
     }
     m_taps->setText(taps);

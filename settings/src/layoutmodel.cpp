@@ -115,8 +115,8 @@ void LayoutModel::create(const QString &path, const XmlDocument *from) {
         m_doc.root->setAttribute(QStringLiteral("multitap"), QStringLiteral("false"));
         XmlNode *row = m_doc.root->appendElement(kRow);
         // The keys every keyboard needs (thesis 3.5.16): a word gap, correcting, starting
-        // over and leaving the screen.
-        for (const char *action : {"space", "delete", "clear", "exit"})
+        // over and leaving the screen; and saying the text aloud (issue 12 Speak key).
+        for (const char *action : {"space", "delete", "clear", "exit", "speak"})
             row->children.push_back(keyElement({QString::fromLatin1(action), {}, {}}));
     }
     m_file.reset(path);
