@@ -46,6 +46,9 @@ std::optional<PocketSphinxHandler::Params> pocketSphinxParams(const QVariantMap 
     // Parameters are in ms for the therapist; the decoder counts 10 ms frames.
     p.spotter.reportDelayFrames = params.value(QStringLiteral("reportDelay"), 100).toInt() / 10;
     p.spotter.isolationMs = params.value(QStringLiteral("isolation"), 250).toInt();
+    p.spotter.verify = params.value(QStringLiteral("verify"), false).toBool();
+    p.spotter.endSilenceMs = params.value(QStringLiteral("endSilence"), 150).toInt();
+    p.spotter.languageModel = params.value(QStringLiteral("languageModel")).toString();
     p.audioFile = params.value(QStringLiteral("audioFile")).toString();
     p.realtime = params.value(QStringLiteral("realtime"), true).toBool();
     p.device = params.value(QStringLiteral("device")).toString();

@@ -24,11 +24,16 @@ std::optional<BenchCorpus> buildBenchCorpus(const QStringList &phrases,
             if (!clip)
                 return std::nullopt;
             c.keywords.append(*clip, phrase, kKeywordGapMs);
+            // The noise goes on through the pause before the word, as a fan or a television
+            // in the room does: the detector must find the word in noise, not at the moment
+            // the noise starts.
+            auto padded = std::vector<std::int16_t>(kKeywordGapMs * kSampleRate / 1000, 0);
+            padded.insert(padded.end(), clip->begin(), clip->end());
             for (double snr : kNoiseSnrDb) {
-                auto noisy = addNoise(*clip, snr, error);
+                auto noisy = addNoise(padded, snr, error);
                 if (!noisy)
                     return std::nullopt;
-                c.keywords.append(*noisy, phrase, kKeywordGapMs, speechEnd(*clip));
+                c.keywords.append(*noisy, phrase, 0, speechEnd(padded));
             }
         }
     }
@@ -40,10 +45,12 @@ std::optional<BenchCorpus> buildBenchCorpus(const QStringList &phrases,
             if (!clip)
                 return std::nullopt;
             c.background.append(*clip, {}, kSentenceGapMs);
-            auto noisy = addNoise(*clip, kNoiseSnrDb[0], error);
+            auto padded = std::vector<std::int16_t>(kSentenceGapMs * kSampleRate / 1000, 0);
+            padded.insert(padded.end(), clip->begin(), clip->end());
+            auto noisy = addNoise(padded, kNoiseSnrDb[0], error);
             if (!noisy)
                 return std::nullopt;
-            c.background.append(*noisy, {}, kSentenceGapMs, speechEnd(*clip));
+            c.background.append(*noisy, {}, 0, speechEnd(padded));
         }
     }
     for (const QString &path : realNonKeywordRecordings(sharedDataDir)) {

@@ -83,9 +83,14 @@ int main(int argc, char *argv[]) {
                                      QStringLiteral("DIR"), QStringLiteral(QUADROBOT_SHARED_DATA_DIR));
     const QCommandLineOption isoOpt(QStringLiteral("isolation"), QStringLiteral("isolation in ms"),
                                     QStringLiteral("MS"), QStringLiteral("250"));
+    const QCommandLineOption verifyOpt(QStringLiteral("no-verify"),
+                                       QStringLiteral("first pass only (keyphrase search)"));
+    const QCommandLineOption endOpt(QStringLiteral("end-silence"), QStringLiteral("endSilence in ms"),
+                                    QStringLiteral("MS"), QStringLiteral("150"));
     const QCommandLineOption dumpOpt(QStringLiteral("dump"),
                                      QStringLiteral("print every command of the keyword material"));
-    parser.addOptions({kwOpt, thOpt, sweepOpt, bgOpt, delayOpt, dataOpt, dumpOpt, isoOpt});
+    parser.addOptions({kwOpt, thOpt, sweepOpt, bgOpt, delayOpt, dataOpt, dumpOpt, isoOpt, verifyOpt,
+                       endOpt});
     parser.process(app);
 
     QString error;
@@ -97,7 +102,9 @@ int main(int argc, char *argv[]) {
     QVariantMap params{{QStringLiteral("keywords"), parser.value(kwOpt)},
                        {QStringLiteral("thresholds"), parser.value(thOpt)},
                        {QStringLiteral("reportDelay"), parser.value(delayOpt).toInt()},
-                       {QStringLiteral("isolation"), parser.value(isoOpt).toInt()}};
+                       {QStringLiteral("isolation"), parser.value(isoOpt).toInt()},
+                       {QStringLiteral("verify"), !parser.isSet(verifyOpt)},
+                       {QStringLiteral("endSilence"), parser.value(endOpt).toInt()}};
     auto p = plugins::pocketSphinxParams(params, &error);
     if (!p) {
         std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));

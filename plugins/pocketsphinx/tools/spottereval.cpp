@@ -28,10 +28,10 @@ SpotterRun runSpotter(KeywordSpotter &spotter, const std::vector<std::int16_t> &
         const double ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         for (const auto &d : found)
-            run.fired.push_back({d.keyword->phrase, d.reportedSample, ms});
+            run.fired.push_back({d.keyword->phrase, d.reportedSample, d.keywordEndSample, ms});
     }
     for (const auto &d : spotter.finish())
-        run.fired.push_back({d.keyword->phrase, d.reportedSample, 0.0});
+        run.fired.push_back({d.keyword->phrase, d.reportedSample, d.keywordEndSample, 0.0});
     run.cpuSeconds = threadCpuSeconds() - cpu0;
     run.audioSeconds = static_cast<double>(stream.size()) / kSampleRate;
     return run;

@@ -17,6 +17,7 @@ struct SpotterRun {
     struct Fired {
         QString phrase;
         std::int64_t reportedSample = 0;
+        std::int64_t keywordEndSample = 0; ///< the spotter's keyword end (keyword_end_ms)
         double computeMs = 0; ///< decoder time spent on the block that fired it
     };
     std::vector<Fired> fired;

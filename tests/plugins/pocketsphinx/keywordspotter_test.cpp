@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 using namespace quadrobot;
 using namespace quadrobot::speech;
 
@@ -60,6 +62,34 @@ TEST(KeywordSpotter, MissingModelIsReported) {
     QString error;
     EXPECT_FALSE(s.open(config, &error));
     EXPECT_NE(error.indexOf(QStringLiteral("/nonexistent/model")), -1);
+}
+
+// keyword_end_ms (speech_keyword event) must be where the keyword ended, for every command
+// of a run, not only the first: PocketSphinx 5prealpha's keyphrase search numbers frames
+// from the first utterance, and adding the restart position counted it twice.
+TEST(KeywordSpotter, KeywordEndIsWhereEachKeywordEndedThroughoutARun) {
+    NEED_CORPUS(c);
+    KeywordSpotter s;
+    QString error;
+    ASSERT_TRUE(s.open(shippedConfig(), &error)) << error.toStdString();
+    const auto run = runSpotter(s, c->keywords.samples);
+    int checked = 0;
+    for (const auto &m : c->keywords.marks) {
+        for (const auto &f : run.fired) {
+            if (f.phrase != m.phrase || f.reportedSample < m.begin ||
+                f.reportedSample > m.end + kSampleRate)
+                continue;
+            // 600 ms: the keyphrase search may end "ok" at the "k" before the long "-ay"
+            // dies away (measured up to 488 ms early in noise); with the double-counted frame
+            // base the error was the whole stream position before the keyword (seconds).
+            EXPECT_LT(std::abs(samplesToMs(f.keywordEndSample - m.end)), 600.0)
+                << m.phrase.toStdString() << " ending at " << samplesToMs(m.end) << " ms";
+            EXPECT_LE(f.keywordEndSample, f.reportedSample);
+            ++checked;
+            break;
+        }
+    }
+    EXPECT_GE(checked, 3); // several detections, so restarts are covered
 }
 
 // The targets (>= 95 % hits, 0 false commands) are NOT met by keyword spotting with
