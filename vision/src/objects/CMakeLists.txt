@@ -4,6 +4,7 @@
 target_sources(quadrobot_vision PRIVATE
     rgbd_source.cpp
     object_tracker.cpp
+    organised_segmentation.cpp
     pcl_pipeline.cpp)
 # PCL include dirs as system dirs for that one file only (its headers are not -Werror clean).
 set(_objects_pcl_includes)

@@ -4,6 +4,8 @@
 // PCD input/output and the tabletop detection pipeline of thesis 4.1.2 (fig. 4.6-4.7).
 #include "quadrobot/vision/tabletop_detector.h"
 
+#include "organised_segmentation.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <pcl/ModelCoefficients.h>
@@ -188,14 +190,9 @@ struct TabletopDetector::Impl {
     const Params &params;
     std::mt19937 rng;
     std::vector<ObjectModel> models;
-    // The decimated cloud and its normals from the last organised plane search; the
-    // organised clustering reuses the normals for its concave-crease test.
+    // The decimated cloud from the last organised plane search (null when RANSAC ran).
     CloudXYZ::Ptr small;
-    Normals::Ptr smallNormals;
     int step = 1;
-
-    std::vector<std::vector<int>> clusterOrganised(const CloudXYZ &cloud,
-                                                   const std::vector<int> &foreground);
 
     DetectionResult run(const RgbdFrame &frame);
     bool findPlaneOrganised(const CloudXYZ::ConstPtr &cloud, const RgbdFrame &frame,
@@ -243,7 +240,6 @@ bool TabletopDetector::Impl::findPlaneOrganised(const CloudXYZ::ConstPtr &cloud,
             (*small)(u, v) = (*cloud)(int(u) * step, int(v) * step);
 
     Normals::Ptr normals(new Normals);
-    smallNormals = normals;
     pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
     ne.setNormalEstimationMethod(ne.AVERAGE_3D_GRADIENT);
     // 2 % depth change: stops normals from smoothing over object/table borders; a 10 px
@@ -272,9 +268,25 @@ bool TabletopDetector::Impl::findPlaneOrganised(const CloudXYZ::ConstPtr &cloud,
             best = i;
     const auto &c = coefficients[best].values;
     plane = Eigen::Vector4f(c[0], c[1], c[2], c[3]);
+    // Objects standing across the table (a biscuit tin reaching the image border, leaning
+    // boxes) cut its image into pieces; the region growing returns only those with
+    // minPlanePoints, so the largest region alone can leave half the table, and the objects
+    // on it, outside the outline. The table is every point on the dominant plane whose normal
+    // agrees with it (within 15 deg: Kinect normals on a table at 1-2 m scatter by a few deg,
+    // a wall or box face crossing the plane is off by ~90).
+    const Eigen::Vector3f n0 = plane.head<3>().normalized();
+    const float d0 = plane[3] / plane.head<3>().norm();
+    const float cosAgree = std::cos(15.0F * float(M_PI) / 180.0F);
     tablePoints = std::make_shared<CloudXYZ>();
-    for (int i : inliers[best].indices)
-        tablePoints->push_back((*small)[std::size_t(i)]);
+    for (std::size_t i = 0; i < small->size(); ++i) {
+        const Eigen::Vector3f p = (*small)[i].getVector3fMap();
+        const auto &ni = (*normals)[i];
+        if (!std::isfinite(p.z()) || !std::isfinite(ni.normal_x) ||
+            std::abs(n0.dot(p) + d0) > params.planeDistance ||
+            std::abs(n0.dot(ni.getNormalVector3fMap())) < cosAgree)
+            continue;
+        tablePoints->push_back((*small)[i]);
+    }
     return true;
 }
 
@@ -360,7 +372,6 @@ DetectionResult TabletopDetector::Impl::run(const RgbdFrame &frame) {
     Eigen::Vector4f plane;
     CloudXYZ::Ptr tablePoints;
     small.reset();
-    smallNormals.reset();
     const bool found = organised && frame.width >= 64 && frame.height >= 48
                            ? findPlaneOrganised(cloud, frame, plane, tablePoints)
                            : findPlaneRansac(cloud, plane, tablePoints);
@@ -437,7 +448,7 @@ DetectionResult TabletopDetector::Impl::run(const RgbdFrame &frame) {
     // -- foreground clustering (stage 3), Rusu 2009: a kd-tree over the foreground only
     t = Clock::now();
     if (organised && small && !fg.empty()) {
-        result.clusters = clusterOrganised(*cloud, fg);
+        result.clusters = detail::segmentOrganised(frame, fg, params);
     } else if (!fg.empty()) {
         // Unorganised: kd-tree clustering (Rusu 2009) on every k-th foreground point, at most
         // kClusterSample of them — a 1 cm ball in a dense Kinect cloud holds hundreds of
@@ -491,95 +502,6 @@ DetectionResult TabletopDetector::Impl::run(const RgbdFrame &frame) {
     result.ok = true;
     result.timings.total = msSince(start);
     return result;
-}
-
-std::vector<std::vector<int>>
-TabletopDetector::Impl::clusterOrganised(const CloudXYZ &cloud, const std::vector<int> &fg) {
-    // Euclidean clustering on the image grid (Trevor et al. 2013, PCL's organised connected
-    // components): neighbours in the depth image are the only candidates, so each point
-    // looks at 12 pixels instead of a kd-tree ball of hundreds (4 s -> a few ms per frame).
-    const int w = int(cloud.width);
-    const int h = int(cloud.height);
-    std::vector<int> parent(cloud.size(), -1); // -1: not foreground
-    for (int i : fg)
-        parent[std::size_t(i)] = i;
-    auto find = [&](int i) {
-        while (parent[std::size_t(i)] != i) {
-            parent[std::size_t(i)] = parent[std::size_t(parent[std::size_t(i)])];
-            i = parent[std::size_t(i)];
-        }
-        return i;
-    };
-    const float cosConcave =
-        params.concaveAngleDeg > 0 ? std::cos(params.concaveAngleDeg * float(M_PI) / 180.0F) : -2;
-    const int sw = small ? int(small->width) : 0;
-    const int sh = small ? int(small->height) : 0;
-    auto cellOf = [&](int u, int v) { return std::min(v / step, sh - 1) * sw + std::min(u / step, sw - 1); };
-    // The crease test: between the cells of a and b the smoothed normals turn by more than
-    // the threshold and towards each other ((nb - na) . (pb - pa) < 0: concave).
-    auto concave = [&](int ua, int va, int ub, int vb) {
-        if (params.concaveAngleDeg <= 0 || !smallNormals)
-            return false;
-        const int ca = cellOf(ua, va);
-        const int cb = cellOf(ub, vb);
-        if (ca == cb)
-            return false;
-        const auto &na = (*smallNormals)[std::size_t(ca)];
-        const auto &nb = (*smallNormals)[std::size_t(cb)];
-        if (!std::isfinite(na.normal_x) || !std::isfinite(nb.normal_x))
-            return false;
-        const Eigen::Vector3f a = na.getNormalVector3fMap();
-        const Eigen::Vector3f b = nb.getNormalVector3fMap();
-        if (a.dot(b) > cosConcave)
-            return false;
-        const Eigen::Vector3f d =
-            (*small)[std::size_t(cb)].getVector3fMap() - (*small)[std::size_t(ca)].getVector3fMap();
-        return std::isfinite(d.x()) && (b - a).dot(d) < 0.0F;
-    };
-    // Forward neighbours at 1 and 2 px: each pair is visited once; the 2 px ring bridges
-    // single missing pixels on dark or shiny surfaces.
-    static constexpr int kOffsets[][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}, {2, 0}, {-2, 1},
-                                          {2, 1}, {-2, 2}, {-1, 2}, {0, 2}, {1, 2}, {2, 2}};
-    for (int i : fg) {
-        const int u = i % w;
-        const int v = i / w;
-        const Eigen::Vector3f p = cloud[std::size_t(i)].getVector3fMap();
-        const float tol = params.clusterTolerance * std::max(1.0F, p.z() * p.z());
-        for (const auto &o : kOffsets) {
-            const int un = u + o[0];
-            const int vn = v + o[1];
-            if (un < 0 || un >= w || vn >= h)
-                continue;
-            const int j = vn * w + un;
-            if (parent[std::size_t(j)] < 0)
-                continue;
-            if ((cloud[std::size_t(j)].getVector3fMap() - p).squaredNorm() > tol * tol)
-                continue;
-            if (concave(u, v, un, vn))
-                continue;
-            const int ri = find(i);
-            const int rj = find(j);
-            if (ri != rj)
-                parent[std::size_t(std::max(ri, rj))] = std::min(ri, rj);
-        }
-    }
-    std::vector<int> label(cloud.size(), -1);
-    std::vector<std::vector<int>> clusters;
-    for (int i : fg) {
-        const int r = find(i);
-        if (label[std::size_t(r)] < 0) {
-            label[std::size_t(r)] = int(clusters.size());
-            clusters.emplace_back();
-        }
-        clusters[std::size_t(label[std::size_t(r)])].push_back(i);
-    }
-    clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
-                                  [&](const std::vector<int> &c) {
-                                      return int(c.size()) < params.minClusterPoints ||
-                                             int(c.size()) > params.maxClusterPoints;
-                                  }),
-                   clusters.end());
-    return clusters;
 }
 
 DetectedObject TabletopDetector::Impl::describeCluster(const CloudXYZ &cloud,

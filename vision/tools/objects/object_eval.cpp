@@ -5,10 +5,16 @@
 // clusters, point precision/recall of matched objects and the time per stage.
 //
 //   object_eval --data DIR [--repeat N] [--min-points N] [--decimation N] [--tolerance M]
-//               [--concave DEG] [--objects]
+//               [--concave DEG] [--normal-window PX] [--crease-offset PX] [--objects]
+//               [--dump DIR]
+//   (--dump writes DIR/<scene>.png: colour | ground truth | clusters, one colour per label;
+//   table grey, foreground in no cluster dark red)
 //   object_eval --scene FILE.pcd            (unlabelled: lists what was found)
 #include "quadrobot/vision/rgbd_source.h"
 #include "quadrobot/vision/tabletop_detector.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -103,7 +109,8 @@ void addTimes(StageTimings &a, const StageTimings &b, double w) {
 
 int usage() {
     std::fprintf(stderr, "usage: object_eval --data DIR [--repeat N] [--min-points N] "
-                         "[--decimation N] [--tolerance M] [--concave DEG] [--objects]\n"
+                         "[--decimation N] [--tolerance M] [--concave DEG] [--normal-window PX] "
+                         "[--crease-offset PX] [--objects] [--dump DIR]\n"
                          "       object_eval --scene FILE.pcd\n");
     return 2;
 }
@@ -118,6 +125,49 @@ void printObjects(const DetectionResult &r) {
                     o.colour[1], o.colour[2], o.pointIndices.size());
 }
 
+/// A colour per id that neighbouring ids tell apart (golden-angle hue steps).
+cv::Vec3b idColour(int id) {
+    cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar((id * 47) % 180, 200 + (id * 13) % 56, 255));
+    cv::Mat bgr;
+    cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
+    return bgr.at<cv::Vec3b>(0, 0);
+}
+
+/// Colour image | ground-truth segments | clusters, side by side, for looking at failures.
+void dumpScene(const std::filesystem::path &out, const RgbdFrame &frame,
+               const DetectionResult &r) {
+    if (!frame.isOrganised())
+        return;
+    const int w = frame.width;
+    const int h = frame.height;
+    cv::Mat img(h, 3 * w, CV_8UC3, cv::Scalar(0, 0, 0));
+    for (int v = 0; v < h; ++v)
+        for (int u = 0; u < w; ++u) {
+            const RgbdPoint &p = frame.points[std::size_t(v * w + u)];
+            img.at<cv::Vec3b>(v, u) = cv::Vec3b(p.b, p.g, p.r);
+            if (p.label >= 20)
+                img.at<cv::Vec3b>(v, w + u) = idColour(int(p.label));
+            else if (p.label > 0)
+                img.at<cv::Vec3b>(v, w + u) = cv::Vec3b(60, 60, 60);
+        }
+    for (int i : r.table.inliers)
+        img.at<cv::Vec3b>(i / w, 2 * w + i % w) = cv::Vec3b(60, 60, 60);
+    for (int i : r.foreground) // foreground left out of every cluster: dark red
+        img.at<cv::Vec3b>(i / w, 2 * w + i % w) = cv::Vec3b(0, 0, 110);
+    for (std::size_t c = 0; c < r.clusters.size(); ++c)
+        for (int i : r.clusters[c])
+            img.at<cv::Vec3b>(i / w, 2 * w + i % w) = idColour(int(c) + 2);
+    // The table outline, drawn with the Kinect v1 intrinsics (f 525 px, centre 319.5 239.5).
+    std::vector<cv::Point> hull;
+    for (const auto &p : r.table.hull)
+        if (p.z() > 0)
+            hull.emplace_back(2 * w + int(525.0F * p.x() / p.z() + 319.5F),
+                              int(525.0F * p.y() / p.z() + 239.5F));
+    if (hull.size() >= 3)
+        cv::polylines(img, hull, true, cv::Scalar(255, 255, 255), 1);
+    cv::imwrite(out.string(), img);
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
@@ -125,6 +175,7 @@ int main(int argc, char **argv) {
     std::string scene;
     int repeat = 5;
     bool listObjects = false;
+    std::string dumpDir;
     TabletopDetector::Params params;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -144,6 +195,12 @@ int main(int argc, char **argv) {
             params.clusterTolerance = float(std::atof(v));
         else if (a == "--concave" && (v = next()))
             params.concaveAngleDeg = float(std::atof(v));
+        else if (a == "--normal-window" && (v = next()))
+            params.normalWindow = std::atoi(v);
+        else if (a == "--crease-offset" && (v = next()))
+            params.creaseOffset = std::atoi(v);
+        else if (a == "--dump" && (v = next()))
+            dumpDir = v;
         else if (a == "--objects")
             listObjects = true;
         else
@@ -218,6 +275,10 @@ int main(int argc, char **argv) {
                     mean.cluster, mean.shapes, mean.total, cpuMs);
         if (listObjects)
             printObjects(r);
+        if (!dumpDir.empty()) {
+            std::filesystem::create_directories(dumpDir, ec);
+            dumpScene(std::filesystem::path(dumpDir) / (f.stem().string() + ".png"), *frame, r);
+        }
         all.labelled += s.labelled;
         all.found += s.found;
         all.over += s.over;

@@ -105,11 +105,20 @@ public:
         /// point spacing on a slanted surface yet splits objects standing 1 cm apart in depth.
         /// Unorganised clouds use PCL's kd-tree clustering with this tolerance.
         float clusterTolerance = 0.01F;
-        /// Organised clouds: also cut between neighbouring pixels where the surface folds
-        /// inwards (a concave crease, as where two touching objects meet; convex box edges stay
-        /// joined), when the plane-stage normals (smoothed over ~10 px) turn by more than this
-        /// per 2 px, deg. 0 disables the cut.
-        float concaveAngleDeg = 2.5F;
+        /// Organised clouds: pixels on a concave crease (where touching or stacked objects
+        /// meet; convex box edges do not count) are a barrier between clusters (Stein et al.
+        /// 2014's convexity criterion, see organised_segmentation.cpp). A pixel is on one
+        /// when the normals creaseOffset px before and after it fold inwards by more than
+        /// this, deg; 0 disables the barrier (plain Euclidean clustering).
+        float concaveAngleDeg = 20.0F;
+        /// Normals for the crease test are averaged over (2 normalWindow + 1)² px: 7x7 px is
+        /// ~1.2 cm on an object at 1 m, wide enough to average Kinect depth noise, narrow
+        /// enough for a 4 cm can to keep its curvature.
+        int normalWindow = 3;
+        /// Distance of the compared normals from the tested pixel, px: beyond the normal
+        /// window (so the two do not share points) and a barrier ~2x as wide, which no link
+        /// of the 2 px clustering ring can jump.
+        int creaseOffset = 4;
         /// Smallest object in points at full resolution; 300 points is a 4 cm object at 1 m.
         int minClusterPoints = 300;
         int maxClusterPoints = 200000;
