@@ -21,6 +21,8 @@
 #include <pcl/sample_consensus/model_types.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/extract_clusters.h>
+#include <pcl/segmentation/lccp_segmentation.h>
+#include <pcl/segmentation/supervoxel_clustering.h>
 #include <pcl/segmentation/organized_multi_plane_segmentation.h>
 #include <pcl/segmentation/sac_segmentation.h>
 #include <pcl/surface/convex_hull.h>
@@ -195,6 +197,8 @@ struct TabletopDetector::Impl {
     int step = 1;
 
     DetectionResult run(const RgbdFrame &frame);
+    std::vector<std::vector<int>> segmentUnorganised(const CloudXYZ &cloud,
+                                                     const std::vector<int> &foreground);
     bool findPlaneOrganised(const CloudXYZ::ConstPtr &cloud, const RgbdFrame &frame,
                             Eigen::Vector4f &plane, CloudXYZ::Ptr &tablePoints);
     bool findPlaneRansac(const CloudXYZ::ConstPtr &cloud, Eigen::Vector4f &plane,
@@ -449,6 +453,8 @@ DetectionResult TabletopDetector::Impl::run(const RgbdFrame &frame) {
     t = Clock::now();
     if (organised && small && !fg.empty()) {
         result.clusters = detail::segmentOrganised(frame, fg, params);
+    } else if (!fg.empty() && params.concaveAngleDeg > 0.0F) {
+        result.clusters = segmentUnorganised(*cloud, fg);
     } else if (!fg.empty()) {
         // Unorganised: kd-tree clustering (Rusu 2009) on every k-th foreground point, at most
         // kClusterSample of them — a 1 cm ball in a dense Kinect cloud holds hundreds of
@@ -502,6 +508,55 @@ DetectionResult TabletopDetector::Impl::run(const RgbdFrame &frame) {
     result.ok = true;
     result.timings.total = msSince(start);
     return result;
+}
+
+std::vector<std::vector<int>>
+TabletopDetector::Impl::segmentUnorganised(const CloudXYZ &cloud, const std::vector<int> &fg) {
+    // Unorganised clouds have no image grid for the per-pixel crease test, so the same
+    // convexity criterion runs as published: LCCP (Stein et al. 2014) over VCCS supervoxels
+    // (Papon et al. 2013), both from PCL. 7.5 mm voxels / 3 cm seeds, colour ignored, normals
+    // weighted 4x, and a 10 deg concavity tolerance are the values of the LCCP paper's OSD
+    // experiments; the crease angle of the organised path is a stricter bound than this
+    // tolerance, so the two paths cut at the same kind of fold.
+    constexpr float kVoxel = 0.0075F;
+    constexpr float kSeed = 0.03F;
+    CloudXYZ::Ptr fgCloud(new CloudXYZ);
+    fgCloud->reserve(fg.size());
+    for (int i : fg)
+        fgCloud->push_back(cloud[std::size_t(i)]);
+    pcl::SupervoxelClustering<pcl::PointXYZ> vccs(kVoxel, kSeed);
+    vccs.setUseSingleCameraTransform(false);
+    vccs.setInputCloud(fgCloud);
+    vccs.setColorImportance(0.0F);
+    vccs.setSpatialImportance(1.0F);
+    vccs.setNormalImportance(4.0F);
+    std::map<std::uint32_t, pcl::Supervoxel<pcl::PointXYZ>::Ptr> supervoxels;
+    vccs.extract(supervoxels);
+    std::multimap<std::uint32_t, std::uint32_t> adjacency;
+    vccs.getSupervoxelAdjacency(adjacency);
+    pcl::LCCPSegmentation<pcl::PointXYZ> lccp;
+    lccp.setConcavityToleranceThreshold(10.0F);
+    lccp.setSanityCheck(true);
+    // Smoothness check with the paper's 0.1 threshold: a step between two patches (one
+    // object in front of the other) is not a convex connection.
+    lccp.setSmoothnessCheck(true, kVoxel, kSeed, 0.1F);
+    lccp.setKFactor(0);
+    // Segments of fewer than 3 supervoxels (a ~3x3 cm patch) merge into their neighbour.
+    lccp.setMinSegmentSize(3);
+    lccp.setInputSupervoxels(supervoxels, adjacency);
+    lccp.segment();
+    pcl::PointCloud<pcl::PointXYZL>::Ptr labelled = vccs.getLabeledCloud();
+    lccp.relabelCloud(*labelled);
+    std::map<std::uint32_t, std::vector<int>> segments;
+    for (std::size_t k = 0; k < labelled->size() && k < fg.size(); ++k)
+        if ((*labelled)[k].label != 0)
+            segments[(*labelled)[k].label].push_back(fg[k]);
+    std::vector<std::vector<int>> clusters;
+    for (auto &[label, indices] : segments)
+        if (int(indices.size()) >= params.minClusterPoints &&
+            int(indices.size()) <= params.maxClusterPoints)
+            clusters.push_back(std::move(indices));
+    return clusters;
 }
 
 DetectedObject TabletopDetector::Impl::describeCluster(const CloudXYZ &cloud,
