@@ -50,14 +50,18 @@ ObjectPipelineWorker::ObjectPipelineWorker(std::unique_ptr<vision::RgbdSource> s
                                            vision::TabletopDetector::Params detectorParams,
                                            std::vector<vision::ObjectModel> models,
                                            int periodMs)
-    : m_source(std::move(source)), m_detector(detectorParams), m_periodMs(periodMs) {
-    for (const auto &m : models)
-        m_detector.addModel(m);
-}
+    : m_source(std::move(source)), m_detector(detectorParams), m_models(std::move(models)),
+      m_periodMs(periodMs) {}
 
 ObjectPipelineWorker::~ObjectPipelineWorker() = default;
 
 void ObjectPipelineWorker::begin() {
+    // SHOT descriptors of the models take ~0.1-0.5 s each: here, on the worker thread, so the
+    // GUI thread that started the handler never waits for them.
+    for (const auto &m : m_models)
+        if (!m_detector.addModel(m))
+            logger()->warn("model {}: too few points to describe; left out", m.name);
+    m_models.clear();
     m_timer = new QTimer(this);
     m_timer->setSingleShot(true);
     connect(m_timer, &QTimer::timeout, this, &ObjectPipelineWorker::step);

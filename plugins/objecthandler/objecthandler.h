@@ -52,6 +52,7 @@ private:
     std::unique_ptr<vision::RgbdSource> m_source;
     vision::TabletopDetector m_detector;
     vision::ObjectTracker m_tracker;
+    std::vector<vision::ObjectModel> m_models; ///< described in begin(), on the worker thread
     int m_periodMs;
     QTimer *m_timer = nullptr;
     bool m_stopped = false;

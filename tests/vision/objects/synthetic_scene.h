@@ -18,6 +18,7 @@ namespace quadrobot::vision::testing {
 struct SceneCylinder {
     float a, b; ///< base centre on the table, m (a: camera-right, b: away from camera)
     float radius, height;
+    float base = 0.0F; ///< height of its bottom above the table (stacked on a box), m
 };
 struct SceneSphere {
     float a, b, radius;
@@ -92,11 +93,11 @@ struct SyntheticScene {
                     if (disc >= 0) {
                         const float t = (-qb - std::sqrt(disc)) / (2 * qa);
                         const float h = o.z() + t * d.z();
-                        if (h >= 0 && h <= c.height)
+                        if (h >= c.base && h <= c.base + c.height)
                             consider(t, 200, 30, 30);
                     }
                     if (std::abs(d.z()) > 1e-6F) { // top cap
-                        const float t = (c.height - o.z()) / d.z();
+                        const float t = (c.base + c.height - o.z()) / d.z();
                         const float px = o.x() + t * d.x() - c.a, py = o.y() + t * d.y() - c.b;
                         if (px * px + py * py <= c.radius * c.radius)
                             consider(t, 220, 60, 60);

@@ -41,8 +41,12 @@ public:
     const std::string &name(int model) const;
 
     /// The best-explained model for a cluster (camera-frame points, m), or nullopt when no
-    /// model passes the correspondence and explanation thresholds.
+    /// model passes the correspondence and explanation thresholds. A cluster that matches
+    /// one of the previous frame's (centroid within 1 cm, point count within 15 %) gets that
+    /// frame's answer back, moved by the centroid shift, without new descriptors.
     std::optional<ModelMatch> classify(const std::vector<Eigen::Vector3f> &cluster);
+    /// Starts a new frame: the answers of the frame before become the reusable ones.
+    void beginFrame();
 
 private:
     struct Impl;

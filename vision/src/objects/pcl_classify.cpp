@@ -7,7 +7,7 @@
 #include "model_classifier.h"
 
 #include <pcl/correspondence.h>
-#include <pcl/features/normal_3d_omp.h>
+#include <pcl/features/normal_3d.h>
 #include <pcl/features/shot.h>
 #include <pcl/filters/uniform_sampling.h>
 #include <pcl/kdtree/kdtree_flann.h>
@@ -59,8 +59,7 @@ Described describe(const Cloud::Ptr &cloud, float sampling) {
     Described d;
     d.cloud = cloud;
     Normals::Ptr normals(new Normals);
-    pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> ne;
-    ne.setNumberOfThreads(1); // the detector owns one worker thread; the GUI has the other core
+    pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
     ne.setKSearch(kNormalNeighbours);
     ne.setInputCloud(cloud);
     ne.compute(*normals);
@@ -100,10 +99,56 @@ struct ModelClassifier::Impl {
         Eigen::Vector3f centre{0, 0, 0};
         Eigen::Vector3f size{0, 0, 0};
     };
+    /// One classified cluster of a frame, for reuse in the next one.
+    struct Answer {
+        Eigen::Vector3f centroid;
+        std::size_t points;
+        std::optional<ModelMatch> match;
+    };
     explicit Impl(const TabletopDetector::Params &p) : params(p) {}
     const TabletopDetector::Params &params;
     std::vector<std::unique_ptr<Model>> models;
+    std::vector<Answer> previous;
+    std::vector<Answer> current;
+
+    std::optional<ModelMatch> compute(const std::vector<Eigen::Vector3f> &cluster);
 };
+
+void ModelClassifier::beginFrame() {
+    m_impl->previous = std::move(m_impl->current);
+    m_impl->current.clear();
+}
+
+std::optional<ModelMatch> ModelClassifier::classify(const std::vector<Eigen::Vector3f> &cluster) {
+    if (m_impl->models.empty() || cluster.empty())
+        return std::nullopt;
+    // SHOT description of a cluster costs ~50-300 ms (thousands of points, 2 cm supports):
+    // too much for every frame at 10 fps. Objects on a table mostly stand still, so a cluster
+    // that is where one was a frame ago, with about as many points (1 cm: 3x Kinect noise at
+    // 1 m; 15 %: the point count flickers by a few % between frames), keeps its answer.
+    Eigen::Vector3f centroid = Eigen::Vector3f::Zero();
+    for (const auto &p : cluster)
+        centroid += p;
+    centroid /= float(cluster.size());
+    constexpr float kSameDistance = 0.01F;
+    constexpr float kSameCount = 0.15F;
+    for (const auto &a : m_impl->previous) {
+        if ((a.centroid - centroid).norm() > kSameDistance ||
+            std::abs(float(a.points) - float(cluster.size())) > kSameCount * float(a.points))
+            continue;
+        std::optional<ModelMatch> moved = a.match;
+        if (moved) {
+            const Eigen::Vector3f shift = centroid - a.centroid;
+            moved->pose.block<3, 1>(0, 3) += shift;
+            moved->centre += shift;
+        }
+        m_impl->current.push_back({centroid, cluster.size(), moved});
+        return moved;
+    }
+    std::optional<ModelMatch> match = m_impl->compute(cluster);
+    m_impl->current.push_back({centroid, cluster.size(), match});
+    return match;
+}
 
 ModelClassifier::ModelClassifier(const TabletopDetector::Params &params)
     : m_impl(std::make_unique<Impl>(params)) {}
@@ -150,8 +195,9 @@ bool ModelClassifier::addModel(const ObjectModel &model) {
     return true;
 }
 
-std::optional<ModelMatch> ModelClassifier::classify(const std::vector<Eigen::Vector3f> &cluster) {
-    if (m_impl->models.empty() || int(cluster.size()) < 3 * kNormalNeighbours)
+std::optional<ModelMatch>
+ModelClassifier::Impl::compute(const std::vector<Eigen::Vector3f> &cluster) {
+    if (models.empty() || int(cluster.size()) < 3 * kNormalNeighbours)
         return std::nullopt;
     Cloud::Ptr cloud(new Cloud);
     cloud->reserve(cluster.size());
@@ -159,7 +205,7 @@ std::optional<ModelMatch> ModelClassifier::classify(const std::vector<Eigen::Vec
         cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
     const float clusterDiagonal = diagonal(*cloud);
     bool anyPlausible = false;
-    for (const auto &m : m_impl->models)
+    for (const auto &m : models)
         anyPlausible = anyPlausible || (clusterDiagonal >= kMinDiagonalRatio * m->diagonal &&
                                         clusterDiagonal <= kMaxDiagonalRatio * m->diagonal);
     if (!anyPlausible)
@@ -168,11 +214,11 @@ std::optional<ModelMatch> ModelClassifier::classify(const std::vector<Eigen::Vec
     const Described scene = describe(cloud, kSceneSampling);
     pcl::search::KdTree<pcl::PointXYZ> clusterTree;
     clusterTree.setInputCloud(cloud);
-    const float explainDistance = 2.0F * m_impl->params.fitDistance;
+    const float explainDistance = 2.0F * params.fitDistance;
 
     std::optional<ModelMatch> best;
-    for (std::size_t mi = 0; mi < m_impl->models.size(); ++mi) {
-        auto &m = *m_impl->models[mi];
+    for (std::size_t mi = 0; mi < models.size(); ++mi) {
+        auto &m = *models[mi];
         if (clusterDiagonal < kMinDiagonalRatio * m.diagonal ||
             clusterDiagonal > kMaxDiagonalRatio * m.diagonal)
             continue;
@@ -187,12 +233,12 @@ std::optional<ModelMatch> ModelClassifier::classify(const std::vector<Eigen::Vec
                 dist2[0] < kMaxDescriptorDistance2)
                 corrs->emplace_back(index[0], int(i), dist2[0]);
         }
-        if (int(corrs->size()) < m_impl->params.minModelCorrespondences)
+        if (int(corrs->size()) < params.minModelCorrespondences)
             continue;
         // Stage 5: geometric consistency (pairwise distances kept within the consensus size).
         pcl::GeometricConsistencyGrouping<pcl::PointXYZ, pcl::PointXYZ> grouping;
         grouping.setGCSize(kConsensusSize);
-        grouping.setGCThreshold(m_impl->params.minModelCorrespondences);
+        grouping.setGCThreshold(params.minModelCorrespondences);
         grouping.setInputCloud(m.described.keypoints);
         grouping.setSceneCloud(scene.keypoints);
         grouping.setModelSceneCorrespondences(corrs);

@@ -4,6 +4,7 @@
 // PCD input/output and the tabletop detection pipeline of thesis 4.1.2 (fig. 4.6-4.7).
 #include "quadrobot/vision/tabletop_detector.h"
 
+#include "model_classifier.h"
 #include "organised_segmentation.h"
 
 #include <opencv2/imgproc.hpp>
@@ -187,11 +188,11 @@ bool savePcd(const std::filesystem::path &path, const RgbdFrame &frame, std::str
 // ------------------------------------------------------------------------- the pipeline
 
 struct TabletopDetector::Impl {
-    explicit Impl(const Params &p) : params(p), rng(p.randomSeed) {}
+    explicit Impl(const Params &p) : params(p), rng(p.randomSeed), classifier(p) {}
 
     const Params &params;
     std::mt19937 rng;
-    std::vector<ObjectModel> models;
+    detail::ModelClassifier classifier;
     // The decimated cloud from the last organised plane search (null when RANSAC ran).
     CloudXYZ::Ptr small;
     int step = 1;
@@ -204,7 +205,8 @@ struct TabletopDetector::Impl {
     bool findPlaneRansac(const CloudXYZ::ConstPtr &cloud, Eigen::Vector4f &plane,
                          CloudXYZ::Ptr &tablePoints);
     DetectedObject describeCluster(const CloudXYZ &cloud, const RgbdFrame &frame,
-                                   const std::vector<int> &indices, const TablePlane &table);
+                                   const std::vector<int> &indices, const TablePlane &table,
+                                   const std::optional<detail::ModelMatch> &match);
 };
 
 TabletopDetector::TabletopDetector(Params params)
@@ -212,8 +214,10 @@ TabletopDetector::TabletopDetector(Params params)
 TabletopDetector::TabletopDetector() : TabletopDetector(Params{}) {}
 TabletopDetector::~TabletopDetector() = default;
 
-void TabletopDetector::addModel(const ObjectModel &model) { m_impl->models.push_back(model); }
-std::size_t TabletopDetector::modelCount() const { return m_impl->models.size(); }
+bool TabletopDetector::addModel(const ObjectModel &model) {
+    return m_impl->classifier.addModel(model);
+}
+std::size_t TabletopDetector::modelCount() const { return m_impl->classifier.size(); }
 
 DetectionResult TabletopDetector::detect(const RgbdFrame &frame) {
     try {
@@ -500,10 +504,22 @@ DetectionResult TabletopDetector::Impl::run(const RgbdFrame &frame) {
     result.timings.cluster = msSince(t);
 
     // -- classification (stage 4) and basic shapes (stage 5)
-    t = Clock::now();
-    for (const auto &indices : result.clusters)
-        result.objects.push_back(describeCluster(*cloud, frame, indices, result.table));
-    result.timings.shapes = msSince(t);
+    classifier.beginFrame();
+    for (const auto &indices : result.clusters) {
+        t = Clock::now();
+        std::optional<detail::ModelMatch> match;
+        if (classifier.size() > 0) {
+            std::vector<Eigen::Vector3f> points;
+            points.reserve(indices.size());
+            for (int i : indices)
+                points.push_back((*cloud)[std::size_t(i)].getVector3fMap());
+            match = classifier.classify(points);
+        }
+        result.timings.classify += msSince(t);
+        t = Clock::now();
+        result.objects.push_back(describeCluster(*cloud, frame, indices, result.table, match));
+        result.timings.shapes += msSince(t);
+    }
 
     result.ok = true;
     result.timings.total = msSince(start);
@@ -562,7 +578,8 @@ TabletopDetector::Impl::segmentUnorganised(const CloudXYZ &cloud, const std::vec
 DetectedObject TabletopDetector::Impl::describeCluster(const CloudXYZ &cloud,
                                                        const RgbdFrame &frame,
                                                        const std::vector<int> &indices,
-                                                       const TablePlane &table) {
+                                                       const TablePlane &table,
+                                                       const std::optional<detail::ModelMatch> &match) {
     DetectedObject obj;
     obj.pointIndices = indices;
 
@@ -582,6 +599,20 @@ DetectedObject TabletopDetector::Impl::describeCluster(const CloudXYZ &cloud,
             std::nth_element(ch[k].begin(), mid, ch[k].end());
             obj.colour[k] = *mid;
         }
+    }
+
+    if (match) {
+        // Stage 4 recognised a model: its pose and its own extents, no shape fits needed.
+        obj.shape = ObjectShape::Model;
+        obj.className = classifier.name(match->model);
+        obj.modelScore = match->explained;
+        obj.fitInlierRatio = match->explained;
+        obj.position = match->centre;
+        const Eigen::Matrix3f r = match->pose.topLeftCorner<3, 3>();
+        obj.orientation = Eigen::Quaternionf(r).normalized();
+        obj.size = match->size;
+        obj.axis = r.col(2);
+        return obj;
     }
 
     const Eigen::Vector3f n = table.coefficients.head<3>();
@@ -687,7 +718,8 @@ DetectedObject TabletopDetector::Impl::describeCluster(const CloudXYZ &cloud,
         seg.setInputNormals(normals);
         pcl::PointIndices in;
         seg.segment(in, cyl);
-        if (cyl.values.size() == 7)
+        if (cyl.values.size() == 7 && cyl.values[6] >= params.minRadius &&
+            cyl.values[6] <= params.maxRadius)
             cylRatio = scoreCylinder(cyl, *sample, n, d, topHeight);
     }
     float sphRatio = 0.0F;
@@ -705,7 +737,10 @@ DetectedObject TabletopDetector::Impl::describeCluster(const CloudXYZ &cloud,
         seg.setInputNormals(normals);
         pcl::PointIndices in;
         seg.segment(in, sph);
-        if (sph.values.size() == 4)
+        // PCL's normal-sphere model does not always keep to the radius limits (a 0.6 m sphere
+        // came back for a bottle cap at the image border): checked here again.
+        if (sph.values.size() == 4 && sph.values[3] >= params.minRadius &&
+            sph.values[3] <= params.maxRadius)
             sphRatio = scoreSphere(sph, *sample);
     }
 

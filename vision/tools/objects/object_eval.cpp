@@ -6,10 +6,11 @@
 //
 //   object_eval --data DIR [--repeat N] [--min-points N] [--decimation N] [--tolerance M]
 //               [--concave DEG] [--normal-window PX] [--crease-offset PX] [--objects]
-//               [--dump DIR]
+//               [--dump DIR] [--models DIR]
 //   (--dump writes DIR/<scene>.png: colour | ground truth | clusters, one colour per label;
 //   table grey, foreground in no cluster dark red)
-//   object_eval --scene FILE.pcd            (unlabelled: lists what was found)
+//   object_eval --scene FILE.pcd [--models DIR]   (unlabelled: lists what was found)
+//   (--models loads every .pcd / .obj of DIR for SHOT classification, e.g. config/models)
 #include "quadrobot/vision/rgbd_source.h"
 #include "quadrobot/vision/tabletop_detector.h"
 
@@ -110,14 +111,14 @@ void addTimes(StageTimings &a, const StageTimings &b, double w) {
 int usage() {
     std::fprintf(stderr, "usage: object_eval --data DIR [--repeat N] [--min-points N] "
                          "[--decimation N] [--tolerance M] [--concave DEG] [--normal-window PX] "
-                         "[--crease-offset PX] [--objects] [--dump DIR]\n"
-                         "       object_eval --scene FILE.pcd\n");
+                         "[--crease-offset PX] [--objects] [--dump DIR] [--models DIR]\n"
+                         "       object_eval --scene FILE.pcd [--models DIR]\n");
     return 2;
 }
 
 void printObjects(const DetectionResult &r) {
     for (const auto &o : r.objects)
-        std::printf("    %-8s pos (%.3f %.3f %.3f) m  size %.3f x %.3f x %.3f m  r %.3f  "
+        std::printf("    %-14s pos (%.3f %.3f %.3f) m  size %.3f x %.3f x %.3f m  r %.3f  "
                     "fit %.2f  rgb %d %d %d  %zu pts\n",
                     o.className.c_str(), double(o.position.x()), double(o.position.y()),
                     double(o.position.z()), double(o.size.x()), double(o.size.y()),
@@ -176,6 +177,7 @@ int main(int argc, char **argv) {
     int repeat = 5;
     bool listObjects = false;
     std::string dumpDir;
+    std::string modelDir;
     TabletopDetector::Params params;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -199,6 +201,8 @@ int main(int argc, char **argv) {
             params.normalWindow = std::atoi(v);
         else if (a == "--crease-offset" && (v = next()))
             params.creaseOffset = std::atoi(v);
+        else if (a == "--models" && (v = next()))
+            modelDir = v;
         else if (a == "--dump" && (v = next()))
             dumpDir = v;
         else if (a == "--objects")
@@ -210,6 +214,23 @@ int main(int argc, char **argv) {
         return usage();
 
     TabletopDetector detector(params);
+    if (!modelDir.empty()) {
+        std::error_code mec;
+        std::vector<std::filesystem::path> modelFiles;
+        for (const auto &e : std::filesystem::directory_iterator(modelDir, mec))
+            if (e.path().extension() == ".pcd" || e.path().extension() == ".obj")
+                modelFiles.push_back(e.path());
+        std::sort(modelFiles.begin(), modelFiles.end());
+        for (const auto &f : modelFiles) {
+            std::string error;
+            const auto model = loadObjectModel(f, &error);
+            if (!model || !detector.addModel(*model))
+                std::fprintf(stderr, "object_eval: %s\n",
+                             model ? (f.string() + ": too few points for a model").c_str()
+                                   : error.c_str());
+        }
+        std::printf("models: %zu from %s\n", detector.modelCount(), modelDir.c_str());
+    }
     if (!scene.empty()) {
         std::string error;
         const auto frame = loadPcd(scene, &error);
@@ -222,9 +243,18 @@ int main(int argc, char **argv) {
             std::fprintf(stderr, "object_eval: %s\n", r.error.c_str());
             return 1;
         }
-        std::printf("%s: %zu objects, %.1f ms\n", scene.c_str(), r.objects.size(),
-                    r.timings.total);
+        std::printf("%s: %zu objects, %.1f ms (plane %.1f, prism %.1f, cluster %.1f, classify "
+                    "%.1f, shapes %.1f)\n",
+                    scene.c_str(), r.objects.size(), r.timings.total, r.timings.plane,
+                    r.timings.prism, r.timings.cluster, r.timings.classify, r.timings.shapes);
         printObjects(r);
+        if (!dumpDir.empty()) {
+            std::error_code dec;
+            std::filesystem::create_directories(dumpDir, dec);
+            dumpScene(std::filesystem::path(dumpDir) /
+                          (std::filesystem::path(scene).stem().string() + ".png"),
+                      *frame, r);
+        }
         return 0;
     }
 
@@ -240,9 +270,10 @@ int main(int argc, char **argv) {
     std::sort(files.begin(), files.end());
 
     std::printf("scene     | labelled | found | over | under | clusters | spurious | "
-                "precision | recall | conv  plane prism clust shape | total ms | cpu ms\n");
+                "precision | recall | conv  plane prism clust class shape | total ms | cpu ms\n");
     SceneScore all;
     int failed = 0;
+    int modelLabelled = 0; // clusters the classifier called a model
     for (const auto &f : files) {
         std::string error;
         const auto frame = loadPcd(f, &error);
@@ -268,11 +299,13 @@ int main(int argc, char **argv) {
         s.time = mean;
         s.cpuMs = cpuMs;
         std::printf("%-9s | %8d | %5d | %4d | %5d | %8d | %8d | %9.3f | %6.3f | %5.1f %5.1f "
-                    "%5.1f %5.1f %5.1f | %8.1f | %6.1f\n",
+                    "%5.1f %5.1f %5.1f %5.1f | %8.1f | %6.1f\n",
                     f.stem().c_str(), s.labelled, s.found, s.over, s.under, s.clusters,
                     s.spurious, s.found ? s.precisionSum / s.found : 0.0,
                     s.found ? s.recallSum / s.found : 0.0, mean.convert, mean.plane, mean.prism,
-                    mean.cluster, mean.shapes, mean.total, cpuMs);
+                    mean.cluster, mean.classify, mean.shapes, mean.total, cpuMs);
+        for (const auto &o : r.objects)
+            modelLabelled += o.shape == ObjectShape::Model ? 1 : 0;
         if (listObjects)
             printObjects(r);
         if (!dumpDir.empty()) {
@@ -293,15 +326,21 @@ int main(int argc, char **argv) {
     const double foundPct = all.labelled ? 100.0 * all.found / all.labelled : 0.0;
     const double spuriousPct = all.clusters ? 100.0 * all.spurious / all.clusters : 0.0;
     std::printf("overall   | %8d | %5d | %4d | %5d | %8d | %8d | %9.3f | %6.3f | %5.1f %5.1f "
-                "%5.1f %5.1f %5.1f | %8.1f | %6.1f\n",
+                "%5.1f %5.1f %5.1f %5.1f | %8.1f | %6.1f\n",
                 all.labelled, all.found, all.over, all.under, all.clusters, all.spurious,
                 all.found ? all.precisionSum / all.found : 0.0,
                 all.found ? all.recallSum / all.found : 0.0, all.time.convert, all.time.plane,
-                all.time.prism, all.time.cluster, all.time.shapes, all.time.total, all.cpuMs);
+                all.time.prism, all.time.cluster, all.time.classify, all.time.shapes, all.time.total,
+                all.cpuMs);
     std::printf("found as own cluster: %.1f %% (target >= 90 %%), spurious clusters: %.1f %% "
                 "(target <= 5 %%), %.1f fps wall, %.1f fps by CPU time (target >= 10)\n",
                 foundPct, spuriousPct, all.time.total > 0 ? 1000.0 / all.time.total : 0.0,
                 all.cpuMs > 0 ? 1000.0 / all.cpuMs : 0.0);
-    std::printf("classification: no CAD model of the OSD objects; see docs/objects.md\n");
+    if (detector.modelCount() > 0)
+        std::printf("classification: %d of %d clusters labelled as a model (the scenes' objects "
+                    "have no model here, so each is a false classification)\n",
+                    modelLabelled, all.clusters);
+    else
+        std::printf("classification: off (no --models)\n");
     return failed ? 1 : 0;
 }

@@ -30,7 +30,7 @@ struct DetectedObject {
     float radius = 0.0F;          ///< cylinder / sphere radius, m (0 for boxes)
     Eigen::Vector3f axis{0, 0, 1}; ///< cylinder axis (unit), camera frame
     float fitInlierRatio = 0.0F;  ///< share of cluster points within the fit's distance
-    float modelScore = 0.0F;      ///< share of model keypoints confirmed (shape == Model)
+    float modelScore = 0.0F;      ///< share of the cluster on the posed model (shape == Model)
     std::array<std::uint8_t, 3> colour{0, 0, 0}; ///< median RGB of the cluster
     std::vector<int> pointIndices; ///< indices into the input frame's points
 };
@@ -144,7 +144,9 @@ public:
         float maxCylinderTiltDeg = 25.0F;
         int ransacIterations = 100; ///< 0.8 inliers: a clean 4-point sample in 99.9 % of runs
         // -- classification
-        /// Fewest geometrically consistent correspondences to accept a model.
+        /// Fewest geometrically consistent SHOT correspondences to accept a model: PCL's
+        /// correspondence-grouping tutorial accepts 5 on this Kinect data; 8 keeps a few
+        /// chance matches on a similar-sized wrong model from forming a group.
         int minModelCorrespondences = 8;
         std::uint32_t randomSeed = 12345; ///< RANSAC seeds, so runs are repeatable
     };
@@ -157,8 +159,9 @@ public:
 
     const Params &params() const { return m_params; }
 
-    /// Adds a model the classification stage matches clusters against.
-    void addModel(const ObjectModel &model);
+    /// Adds a model the classification stage matches clusters against (its SHOT descriptors
+    /// are computed here, ~0.1-0.5 s per model); false when it has too few points.
+    bool addModel(const ObjectModel &model);
     std::size_t modelCount() const;
 
     /// Runs the pipeline on one frame. Never throws; bad input gives ok == false.
