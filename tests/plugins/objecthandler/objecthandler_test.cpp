@@ -170,6 +170,28 @@ TEST_F(ObjectHandlerTest, SelectionIsLoggedAndPublished) {
     EXPECT_GT(seen.value("z").toDouble(), 0.5); // in front of the camera
 }
 
+// With the shipped models, the row of the milk carton in PCL's Kinect scene is named after
+// its model (SHOT classification inside the plugin's worker), the other rows after shapes.
+TEST_F(ObjectHandlerTest, ShippedModelsNameTheMilkCartonRow) {
+    ObjectHandler::Params p;
+    p.source = QStringLiteral(QUADROBOT_SHARED_DATA_DIR "/pcl/milk_cartoon_all_small_clorox.pcd");
+    p.modelFolder = QStringLiteral(QUADROBOT_SOURCE_DIR "/config/models");
+    p.loop = false;
+    p.periodMs = 0;
+    ObjectHandler handler(p);
+    handler.setInstanceId(QStringLiteral("objects"));
+    handler.start();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return handler.model().rowCount() > 0; }, 120000));
+    handler.stop();
+    QStringList names;
+    for (int row = 0; row < handler.model().rowCount(); ++row)
+        names << handler.model()
+                     .data(handler.model().index(row, 0), ObjectListModel::NameRole)
+                     .toString();
+    EXPECT_EQ(names.count(QStringLiteral("milk_carton")), 1) << names.join(',').toStdString();
+    EXPECT_TRUE(names.contains(QStringLiteral("cylinder"))) << names.join(',').toStdString();
+}
+
 TEST_F(ObjectHandlerTest, MissingSourceIsReportedAndNothingRuns) {
     ObjectHandler::Params p;
     p.source = QStringLiteral("/nonexistent/scene.pcd");
