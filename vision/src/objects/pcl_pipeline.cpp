@@ -4,6 +4,9 @@
 // PCD input/output and the tabletop detection pipeline of thesis 4.1.2 (fig. 4.6-4.7).
 #include "quadrobot/vision/tabletop_detector.h"
 
+#include "model_classifier.h"
+#include "organised_segmentation.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <pcl/ModelCoefficients.h>
@@ -19,6 +22,8 @@
 #include <pcl/sample_consensus/model_types.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/extract_clusters.h>
+#include <pcl/segmentation/lccp_segmentation.h>
+#include <pcl/segmentation/supervoxel_clustering.h>
 #include <pcl/segmentation/organized_multi_plane_segmentation.h>
 #include <pcl/segmentation/sac_segmentation.h>
 #include <pcl/surface/convex_hull.h>
@@ -183,27 +188,25 @@ bool savePcd(const std::filesystem::path &path, const RgbdFrame &frame, std::str
 // ------------------------------------------------------------------------- the pipeline
 
 struct TabletopDetector::Impl {
-    explicit Impl(const Params &p) : params(p), rng(p.randomSeed) {}
+    explicit Impl(const Params &p) : params(p), rng(p.randomSeed), classifier(p) {}
 
     const Params &params;
     std::mt19937 rng;
-    std::vector<ObjectModel> models;
-    // The decimated cloud and its normals from the last organised plane search; the
-    // organised clustering reuses the normals for its concave-crease test.
+    detail::ModelClassifier classifier;
+    // The decimated cloud from the last organised plane search (null when RANSAC ran).
     CloudXYZ::Ptr small;
-    Normals::Ptr smallNormals;
     int step = 1;
 
-    std::vector<std::vector<int>> clusterOrganised(const CloudXYZ &cloud,
-                                                   const std::vector<int> &foreground);
-
     DetectionResult run(const RgbdFrame &frame);
+    std::vector<std::vector<int>> segmentUnorganised(const CloudXYZ &cloud,
+                                                     const std::vector<int> &foreground);
     bool findPlaneOrganised(const CloudXYZ::ConstPtr &cloud, const RgbdFrame &frame,
                             Eigen::Vector4f &plane, CloudXYZ::Ptr &tablePoints);
     bool findPlaneRansac(const CloudXYZ::ConstPtr &cloud, Eigen::Vector4f &plane,
                          CloudXYZ::Ptr &tablePoints);
     DetectedObject describeCluster(const CloudXYZ &cloud, const RgbdFrame &frame,
-                                   const std::vector<int> &indices, const TablePlane &table);
+                                   const std::vector<int> &indices, const TablePlane &table,
+                                   const std::optional<detail::ModelMatch> &match);
 };
 
 TabletopDetector::TabletopDetector(Params params)
@@ -211,8 +214,10 @@ TabletopDetector::TabletopDetector(Params params)
 TabletopDetector::TabletopDetector() : TabletopDetector(Params{}) {}
 TabletopDetector::~TabletopDetector() = default;
 
-void TabletopDetector::addModel(const ObjectModel &model) { m_impl->models.push_back(model); }
-std::size_t TabletopDetector::modelCount() const { return m_impl->models.size(); }
+bool TabletopDetector::addModel(const ObjectModel &model) {
+    return m_impl->classifier.addModel(model);
+}
+std::size_t TabletopDetector::modelCount() const { return m_impl->classifier.size(); }
 
 DetectionResult TabletopDetector::detect(const RgbdFrame &frame) {
     try {
@@ -243,7 +248,6 @@ bool TabletopDetector::Impl::findPlaneOrganised(const CloudXYZ::ConstPtr &cloud,
             (*small)(u, v) = (*cloud)(int(u) * step, int(v) * step);
 
     Normals::Ptr normals(new Normals);
-    smallNormals = normals;
     pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
     ne.setNormalEstimationMethod(ne.AVERAGE_3D_GRADIENT);
     // 2 % depth change: stops normals from smoothing over object/table borders; a 10 px
@@ -272,9 +276,25 @@ bool TabletopDetector::Impl::findPlaneOrganised(const CloudXYZ::ConstPtr &cloud,
             best = i;
     const auto &c = coefficients[best].values;
     plane = Eigen::Vector4f(c[0], c[1], c[2], c[3]);
+    // Objects standing across the table (a biscuit tin reaching the image border, leaning
+    // boxes) cut its image into pieces; the region growing returns only those with
+    // minPlanePoints, so the largest region alone can leave half the table, and the objects
+    // on it, outside the outline. The table is every point on the dominant plane whose normal
+    // agrees with it (within 15 deg: Kinect normals on a table at 1-2 m scatter by a few deg,
+    // a wall or box face crossing the plane is off by ~90).
+    const Eigen::Vector3f n0 = plane.head<3>().normalized();
+    const float d0 = plane[3] / plane.head<3>().norm();
+    const float cosAgree = std::cos(15.0F * float(M_PI) / 180.0F);
     tablePoints = std::make_shared<CloudXYZ>();
-    for (int i : inliers[best].indices)
-        tablePoints->push_back((*small)[std::size_t(i)]);
+    for (std::size_t i = 0; i < small->size(); ++i) {
+        const Eigen::Vector3f p = (*small)[i].getVector3fMap();
+        const auto &ni = (*normals)[i];
+        if (!std::isfinite(p.z()) || !std::isfinite(ni.normal_x) ||
+            std::abs(n0.dot(p) + d0) > params.planeDistance ||
+            std::abs(n0.dot(ni.getNormalVector3fMap())) < cosAgree)
+            continue;
+        tablePoints->push_back((*small)[i]);
+    }
     return true;
 }
 
@@ -360,7 +380,6 @@ DetectionResult TabletopDetector::Impl::run(const RgbdFrame &frame) {
     Eigen::Vector4f plane;
     CloudXYZ::Ptr tablePoints;
     small.reset();
-    smallNormals.reset();
     const bool found = organised && frame.width >= 64 && frame.height >= 48
                            ? findPlaneOrganised(cloud, frame, plane, tablePoints)
                            : findPlaneRansac(cloud, plane, tablePoints);
@@ -437,7 +456,9 @@ DetectionResult TabletopDetector::Impl::run(const RgbdFrame &frame) {
     // -- foreground clustering (stage 3), Rusu 2009: a kd-tree over the foreground only
     t = Clock::now();
     if (organised && small && !fg.empty()) {
-        result.clusters = clusterOrganised(*cloud, fg);
+        result.clusters = detail::segmentOrganised(frame, fg, params);
+    } else if (!fg.empty() && params.concaveAngleDeg > 0.0F) {
+        result.clusters = segmentUnorganised(*cloud, fg);
     } else if (!fg.empty()) {
         // Unorganised: kd-tree clustering (Rusu 2009) on every k-th foreground point, at most
         // kClusterSample of them — a 1 cm ball in a dense Kinect cloud holds hundreds of
@@ -483,10 +504,22 @@ DetectionResult TabletopDetector::Impl::run(const RgbdFrame &frame) {
     result.timings.cluster = msSince(t);
 
     // -- classification (stage 4) and basic shapes (stage 5)
-    t = Clock::now();
-    for (const auto &indices : result.clusters)
-        result.objects.push_back(describeCluster(*cloud, frame, indices, result.table));
-    result.timings.shapes = msSince(t);
+    classifier.beginFrame();
+    for (const auto &indices : result.clusters) {
+        t = Clock::now();
+        std::optional<detail::ModelMatch> match;
+        if (classifier.size() > 0) {
+            std::vector<Eigen::Vector3f> points;
+            points.reserve(indices.size());
+            for (int i : indices)
+                points.push_back((*cloud)[std::size_t(i)].getVector3fMap());
+            match = classifier.classify(points);
+        }
+        result.timings.classify += msSince(t);
+        t = Clock::now();
+        result.objects.push_back(describeCluster(*cloud, frame, indices, result.table, match));
+        result.timings.shapes += msSince(t);
+    }
 
     result.ok = true;
     result.timings.total = msSince(start);
@@ -494,98 +527,59 @@ DetectionResult TabletopDetector::Impl::run(const RgbdFrame &frame) {
 }
 
 std::vector<std::vector<int>>
-TabletopDetector::Impl::clusterOrganised(const CloudXYZ &cloud, const std::vector<int> &fg) {
-    // Euclidean clustering on the image grid (Trevor et al. 2013, PCL's organised connected
-    // components): neighbours in the depth image are the only candidates, so each point
-    // looks at 12 pixels instead of a kd-tree ball of hundreds (4 s -> a few ms per frame).
-    const int w = int(cloud.width);
-    const int h = int(cloud.height);
-    std::vector<int> parent(cloud.size(), -1); // -1: not foreground
+TabletopDetector::Impl::segmentUnorganised(const CloudXYZ &cloud, const std::vector<int> &fg) {
+    // Unorganised clouds have no image grid for the per-pixel crease test, so the same
+    // convexity criterion runs as published: LCCP (Stein et al. 2014) over VCCS supervoxels
+    // (Papon et al. 2013), both from PCL. 7.5 mm voxels / 3 cm seeds, colour ignored, normals
+    // weighted 4x, and a 10 deg concavity tolerance are the values of the LCCP paper's OSD
+    // experiments; the crease angle of the organised path is a stricter bound than this
+    // tolerance, so the two paths cut at the same kind of fold.
+    constexpr float kVoxel = 0.0075F;
+    constexpr float kSeed = 0.03F;
+    CloudXYZ::Ptr fgCloud(new CloudXYZ);
+    fgCloud->reserve(fg.size());
     for (int i : fg)
-        parent[std::size_t(i)] = i;
-    auto find = [&](int i) {
-        while (parent[std::size_t(i)] != i) {
-            parent[std::size_t(i)] = parent[std::size_t(parent[std::size_t(i)])];
-            i = parent[std::size_t(i)];
-        }
-        return i;
-    };
-    const float cosConcave =
-        params.concaveAngleDeg > 0 ? std::cos(params.concaveAngleDeg * float(M_PI) / 180.0F) : -2;
-    const int sw = small ? int(small->width) : 0;
-    const int sh = small ? int(small->height) : 0;
-    auto cellOf = [&](int u, int v) { return std::min(v / step, sh - 1) * sw + std::min(u / step, sw - 1); };
-    // The crease test: between the cells of a and b the smoothed normals turn by more than
-    // the threshold and towards each other ((nb - na) . (pb - pa) < 0: concave).
-    auto concave = [&](int ua, int va, int ub, int vb) {
-        if (params.concaveAngleDeg <= 0 || !smallNormals)
-            return false;
-        const int ca = cellOf(ua, va);
-        const int cb = cellOf(ub, vb);
-        if (ca == cb)
-            return false;
-        const auto &na = (*smallNormals)[std::size_t(ca)];
-        const auto &nb = (*smallNormals)[std::size_t(cb)];
-        if (!std::isfinite(na.normal_x) || !std::isfinite(nb.normal_x))
-            return false;
-        const Eigen::Vector3f a = na.getNormalVector3fMap();
-        const Eigen::Vector3f b = nb.getNormalVector3fMap();
-        if (a.dot(b) > cosConcave)
-            return false;
-        const Eigen::Vector3f d =
-            (*small)[std::size_t(cb)].getVector3fMap() - (*small)[std::size_t(ca)].getVector3fMap();
-        return std::isfinite(d.x()) && (b - a).dot(d) < 0.0F;
-    };
-    // Forward neighbours at 1 and 2 px: each pair is visited once; the 2 px ring bridges
-    // single missing pixels on dark or shiny surfaces.
-    static constexpr int kOffsets[][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}, {2, 0}, {-2, 1},
-                                          {2, 1}, {-2, 2}, {-1, 2}, {0, 2}, {1, 2}, {2, 2}};
-    for (int i : fg) {
-        const int u = i % w;
-        const int v = i / w;
-        const Eigen::Vector3f p = cloud[std::size_t(i)].getVector3fMap();
-        const float tol = params.clusterTolerance * std::max(1.0F, p.z() * p.z());
-        for (const auto &o : kOffsets) {
-            const int un = u + o[0];
-            const int vn = v + o[1];
-            if (un < 0 || un >= w || vn >= h)
-                continue;
-            const int j = vn * w + un;
-            if (parent[std::size_t(j)] < 0)
-                continue;
-            if ((cloud[std::size_t(j)].getVector3fMap() - p).squaredNorm() > tol * tol)
-                continue;
-            if (concave(u, v, un, vn))
-                continue;
-            const int ri = find(i);
-            const int rj = find(j);
-            if (ri != rj)
-                parent[std::size_t(std::max(ri, rj))] = std::min(ri, rj);
-        }
-    }
-    std::vector<int> label(cloud.size(), -1);
+        fgCloud->push_back(cloud[std::size_t(i)]);
+    pcl::SupervoxelClustering<pcl::PointXYZ> vccs(kVoxel, kSeed);
+    vccs.setUseSingleCameraTransform(false);
+    vccs.setInputCloud(fgCloud);
+    vccs.setColorImportance(0.0F);
+    vccs.setSpatialImportance(1.0F);
+    vccs.setNormalImportance(4.0F);
+    std::map<std::uint32_t, pcl::Supervoxel<pcl::PointXYZ>::Ptr> supervoxels;
+    vccs.extract(supervoxels);
+    std::multimap<std::uint32_t, std::uint32_t> adjacency;
+    vccs.getSupervoxelAdjacency(adjacency);
+    pcl::LCCPSegmentation<pcl::PointXYZ> lccp;
+    lccp.setConcavityToleranceThreshold(10.0F);
+    lccp.setSanityCheck(true);
+    // Smoothness check with the paper's 0.1 threshold: a step between two patches (one
+    // object in front of the other) is not a convex connection.
+    lccp.setSmoothnessCheck(true, kVoxel, kSeed, 0.1F);
+    lccp.setKFactor(0);
+    // Segments of fewer than 3 supervoxels (a ~3x3 cm patch) merge into their neighbour.
+    lccp.setMinSegmentSize(3);
+    lccp.setInputSupervoxels(supervoxels, adjacency);
+    lccp.segment();
+    pcl::PointCloud<pcl::PointXYZL>::Ptr labelled = vccs.getLabeledCloud();
+    lccp.relabelCloud(*labelled);
+    std::map<std::uint32_t, std::vector<int>> segments;
+    for (std::size_t k = 0; k < labelled->size() && k < fg.size(); ++k)
+        if ((*labelled)[k].label != 0)
+            segments[(*labelled)[k].label].push_back(fg[k]);
     std::vector<std::vector<int>> clusters;
-    for (int i : fg) {
-        const int r = find(i);
-        if (label[std::size_t(r)] < 0) {
-            label[std::size_t(r)] = int(clusters.size());
-            clusters.emplace_back();
-        }
-        clusters[std::size_t(label[std::size_t(r)])].push_back(i);
-    }
-    clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
-                                  [&](const std::vector<int> &c) {
-                                      return int(c.size()) < params.minClusterPoints ||
-                                             int(c.size()) > params.maxClusterPoints;
-                                  }),
-                   clusters.end());
+    for (auto &[label, indices] : segments)
+        if (int(indices.size()) >= params.minClusterPoints &&
+            int(indices.size()) <= params.maxClusterPoints)
+            clusters.push_back(std::move(indices));
     return clusters;
 }
 
 DetectedObject TabletopDetector::Impl::describeCluster(const CloudXYZ &cloud,
                                                        const RgbdFrame &frame,
                                                        const std::vector<int> &indices,
-                                                       const TablePlane &table) {
+                                                       const TablePlane &table,
+                                                       const std::optional<detail::ModelMatch> &match) {
     DetectedObject obj;
     obj.pointIndices = indices;
 
@@ -605,6 +599,20 @@ DetectedObject TabletopDetector::Impl::describeCluster(const CloudXYZ &cloud,
             std::nth_element(ch[k].begin(), mid, ch[k].end());
             obj.colour[k] = *mid;
         }
+    }
+
+    if (match) {
+        // Stage 4 recognised a model: its pose and its own extents, no shape fits needed.
+        obj.shape = ObjectShape::Model;
+        obj.className = classifier.name(match->model);
+        obj.modelScore = match->explained;
+        obj.fitInlierRatio = match->explained;
+        obj.position = match->centre;
+        const Eigen::Matrix3f r = match->pose.topLeftCorner<3, 3>();
+        obj.orientation = Eigen::Quaternionf(r).normalized();
+        obj.size = match->size;
+        obj.axis = r.col(2);
+        return obj;
     }
 
     const Eigen::Vector3f n = table.coefficients.head<3>();
@@ -710,7 +718,8 @@ DetectedObject TabletopDetector::Impl::describeCluster(const CloudXYZ &cloud,
         seg.setInputNormals(normals);
         pcl::PointIndices in;
         seg.segment(in, cyl);
-        if (cyl.values.size() == 7)
+        if (cyl.values.size() == 7 && cyl.values[6] >= params.minRadius &&
+            cyl.values[6] <= params.maxRadius)
             cylRatio = scoreCylinder(cyl, *sample, n, d, topHeight);
     }
     float sphRatio = 0.0F;
@@ -728,7 +737,10 @@ DetectedObject TabletopDetector::Impl::describeCluster(const CloudXYZ &cloud,
         seg.setInputNormals(normals);
         pcl::PointIndices in;
         seg.segment(in, sph);
-        if (sph.values.size() == 4)
+        // PCL's normal-sphere model does not always keep to the radius limits (a 0.6 m sphere
+        // came back for a bottle cap at the image border): checked here again.
+        if (sph.values.size() == 4 && sph.values[3] >= params.minRadius &&
+            sph.values[3] <= params.maxRadius)
             sphRatio = scoreSphere(sph, *sample);
     }
 

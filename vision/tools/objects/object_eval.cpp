@@ -5,10 +5,17 @@
 // clusters, point precision/recall of matched objects and the time per stage.
 //
 //   object_eval --data DIR [--repeat N] [--min-points N] [--decimation N] [--tolerance M]
-//               [--concave DEG] [--objects]
-//   object_eval --scene FILE.pcd            (unlabelled: lists what was found)
+//               [--concave DEG] [--normal-window PX] [--crease-offset PX] [--objects]
+//               [--dump DIR] [--models DIR]
+//   (--dump writes DIR/<scene>.png: colour | ground truth | clusters, one colour per label;
+//   table grey, foreground in no cluster dark red)
+//   object_eval --scene FILE.pcd [--models DIR]   (unlabelled: lists what was found)
+//   (--models loads every .pcd / .obj of DIR for SHOT classification, e.g. config/models)
 #include "quadrobot/vision/rgbd_source.h"
 #include "quadrobot/vision/tabletop_detector.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -103,19 +110,63 @@ void addTimes(StageTimings &a, const StageTimings &b, double w) {
 
 int usage() {
     std::fprintf(stderr, "usage: object_eval --data DIR [--repeat N] [--min-points N] "
-                         "[--decimation N] [--tolerance M] [--concave DEG] [--objects]\n"
-                         "       object_eval --scene FILE.pcd\n");
+                         "[--decimation N] [--tolerance M] [--concave DEG] [--normal-window PX] "
+                         "[--crease-offset PX] [--objects] [--dump DIR] [--models DIR]\n"
+                         "       object_eval --scene FILE.pcd [--models DIR]\n");
     return 2;
 }
 
 void printObjects(const DetectionResult &r) {
     for (const auto &o : r.objects)
-        std::printf("    %-8s pos (%.3f %.3f %.3f) m  size %.3f x %.3f x %.3f m  r %.3f  "
+        std::printf("    %-14s pos (%.3f %.3f %.3f) m  size %.3f x %.3f x %.3f m  r %.3f  "
                     "fit %.2f  rgb %d %d %d  %zu pts\n",
                     o.className.c_str(), double(o.position.x()), double(o.position.y()),
                     double(o.position.z()), double(o.size.x()), double(o.size.y()),
                     double(o.size.z()), double(o.radius), double(o.fitInlierRatio), o.colour[0],
                     o.colour[1], o.colour[2], o.pointIndices.size());
+}
+
+/// A colour per id that neighbouring ids tell apart (golden-angle hue steps).
+cv::Vec3b idColour(int id) {
+    cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar((id * 47) % 180, 200 + (id * 13) % 56, 255));
+    cv::Mat bgr;
+    cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
+    return bgr.at<cv::Vec3b>(0, 0);
+}
+
+/// Colour image | ground-truth segments | clusters, side by side, for looking at failures.
+void dumpScene(const std::filesystem::path &out, const RgbdFrame &frame,
+               const DetectionResult &r) {
+    if (!frame.isOrganised())
+        return;
+    const int w = frame.width;
+    const int h = frame.height;
+    cv::Mat img(h, 3 * w, CV_8UC3, cv::Scalar(0, 0, 0));
+    for (int v = 0; v < h; ++v)
+        for (int u = 0; u < w; ++u) {
+            const RgbdPoint &p = frame.points[std::size_t(v * w + u)];
+            img.at<cv::Vec3b>(v, u) = cv::Vec3b(p.b, p.g, p.r);
+            if (p.label >= 20)
+                img.at<cv::Vec3b>(v, w + u) = idColour(int(p.label));
+            else if (p.label > 0)
+                img.at<cv::Vec3b>(v, w + u) = cv::Vec3b(60, 60, 60);
+        }
+    for (int i : r.table.inliers)
+        img.at<cv::Vec3b>(i / w, 2 * w + i % w) = cv::Vec3b(60, 60, 60);
+    for (int i : r.foreground) // foreground left out of every cluster: dark red
+        img.at<cv::Vec3b>(i / w, 2 * w + i % w) = cv::Vec3b(0, 0, 110);
+    for (std::size_t c = 0; c < r.clusters.size(); ++c)
+        for (int i : r.clusters[c])
+            img.at<cv::Vec3b>(i / w, 2 * w + i % w) = idColour(int(c) + 2);
+    // The table outline, drawn with the Kinect v1 intrinsics (f 525 px, centre 319.5 239.5).
+    std::vector<cv::Point> hull;
+    for (const auto &p : r.table.hull)
+        if (p.z() > 0)
+            hull.emplace_back(2 * w + int(525.0F * p.x() / p.z() + 319.5F),
+                              int(525.0F * p.y() / p.z() + 239.5F));
+    if (hull.size() >= 3)
+        cv::polylines(img, hull, true, cv::Scalar(255, 255, 255), 1);
+    cv::imwrite(out.string(), img);
 }
 
 } // namespace
@@ -125,6 +176,8 @@ int main(int argc, char **argv) {
     std::string scene;
     int repeat = 5;
     bool listObjects = false;
+    std::string dumpDir;
+    std::string modelDir;
     TabletopDetector::Params params;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -144,6 +197,14 @@ int main(int argc, char **argv) {
             params.clusterTolerance = float(std::atof(v));
         else if (a == "--concave" && (v = next()))
             params.concaveAngleDeg = float(std::atof(v));
+        else if (a == "--normal-window" && (v = next()))
+            params.normalWindow = std::atoi(v);
+        else if (a == "--crease-offset" && (v = next()))
+            params.creaseOffset = std::atoi(v);
+        else if (a == "--models" && (v = next()))
+            modelDir = v;
+        else if (a == "--dump" && (v = next()))
+            dumpDir = v;
         else if (a == "--objects")
             listObjects = true;
         else
@@ -153,6 +214,23 @@ int main(int argc, char **argv) {
         return usage();
 
     TabletopDetector detector(params);
+    if (!modelDir.empty()) {
+        std::error_code mec;
+        std::vector<std::filesystem::path> modelFiles;
+        for (const auto &e : std::filesystem::directory_iterator(modelDir, mec))
+            if (e.path().extension() == ".pcd" || e.path().extension() == ".obj")
+                modelFiles.push_back(e.path());
+        std::sort(modelFiles.begin(), modelFiles.end());
+        for (const auto &f : modelFiles) {
+            std::string error;
+            const auto model = loadObjectModel(f, &error);
+            if (!model || !detector.addModel(*model))
+                std::fprintf(stderr, "object_eval: %s\n",
+                             model ? (f.string() + ": too few points for a model").c_str()
+                                   : error.c_str());
+        }
+        std::printf("models: %zu from %s\n", detector.modelCount(), modelDir.c_str());
+    }
     if (!scene.empty()) {
         std::string error;
         const auto frame = loadPcd(scene, &error);
@@ -165,9 +243,18 @@ int main(int argc, char **argv) {
             std::fprintf(stderr, "object_eval: %s\n", r.error.c_str());
             return 1;
         }
-        std::printf("%s: %zu objects, %.1f ms\n", scene.c_str(), r.objects.size(),
-                    r.timings.total);
+        std::printf("%s: %zu objects, %.1f ms (plane %.1f, prism %.1f, cluster %.1f, classify "
+                    "%.1f, shapes %.1f)\n",
+                    scene.c_str(), r.objects.size(), r.timings.total, r.timings.plane,
+                    r.timings.prism, r.timings.cluster, r.timings.classify, r.timings.shapes);
         printObjects(r);
+        if (!dumpDir.empty()) {
+            std::error_code dec;
+            std::filesystem::create_directories(dumpDir, dec);
+            dumpScene(std::filesystem::path(dumpDir) /
+                          (std::filesystem::path(scene).stem().string() + ".png"),
+                      *frame, r);
+        }
         return 0;
     }
 
@@ -183,9 +270,10 @@ int main(int argc, char **argv) {
     std::sort(files.begin(), files.end());
 
     std::printf("scene     | labelled | found | over | under | clusters | spurious | "
-                "precision | recall | conv  plane prism clust shape | total ms | cpu ms\n");
+                "precision | recall | conv  plane prism clust class shape | total ms | cpu ms\n");
     SceneScore all;
     int failed = 0;
+    int modelLabelled = 0; // clusters the classifier called a model
     for (const auto &f : files) {
         std::string error;
         const auto frame = loadPcd(f, &error);
@@ -211,13 +299,19 @@ int main(int argc, char **argv) {
         s.time = mean;
         s.cpuMs = cpuMs;
         std::printf("%-9s | %8d | %5d | %4d | %5d | %8d | %8d | %9.3f | %6.3f | %5.1f %5.1f "
-                    "%5.1f %5.1f %5.1f | %8.1f | %6.1f\n",
+                    "%5.1f %5.1f %5.1f %5.1f | %8.1f | %6.1f\n",
                     f.stem().c_str(), s.labelled, s.found, s.over, s.under, s.clusters,
                     s.spurious, s.found ? s.precisionSum / s.found : 0.0,
                     s.found ? s.recallSum / s.found : 0.0, mean.convert, mean.plane, mean.prism,
-                    mean.cluster, mean.shapes, mean.total, cpuMs);
+                    mean.cluster, mean.classify, mean.shapes, mean.total, cpuMs);
+        for (const auto &o : r.objects)
+            modelLabelled += o.shape == ObjectShape::Model ? 1 : 0;
         if (listObjects)
             printObjects(r);
+        if (!dumpDir.empty()) {
+            std::filesystem::create_directories(dumpDir, ec);
+            dumpScene(std::filesystem::path(dumpDir) / (f.stem().string() + ".png"), *frame, r);
+        }
         all.labelled += s.labelled;
         all.found += s.found;
         all.over += s.over;
@@ -232,15 +326,21 @@ int main(int argc, char **argv) {
     const double foundPct = all.labelled ? 100.0 * all.found / all.labelled : 0.0;
     const double spuriousPct = all.clusters ? 100.0 * all.spurious / all.clusters : 0.0;
     std::printf("overall   | %8d | %5d | %4d | %5d | %8d | %8d | %9.3f | %6.3f | %5.1f %5.1f "
-                "%5.1f %5.1f %5.1f | %8.1f | %6.1f\n",
+                "%5.1f %5.1f %5.1f %5.1f | %8.1f | %6.1f\n",
                 all.labelled, all.found, all.over, all.under, all.clusters, all.spurious,
                 all.found ? all.precisionSum / all.found : 0.0,
                 all.found ? all.recallSum / all.found : 0.0, all.time.convert, all.time.plane,
-                all.time.prism, all.time.cluster, all.time.shapes, all.time.total, all.cpuMs);
+                all.time.prism, all.time.cluster, all.time.classify, all.time.shapes, all.time.total,
+                all.cpuMs);
     std::printf("found as own cluster: %.1f %% (target >= 90 %%), spurious clusters: %.1f %% "
                 "(target <= 5 %%), %.1f fps wall, %.1f fps by CPU time (target >= 10)\n",
                 foundPct, spuriousPct, all.time.total > 0 ? 1000.0 / all.time.total : 0.0,
                 all.cpuMs > 0 ? 1000.0 / all.cpuMs : 0.0);
-    std::printf("classification: no CAD model of the OSD objects; see docs/objects.md\n");
+    if (detector.modelCount() > 0)
+        std::printf("classification: %d of %d clusters labelled as a model (the scenes' objects "
+                    "have no model here, so each is a false classification)\n",
+                    modelLabelled, all.clusters);
+    else
+        std::printf("classification: off (no --models)\n");
     return failed ? 1 : 0;
 }

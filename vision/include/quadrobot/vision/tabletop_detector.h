@@ -30,7 +30,7 @@ struct DetectedObject {
     float radius = 0.0F;          ///< cylinder / sphere radius, m (0 for boxes)
     Eigen::Vector3f axis{0, 0, 1}; ///< cylinder axis (unit), camera frame
     float fitInlierRatio = 0.0F;  ///< share of cluster points within the fit's distance
-    float modelScore = 0.0F;      ///< share of model keypoints confirmed (shape == Model)
+    float modelScore = 0.0F;      ///< share of the cluster on the posed model (shape == Model)
     std::array<std::uint8_t, 3> colour{0, 0, 0}; ///< median RGB of the cluster
     std::vector<int> pointIndices; ///< indices into the input frame's points
 };
@@ -105,11 +105,20 @@ public:
         /// point spacing on a slanted surface yet splits objects standing 1 cm apart in depth.
         /// Unorganised clouds use PCL's kd-tree clustering with this tolerance.
         float clusterTolerance = 0.01F;
-        /// Organised clouds: also cut between neighbouring pixels where the surface folds
-        /// inwards (a concave crease, as where two touching objects meet; convex box edges stay
-        /// joined), when the plane-stage normals (smoothed over ~10 px) turn by more than this
-        /// per 2 px, deg. 0 disables the cut.
-        float concaveAngleDeg = 2.5F;
+        /// Organised clouds: pixels on a concave crease (where touching or stacked objects
+        /// meet; convex box edges do not count) are a barrier between clusters (Stein et al.
+        /// 2014's convexity criterion, see organised_segmentation.cpp). A pixel is on one
+        /// when the normals creaseOffset px before and after it fold inwards by more than
+        /// this, deg; 0 disables the barrier (plain Euclidean clustering).
+        float concaveAngleDeg = 20.0F;
+        /// Normals for the crease test are averaged over (2 normalWindow + 1)² px: 7x7 px is
+        /// ~1.2 cm on an object at 1 m, wide enough to average Kinect depth noise, narrow
+        /// enough for a 4 cm can to keep its curvature.
+        int normalWindow = 3;
+        /// Distance of the compared normals from the tested pixel, px: beyond the normal
+        /// window (so the two do not share points) and a barrier ~2x as wide, which no link
+        /// of the 2 px clustering ring can jump.
+        int creaseOffset = 4;
         /// Smallest object in points at full resolution; 300 points is a 4 cm object at 1 m.
         int minClusterPoints = 300;
         int maxClusterPoints = 200000;
@@ -135,7 +144,9 @@ public:
         float maxCylinderTiltDeg = 25.0F;
         int ransacIterations = 100; ///< 0.8 inliers: a clean 4-point sample in 99.9 % of runs
         // -- classification
-        /// Fewest geometrically consistent correspondences to accept a model.
+        /// Fewest geometrically consistent SHOT correspondences to accept a model: PCL's
+        /// correspondence-grouping tutorial accepts 5 on this Kinect data; 8 keeps a few
+        /// chance matches on a similar-sized wrong model from forming a group.
         int minModelCorrespondences = 8;
         std::uint32_t randomSeed = 12345; ///< RANSAC seeds, so runs are repeatable
     };
@@ -148,8 +159,9 @@ public:
 
     const Params &params() const { return m_params; }
 
-    /// Adds a model the classification stage matches clusters against.
-    void addModel(const ObjectModel &model);
+    /// Adds a model the classification stage matches clusters against (its SHOT descriptors
+    /// are computed here, ~0.1-0.5 s per model); false when it has too few points.
+    bool addModel(const ObjectModel &model);
     std::size_t modelCount() const;
 
     /// Runs the pipeline on one frame. Never throws; bad input gives ok == false.
