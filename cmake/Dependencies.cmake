@@ -27,6 +27,10 @@ set_target_properties(Presage::presage PROPERTIES
     INTERFACE_INCLUDE_DIRECTORIES "${PRESAGE_INCLUDE_DIR}")
 set(QUADROBOT_PRESAGE_STANDARD_MODEL "/usr/share/presage/database_en.db" CACHE FILEPATH
     "Presage's standard English n-gram model (libpresage-data)")
+# The TextHandler's general English model: CMU Sphinx's US English trigram model
+# (pocketsphinx-en-us), read with sphinxbase (the PocketSphinx target below).
+set(QUADROBOT_TEXT_GENERAL_MODEL "/usr/share/pocketsphinx/model/en-us/en-us.lm.bin" CACHE
+    FILEPATH "General English language model of the TextHandler (pocketsphinx-en-us)")
 
 # vision: objects (tabletop detection, thesis 4.1.2; Debian libpcl-dev 1.13)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io filters segmentation features

@@ -4,7 +4,9 @@
 add_library(texthandler_core STATIC
     corpus.h corpus.cpp
     sqlite_util.h sqlite_util.cpp
+    languagemodel.h
     ngrammodel.h ngrammodel.cpp
+    sphinxmodel.h sphinxmodel.cpp
     wordpredictor.h wordlist.h wordlist.cpp
     ngrampredictor.h ngrampredictor.cpp
     presagepredictor.h presagepredictor.cpp
@@ -14,9 +16,11 @@ add_library(texthandler_core STATIC
 set_target_properties(texthandler_core PROPERTIES AUTOMOC ON)
 target_include_directories(texthandler_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(texthandler_core PRIVATE
-    QUADROBOT_SOURCE_MODEL_DIR="${PROJECT_SOURCE_DIR}/config/models")
+    QUADROBOT_SOURCE_MODEL_DIR="${PROJECT_SOURCE_DIR}/config/models"
+    PUBLIC QUADROBOT_GENERAL_MODEL="${QUADROBOT_TEXT_GENERAL_MODEL}")
 target_link_libraries(texthandler_core
     PUBLIC Quadrobot::pluginapi Qt6::Core SQLite::SQLite3 Presage::presage
+    PkgConfig::PocketSphinx
     PRIVATE Quadrobot::warnings)
 
 quadrobot_add_plugin(texthandler

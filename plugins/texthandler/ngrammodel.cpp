@@ -124,6 +124,10 @@ void NgramModel::merge(const NgramModel &other) {
             n, [this](const std::vector<std::string> &g, std::int64_t c) { addNgram(g, c); });
 }
 
+bool NgramModel::knowsSentenceStart() const {
+    return m_cardinality >= 2 && m_contexts[1].count(kSentenceStart) != 0;
+}
+
 std::int64_t NgramModel::count(const std::vector<std::string> &ngram) const {
     const int n = static_cast<int>(ngram.size());
     if (n < 1 || n > m_cardinality)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "corpus.h"
+#include "languagemodel.h"
 
 #include <QString>
 
@@ -24,7 +25,7 @@ namespace quadrobot::textpred {
 ///
 /// Counts can be added at any time; the indexes used for prediction are kept up to date
 /// incrementally (online learning adds a sentence in microseconds). Not thread-safe.
-class NgramModel {
+class NgramModel : public LanguageModel {
 public:
     static constexpr const char *kSentenceStart = "<s>";
     static constexpr int kMaxCardinality = 8;
@@ -46,7 +47,11 @@ public:
     /// Number of distinct n-grams of \a order.
     std::size_t size(int order) const;
     std::int64_t totalWords() const { return m_unigramTotal; }
-    bool contains(const std::string &word) const { return m_vocabulary.count(word) != 0; }
+    bool contains(const std::string &word) const override {
+        return m_vocabulary.count(word) != 0;
+    }
+    /// True when the tables hold sentence starts (our models; Presage's standard model not).
+    bool knowsSentenceStart() const override;
     const std::set<std::string> &vocabulary() const { return m_vocabulary; }
 
     /// Reads a Presage-format model. Orders above \a maxCardinality (0: no limit) are not
@@ -59,14 +64,14 @@ public:
     /// Interpolated Kneser-Ney probability of \a word after \a context (oldest word first;
     /// only the last cardinality-1 words are used). \a discount is the absolute discount D.
     double probability(const std::string &word, const std::vector<std::string> &context,
-                       double discount) const;
+                       double discount) const override;
 
     /// Words worth scoring: with a \a prefix, every known word starting with it (only the
     /// \a maxPrefixMatches most frequent of them if that is not 0); without one, the words
     /// seen after any suffix of \a context plus the \a topWords most frequent.
     void candidates(const std::vector<std::string> &context, const std::string &prefix,
                     std::size_t topWords, std::vector<std::string> *out,
-                    std::size_t maxPrefixMatches = 0) const;
+                    std::size_t maxPrefixMatches = 0) const override;
 
     /// Calls f(ngram, count) for every n-gram of \a order.
     template <typename F> void forEach(int order, F &&f) const;

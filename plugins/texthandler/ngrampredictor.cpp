@@ -63,6 +63,9 @@ std::vector<std::string> NgramPredictor::predict(const Sentence &context, const 
         domainContext.emplace_back(NgramModel::kSentenceStart);
     domainContext.insert(domainContext.end(), context.begin(), context.end());
 
+    // A general model that knows sentence starts gets them too; Presage's does not.
+    const Sentence &generalContext =
+        m_general && m_general->knowsSentenceStart() ? domainContext : context;
     std::vector<std::string> candidates;
     if (m_domain)
         m_domain->candidates(domainContext, prefix, m_params.topWords, &candidates);
@@ -71,7 +74,7 @@ std::vector<std::string> NgramPredictor::predict(const Sentence &context, const 
     // The general model proposes words only once a letter narrows them down: without one,
     // its literature-book favourites ("the", "of") would crowd out the domain's words.
     if (m_general && (!prefix.empty() || !m_domain))
-        m_general->candidates(context, prefix, m_params.topWords, &candidates,
+        m_general->candidates(generalContext, prefix, m_params.topWords, &candidates,
                               m_params.generalCandidates);
     std::sort(candidates.begin(), candidates.end());
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
@@ -81,7 +84,7 @@ std::vector<std::string> NgramPredictor::predict(const Sentence &context, const 
     for (const auto &w : candidates) {
         if (w == NgramModel::kSentenceStart || m_shown.count(w))
             continue;
-        scored.emplace_back(score(w, domainContext, context), &w);
+        scored.emplace_back(score(w, domainContext, generalContext), &w);
     }
     const std::size_t keep = std::min(count, scored.size());
     std::partial_sort(scored.begin(), scored.begin() + static_cast<long>(keep), scored.end(),

@@ -53,7 +53,7 @@ public:
     /// The model the user's domain is described by (specialized or adapted). Owned by the
     /// caller; learnSentence() adds to it, so give it a copy if the original must not change.
     void setDomainModel(NgramModel *model) { m_domain = model; }
-    void setGeneralModel(const NgramModel *model) { m_general = model; }
+    void setGeneralModel(const LanguageModel *model) { m_general = model; }
     void setWordList(const WordList *words) { m_words = words; }
     /// Counts learned online go into this model instead of the domain model (the user's
     /// learning store, kept apart from the shipped model).
@@ -75,7 +75,7 @@ private:
     Params m_params;
     NgramModel *m_domain = nullptr;
     NgramModel *m_learning = nullptr;
-    const NgramModel *m_general = nullptr;
+    const LanguageModel *m_general = nullptr;
     const WordList *m_words = nullptr;
 
     // What was offered for the word being typed.

@@ -50,6 +50,7 @@ TextHandlerConfig TextHandlerConfig::fromParameters(const QVariantMap &params) {
     str("engine", &c.engine);
     str("modelDir", &c.modelDir);
     str("topic", &c.topic);
+    str("generalModel", &c.generalModel);
     str("standardModel", &c.standardModel);
     str("wordList", &c.wordList);
     str("learningDir", &c.learningDir);
@@ -79,7 +80,14 @@ QString TextHandlerConfig::learningPath() const {
 TextHandler::TextHandler(TextHandlerConfig config, QObject *parent)
     : ITextHandler(parent)
     , m_config(std::move(config)) {
-    if (!m_config.standardModel.isEmpty()) {
+    if (!m_config.generalModel.isEmpty() && m_config.engine != QLatin1String("presage")) {
+        QString error;
+        m_sphinx = SphinxModel::load(m_config.generalModel, &error);
+        if (!m_sphinx)
+            logger()->warn("general model not used, falling back to the standard model: {}",
+                           error.toStdString());
+    }
+    if (!m_sphinx && !m_config.standardModel.isEmpty()) {
         QString error;
         m_general = NgramModel::load(m_config.standardModel, &error, m_config.cardinality);
         if (!m_general)
@@ -132,7 +140,9 @@ bool TextHandler::loadTopic() {
         }
         m_ngram = std::make_unique<NgramPredictor>();
         m_ngram->setDomainModel(&*m_domain);
-        if (m_general)
+        if (m_sphinx)
+            m_ngram->setGeneralModel(m_sphinx.get());
+        else if (m_general)
             m_ngram->setGeneralModel(&*m_general);
         if (m_words)
             m_ngram->setWordList(&*m_words);

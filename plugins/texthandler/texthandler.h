@@ -5,6 +5,7 @@
 #include "ngrammodel.h"
 #include "ngrampredictor.h"
 #include "presagepredictor.h"
+#include "sphinxmodel.h"
 #include "wordlist.h"
 
 #include "quadrobot/plugin/itexthandler.h"
@@ -22,6 +23,10 @@ struct TextHandlerConfig {
     QString engine = QStringLiteral("quadrobot"); ///< "quadrobot" or "presage"
     QString modelDir;                             ///< folder with <topic>.db models
     QString topic = QStringLiteral("medical");    ///< which topic model is active
+    /// General English model for words and contexts the topic lacks: CMU Sphinx's US English
+    /// trigram model (docs/text-prediction.md: held-out TPOC 26.4% against 30.2% with
+    /// Presage's); "" or unreadable: standardModel is used instead.
+    QString generalModel = QStringLiteral(QUADROBOT_GENERAL_MODEL);
     QString standardModel = QStringLiteral("/usr/share/presage/database_en.db");
     QString wordList = QStringLiteral("/usr/share/dict/words"); ///< "" for none
     int predictions = 3;                                        ///< words offered at a time
@@ -67,7 +72,8 @@ private:
 
     TextHandlerConfig m_config;
     std::optional<NgramModel> m_domain;
-    std::optional<NgramModel> m_general;
+    std::unique_ptr<SphinxModel> m_sphinx; ///< the general model when generalModel loads
+    std::optional<NgramModel> m_general;   ///< Presage's standard model otherwise
     std::optional<NgramModel> m_learned;
     std::optional<WordList> m_words;
     LearningStore m_store;

@@ -3,6 +3,7 @@
 
 #include <QString>
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <unordered_set>
@@ -20,6 +21,9 @@ public:
     static WordList fromWords(std::vector<std::string> words);
 
     std::size_t size() const { return m_words.size(); }
+    bool contains(const std::string &word) const {
+        return std::binary_search(m_words.begin(), m_words.end(), word);
+    }
     /// Up to \a count words starting with \a prefix (which must not be empty), shortest
     /// first, skipping those in \a exclude.
     std::vector<std::string> complete(const std::string &prefix, std::size_t count,

@@ -7,6 +7,7 @@
 #include "ngrammodel.h"
 #include "ngrampredictor.h"
 #include "presagepredictor.h"
+#include "sphinxmodel.h"
 #include "wordlist.h"
 
 #include <QCommandLineParser>
@@ -18,6 +19,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 
 using namespace quadrobot::textpred;
 
@@ -27,10 +29,12 @@ struct Setup {
     QString standardPath;
     std::optional<NgramModel> standard; // capped at the largest cardinality asked for
     std::optional<WordList> words;
+    std::unique_ptr<SphinxModel> sphinx; // --general: replaces the standard model as general
     QTemporaryDir tmp;
     int tmpCount = 0;
     bool learn = false;
     NgramPredictor::Params params;
+    QString dumpPath; ///< --dump: one TSV line per tested word
 };
 
 enum class Kind { Standard, Adapted, Specialized, File };
@@ -111,7 +115,9 @@ std::unique_ptr<WordPredictor> makePredictor(const std::string &engine, Kind kin
     ngram->setLearningModel(owner->learning.get());
     // The standard row is the general model on its own; every other row adds it as the
     // general source, as the TextHandler does.
-    if (kind != Kind::Standard && setup.standard) {
+    if (setup.sphinx) {
+        ngram->setGeneralModel(setup.sphinx.get());
+    } else if (kind != Kind::Standard && setup.standard) {
         owner->general = std::make_unique<NgramModel>(cappedStandard(setup, cardinality));
         ngram->setGeneralModel(owner->general.get());
     }
@@ -121,9 +127,36 @@ std::unique_ptr<WordPredictor> makePredictor(const std::string &engine, Kind kin
     return owner;
 }
 
-struct Cell {
-    Summary summary;
-};
+/// Writes one TSV line per tested word: fold, word, length, letters typed, whether it was
+/// offered, and whether the fold's domain model, the standard model and the word list know
+/// it (where the held-out TPOC goes, docs/text-prediction.md).
+void dump(const Setup &setup, const std::vector<Sentence> &corpus, int folds,
+          const std::vector<std::set<std::string>> &trainedOn,
+          const std::vector<WordOutcome> &outcomes) {
+    std::FILE *out = std::fopen(qPrintable(setup.dumpPath), "w");
+    if (!out) {
+        std::fprintf(stderr, "quadrobot-predict-eval: cannot write %s\n",
+                     qPrintable(setup.dumpPath));
+        return;
+    }
+    std::fprintf(out, "fold\tword\tlength\ttyped\tpredicted\tdomain\tstandard\twordlist\n");
+    std::vector<std::size_t> foldOf;
+    if (folds >= 2) {
+        const auto parts = makeFolds(corpus, folds);
+        for (std::size_t f = 0; f < parts.size(); ++f)
+            foldOf.insert(foldOf.end(), wordCount(parts[f]), f);
+    }
+    for (std::size_t i = 0; i < outcomes.size(); ++i) {
+        const auto &o = outcomes[i];
+        const std::size_t f = i < foldOf.size() ? foldOf[i] : 0;
+        const bool domain = f < trainedOn.size() && trainedOn[f].count(o.word);
+        std::fprintf(out, "%zu\t%s\t%zu\t%zu\t%d\t%d\t%d\t%d\n", f, o.word.c_str(), o.length,
+                     o.typed, o.predicted ? 1 : 0, domain ? 1 : 0,
+                     setup.standard->contains(o.word) ? 1 : 0,
+                     setup.words && setup.words->contains(o.word) ? 1 : 0);
+    }
+    std::fclose(out);
+}
 
 Summary run(const std::string &engine, Kind kind, const std::vector<Sentence> &corpus,
             const std::optional<NgramModel> &fileModel, int predictions, int cardinality, int folds,
@@ -133,12 +166,16 @@ Summary run(const std::string &engine, Kind kind, const std::vector<Sentence> &c
     options.cardinality = cardinality;
     options.learn = setup.learn;
     std::vector<WordOutcome> outcomes;
+    // For --dump: the vocabulary each fold's domain model was trained on.
+    std::vector<std::set<std::string>> trainedOn;
     if (folds >= 2) {
         outcomes = crossValidate(
             corpus, folds,
             [&](const std::vector<Sentence> &training) {
-                return makePredictor(engine, kind, buildModel(kind, training, cardinality, setup),
-                                     setup, cardinality);
+                NgramModel model = buildModel(kind, training, cardinality, setup);
+                if (!setup.dumpPath.isEmpty())
+                    trainedOn.push_back(model.vocabulary());
+                return makePredictor(engine, kind, std::move(model), setup, cardinality);
             },
             options);
     } else {
@@ -147,6 +184,8 @@ Summary run(const std::string &engine, Kind kind, const std::vector<Sentence> &c
         auto predictor = makePredictor(engine, kind, std::move(model), setup, cardinality);
         outcomes = evaluate(corpus, *predictor, options);
     }
+    if (!setup.dumpPath.isEmpty())
+        dump(setup, corpus, folds, trainedOn, outcomes);
     const Summary s = summarize(outcomes);
     std::printf("engine=%s model=%s predictions=%d cardinality=%d folds=%d learn=%s words=%zu "
                 "TPOC=%.2f%% STD=%.2f%% CI=%.2f%% KSR=%.2f%%\n",
@@ -214,6 +253,10 @@ int main(int argc, char **argv) {
     opt("discount", "Kneser-Ney discount D of the quadrobot engine.", "D", "0.75");
     opt("learning-share", "Least share of the learned counts in the domain estimate.", "S", "0.2");
     opt("general-candidates", "Standard-model words scored per prefix (0: all).", "K", "100");
+    opt("general", "General model of the quadrobot engine (ARPA or Sphinx .lm.bin), as the "
+        "TextHandler's generalModel; empty: the standard model.", "MODEL",
+        QUADROBOT_GENERAL_MODEL);
+    opt("dump", "Write one TSV line per tested word to FILE (analysis).", "FILE");
     opt("repeat", "Offer words again that were passed over for the same word.");
     opt("table", "Emit table 5.6, 5.7 or all (every cell trained on --corpus).", "TABLE");
     parser.process(app);
@@ -244,6 +287,7 @@ int main(int argc, char **argv) {
     setup.params.learningShare = parser.value(QStringLiteral("learning-share")).toDouble();
     setup.params.generalCandidates =
         parser.value(QStringLiteral("general-candidates")).toULongLong();
+    setup.dumpPath = parser.value(QStringLiteral("dump"));
     setup.params.repeatSuggestions = parser.isSet(QStringLiteral("repeat"));
     setup.standardPath = parser.value(QStringLiteral("standard"));
     // Table 5.7 goes up to cardinality 5; the standard model has 3 orders anyway.
@@ -251,6 +295,13 @@ int main(int argc, char **argv) {
     if (!setup.standard) {
         std::fprintf(stderr, "quadrobot-predict-eval: standard model: %s\n", qPrintable(error));
         return 1;
+    }
+    if (!parser.value(QStringLiteral("general")).isEmpty()) {
+        setup.sphinx = SphinxModel::load(parser.value(QStringLiteral("general")), &error);
+        if (!setup.sphinx) {
+            std::fprintf(stderr, "quadrobot-predict-eval: general model: %s\n", qPrintable(error));
+            return 1;
+        }
     }
     const QString wordList = parser.value(QStringLiteral("word-list"));
     if (!wordList.isEmpty()) {

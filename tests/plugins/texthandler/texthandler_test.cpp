@@ -114,11 +114,13 @@ TEST_F(TextHandlerTest, MissingModelSaysUnavailableAndKeepsWorking) {
 
 TEST_F(TextHandlerTest, TopicsSwitchAtRunTime) {
     TextHandler h(config());
-    const QStringList medical = h.predictionsFor(QStringLiteral("please turn o"));
+    // What a statement starts with differs by topic ("i", "my" about health).
+    const QStringList medical = h.predictionsFor(QString());
     ASSERT_TRUE(h.setTopic(QStringLiteral("daily")));
-    const QStringList daily = h.predictionsFor(QStringLiteral("please turn o"));
-    EXPECT_TRUE(daily.contains(QStringLiteral("on"))) << daily.join(',').toStdString();
-    EXPECT_NE(medical, daily);
+    const QStringList daily = h.predictionsFor(QString());
+    EXPECT_NE(medical, daily) << medical.join(',').toStdString();
+    const QStringList turn = h.predictionsFor(QStringLiteral("please turn o"));
+    EXPECT_TRUE(turn.contains(QStringLiteral("on"))) << turn.join(',').toStdString();
 }
 
 TEST_F(TextHandlerTest, LearningIsPersistentPerUserAndNeverTouchesTheShippedModel) {
