@@ -18,7 +18,7 @@
         </handler>
     </handlers>
     <fuser plugin="NaiveFuser"/>
-    <!-- Word prediction for the keyboard: the medical topic model plus the standard English
+    <!-- Word prediction for the keyboard: the medical topic model plus a general English
          model; what the patient types is learned in their own store. -->
     <textHandler plugin="TextHandler">
         <param name="topic" value="medical"/>

@@ -35,6 +35,7 @@ struct Setup {
     bool learn = false;
     NgramPredictor::Params params;
     QString dumpPath; ///< --dump: one TSV line per tested word
+    int tuneFolds = 0; ///< --tune K: choose the weights by K-fold CV inside the training folds
 };
 
 enum class Kind { Standard, Adapted, Specialized, File };
@@ -127,6 +128,42 @@ std::unique_ptr<WordPredictor> makePredictor(const std::string &engine, Kind kin
     return owner;
 }
 
+/// Nested cross-validation (--tune K): the general-model weight and the discount that give
+/// the lowest TPOC in K-fold cross-validation *inside* \a training, so the held-out fold
+/// never influences the constants it is scored with. The grid brackets the defaults.
+NgramPredictor::Params tune(Kind kind, const std::vector<Sentence> &training,
+                            const EvaluationOptions &options, int cardinality, Setup &setup) {
+    const NgramPredictor::Params saved = setup.params;
+    NgramPredictor::Params best = saved;
+    double bestTpoc = 101.0;
+    for (const double weight : {0.1, 0.2, 0.3, 0.4}) {
+        for (const double discount : {0.6, 0.75, 0.9}) {
+            setup.params = saved;
+            setup.params.generalWeight = weight;
+            setup.params.discount = discount;
+            const double tpoc =
+                summarize(crossValidate(
+                              training, setup.tuneFolds,
+                              [&](const std::vector<Sentence> &inner) {
+                                  return makePredictor("quadrobot", kind,
+                                                       buildModel(kind, inner, cardinality, setup),
+                                                       setup, cardinality);
+                              },
+                              options))
+                    .tpoc;
+            if (tpoc < bestTpoc) {
+                bestTpoc = tpoc;
+                best = setup.params;
+            }
+        }
+    }
+    setup.params = saved;
+    std::fprintf(stderr, "tuned on %zu training statements: general-weight=%.2f discount=%.2f "
+                 "(inner TPOC %.2f%%)\n",
+                 training.size(), best.generalWeight, best.discount, bestTpoc);
+    return best;
+}
+
 /// Writes one TSV line per tested word: fold, word, length, letters typed, whether it was
 /// offered, and whether the fold's domain model, the standard model and the word list know
 /// it (where the held-out TPOC goes, docs/text-prediction.md).
@@ -172,10 +209,18 @@ Summary run(const std::string &engine, Kind kind, const std::vector<Sentence> &c
         outcomes = crossValidate(
             corpus, folds,
             [&](const std::vector<Sentence> &training) {
+                const NgramPredictor::Params chosen =
+                    setup.tuneFolds >= 2 && engine == "quadrobot"
+                        ? tune(kind, training, options, cardinality, setup)
+                        : setup.params;
                 NgramModel model = buildModel(kind, training, cardinality, setup);
                 if (!setup.dumpPath.isEmpty())
                     trainedOn.push_back(model.vocabulary());
-                return makePredictor(engine, kind, std::move(model), setup, cardinality);
+                const NgramPredictor::Params saved = setup.params;
+                setup.params = chosen;
+                auto predictor = makePredictor(engine, kind, std::move(model), setup, cardinality);
+                setup.params = saved;
+                return predictor;
             },
             options);
     } else {
@@ -256,6 +301,8 @@ int main(int argc, char **argv) {
     opt("general", "General model of the quadrobot engine (ARPA or Sphinx .lm.bin), as the "
         "TextHandler's generalModel; empty: the standard model.", "MODEL",
         QUADROBOT_GENERAL_MODEL);
+    opt("tune", "Choose --general-weight and --discount per fold by K-fold cross-validation "
+        "inside the training folds (nested; needs --folds).", "K", "0");
     opt("dump", "Write one TSV line per tested word to FILE (analysis).", "FILE");
     opt("repeat", "Offer words again that were passed over for the same word.");
     opt("table", "Emit table 5.6, 5.7 or all (every cell trained on --corpus).", "TABLE");
@@ -288,6 +335,7 @@ int main(int argc, char **argv) {
     setup.params.generalCandidates =
         parser.value(QStringLiteral("general-candidates")).toULongLong();
     setup.dumpPath = parser.value(QStringLiteral("dump"));
+    setup.tuneFolds = intValue("tune");
     setup.params.repeatSuggestions = parser.isSet(QStringLiteral("repeat"));
     setup.standardPath = parser.value(QStringLiteral("standard"));
     // Table 5.7 goes up to cardinality 5; the standard model has 3 orders anyway.
