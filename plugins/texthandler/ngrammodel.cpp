@@ -305,8 +305,13 @@ void NgramModel::candidates(const std::vector<std::string> &context, const std::
                  it != m_vocabulary.end() && it->compare(0, prefix.size(), prefix) == 0; ++it)
                 matches.emplace_back(-m_counts[0].at(*it), &*it);
             const std::size_t keep = std::min(maxPrefixMatches, matches.size());
+            // Ties by the word, not by where it happens to live in memory, so every run
+            // offers the same words.
             std::partial_sort(matches.begin(), matches.begin() + static_cast<long>(keep),
-                              matches.end());
+                              matches.end(), [](const auto &a, const auto &b) {
+                                  return a.first != b.first ? a.first < b.first
+                                                            : *a.second < *b.second;
+                              });
             std::vector<std::string> words;
             for (std::size_t i = 0; i < keep; ++i)
                 words.push_back(*matches[i].second);

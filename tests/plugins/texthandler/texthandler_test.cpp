@@ -112,6 +112,17 @@ TEST_F(TextHandlerTest, MissingModelSaysUnavailableAndKeepsWorking) {
     EXPECT_TRUE(h.isAvailable());
 }
 
+TEST_F(TextHandlerTest, MissingGeneralModelFallsBackToTheStandardModel) {
+    TextHandlerConfig c = config();
+    c.generalModel = QStringLiteral("/nonexistent/en-us.lm.bin");
+    TextHandler h(c);
+    ASSERT_TRUE(h.isAvailable()) << h.unavailableReason().toStdString();
+    // No medical statement has a word starting with "ter"; the word list alone would offer
+    // the shortest ones ("terry", "terror", ...), Presage's standard model knows "terrible".
+    const QStringList p = h.predictionsFor(QStringLiteral("i feel terr"));
+    EXPECT_TRUE(p.contains(QStringLiteral("terrible"))) << p.join(',').toStdString();
+}
+
 TEST_F(TextHandlerTest, TopicsSwitchAtRunTime) {
     TextHandler h(config());
     // What a statement starts with differs by topic ("i", "my" about health).
