@@ -15,9 +15,10 @@ namespace quadrobot::textpred {
 /// Quadrobot's own predictor on top of the Presage-format n-gram models (docs/text-prediction.md).
 /// It scores every candidate word w with
 ///   P(w | h) = (1 - generalWeight) * P_domain(w | h) + generalWeight * P_general(w | h)
-/// where both are interpolated Kneser-Ney estimates: the domain model is the specialized
-/// topic model plus what the user typed, the general one Presage's standard English model,
-/// so that words the domain never saw can still be completed. Words no model knows come
+/// where the domain estimate is interpolated Kneser-Ney over the specialized topic model plus
+/// what the user typed, and the general one a broad English model (SphinxModel: CMU Sphinx's
+/// US English trigram model; or NgramModel over Presage's standard model), so that words and
+/// contexts the domain never saw can still be predicted. Words no model knows come
 /// from a plain word list, shortest first. Words already offered for the current word and
 /// passed over are not offered again (Presage's REPEAT_SUGGESTIONS=no, made explicit).
 class NgramPredictor : public WordPredictor {
@@ -26,6 +27,8 @@ public:
         /// Weight of the general model. 0.2 was best of 0/0.01/0.05/0.2/0.4 on held-out
         /// folds (docs); it is close to the share of new words among the corpus words
         /// (430 types / 1656 tokens = 0.26), the Witten-Bell estimate of "a word not seen".
+        /// With the Sphinx general model, nested cross-validation (predict-eval --tune)
+        /// picked 0.2-0.4 inside the training folds and scored the same (26.40 vs 26.44%).
         double generalWeight = 0.2;
         /// Absolute discount D of Kneser-Ney; 0.75 is Chen & Goodman's recommended value and
         /// was the best of 0.5/0.75/0.9 on held-out folds.
@@ -39,9 +42,10 @@ public:
         /// of 0/0.1/0.2/0.3/0.5 with --learn on 5 folds (30.4% vs 30.5% pooled by size).
         double learningShare = 0.2;
         /// Words of the general model scored per typed prefix, the most frequent ones. The
-        /// first letter matches some 700 standard-model words; scoring them all was the
-        /// slowest keystroke (2 ms CPU at p99). 50, 100 and all gave the same 5-fold TPOC
-        /// (30.90%); 100 keeps a margin. 0: all.
+        /// first letter matches some 700 standard-model words (thousands of Sphinx's);
+        /// scoring them all was the slowest keystroke (2 ms CPU at p99). 50, 100 and all
+        /// gave the same 5-fold TPOC with the standard model (30.90%); 100 keeps a margin.
+        /// 0: all.
         std::size_t generalCandidates = 100;
         /// Offer a word again after it was shown and passed over for the same word.
         bool repeatSuggestions = false;
