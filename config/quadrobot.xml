@@ -25,7 +25,7 @@
               objectTopic="quadrobot/object/selected"/>
         <speech language="en" rate="160" volume="100" speakItems="false" speakAnswers="true"/>
     </actions>
-    <!-- Word prediction for the keyboard: the medical topic model plus the standard English
+    <!-- Word prediction for the keyboard: the medical topic model plus a general English
          model; what the patient types is learned in their own store. -->
     <textHandler plugin="TextHandler">
         <param name="topic" value="medical"/>

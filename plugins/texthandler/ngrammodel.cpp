@@ -124,6 +124,10 @@ void NgramModel::merge(const NgramModel &other) {
             n, [this](const std::vector<std::string> &g, std::int64_t c) { addNgram(g, c); });
 }
 
+bool NgramModel::knowsSentenceStart() const {
+    return m_cardinality >= 2 && m_contexts[1].count(kSentenceStart) != 0;
+}
+
 std::int64_t NgramModel::count(const std::vector<std::string> &ngram) const {
     const int n = static_cast<int>(ngram.size());
     if (n < 1 || n > m_cardinality)
@@ -301,8 +305,13 @@ void NgramModel::candidates(const std::vector<std::string> &context, const std::
                  it != m_vocabulary.end() && it->compare(0, prefix.size(), prefix) == 0; ++it)
                 matches.emplace_back(-m_counts[0].at(*it), &*it);
             const std::size_t keep = std::min(maxPrefixMatches, matches.size());
+            // Ties by the word, not by where it happens to live in memory, so every run
+            // offers the same words.
             std::partial_sort(matches.begin(), matches.begin() + static_cast<long>(keep),
-                              matches.end());
+                              matches.end(), [](const auto &a, const auto &b) {
+                                  return a.first != b.first ? a.first < b.first
+                                                            : *a.second < *b.second;
+                              });
             std::vector<std::string> words;
             for (std::size_t i = 0; i < keep; ++i)
                 words.push_back(*matches[i].second);

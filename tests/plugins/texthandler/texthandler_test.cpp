@@ -112,13 +112,26 @@ TEST_F(TextHandlerTest, MissingModelSaysUnavailableAndKeepsWorking) {
     EXPECT_TRUE(h.isAvailable());
 }
 
+TEST_F(TextHandlerTest, MissingGeneralModelFallsBackToTheStandardModel) {
+    TextHandlerConfig c = config();
+    c.generalModel = QStringLiteral("/nonexistent/en-us.lm.bin");
+    TextHandler h(c);
+    ASSERT_TRUE(h.isAvailable()) << h.unavailableReason().toStdString();
+    // No medical statement has a word starting with "ter"; the word list alone would offer
+    // the shortest ones ("terry", "terror", ...), Presage's standard model knows "terrible".
+    const QStringList p = h.predictionsFor(QStringLiteral("i feel terr"));
+    EXPECT_TRUE(p.contains(QStringLiteral("terrible"))) << p.join(',').toStdString();
+}
+
 TEST_F(TextHandlerTest, TopicsSwitchAtRunTime) {
     TextHandler h(config());
-    const QStringList medical = h.predictionsFor(QStringLiteral("please turn o"));
+    // What a statement starts with differs by topic ("i", "my" about health).
+    const QStringList medical = h.predictionsFor(QString());
     ASSERT_TRUE(h.setTopic(QStringLiteral("daily")));
-    const QStringList daily = h.predictionsFor(QStringLiteral("please turn o"));
-    EXPECT_TRUE(daily.contains(QStringLiteral("on"))) << daily.join(',').toStdString();
-    EXPECT_NE(medical, daily);
+    const QStringList daily = h.predictionsFor(QString());
+    EXPECT_NE(medical, daily) << medical.join(',').toStdString();
+    const QStringList turn = h.predictionsFor(QStringLiteral("please turn o"));
+    EXPECT_TRUE(turn.contains(QStringLiteral("on"))) << turn.join(',').toStdString();
 }
 
 TEST_F(TextHandlerTest, LearningIsPersistentPerUserAndNeverTouchesTheShippedModel) {
