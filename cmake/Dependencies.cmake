@@ -50,3 +50,12 @@ set_target_properties(PkgConfig::PocketSphinx PROPERTIES
     INTERFACE_LINK_LIBRARIES "${PocketSphinx_LINK_LIBRARIES}")
 pkg_check_modules(SndFile REQUIRED IMPORTED_TARGET sndfile)
 pkg_get_variable(QUADROBOT_POCKETSPHINX_MODELDIR pocketsphinx modeldir)
+
+# vision: procam (camera-projector calibration and projector highlights, issue 11, thesis
+# 4.1.1/4.1.3): OpenCV contrib's structured_light (Gray code, Moreno & Taubin 2012) from
+# libopencv-contrib-dev; GLFW + OpenGL (Mesa) for the projector window.
+# (OpenCV_LIBS lists only the components named, so the line repeats the ones above.)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d photo videoio
+    structured_light)
+find_package(glfw3 3.3 REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
