@@ -1,0 +1,9 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# tests of the vision area "procam": calibration (synthetic and real Gray-code captures)
+quadrobot_add_gtest(vision_procam_test
+    SOURCES procam_calibration_test.cpp
+    LIBS Quadrobot::vision)
+# renders offscreen on a private Xvfb (Mesa) when there is no DISPLAY
+quadrobot_add_gtest(vision_projector_test
+    SOURCES projector_renderer_test.cpp xvfb_display.h
+    LIBS Quadrobot::projector)

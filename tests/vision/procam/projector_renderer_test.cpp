@@ -1,0 +1,238 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The projector window rendered offscreen (Xvfb + Mesa) and read back, against the analytic
+// projection of the same shapes through the true projector model (issue 11: within 3 px).
+#include "quadrobot/vision/projector_renderer.h"
+
+#include "xvfb_display.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <random>
+#include <thread>
+
+using namespace quadrobot::vision;
+
+namespace {
+
+// Camera-frame point (m) whose projector image is pixel (u, v) at depth z mm.
+Eigen::Vector3f atProjectorPixel(const ProcamCalibration &c, double u, double v, double zMm) {
+    std::vector<cv::Point2f> px{{float(u), float(v)}}, n;
+    cv::undistortPoints(px, n, cv::Mat(c.projector.K),
+                        cv::Mat(1, 5, CV_64F, (void *)c.projector.D.val));
+    const cv::Vec3d xp(double(n[0].x) * zMm, double(n[0].y) * zMm, zMm);
+    const cv::Vec3d xc = c.R_cp.t() * (xp - c.T_cp);
+    return Eigen::Vector3f(float(xc[0] / 1000), float(xc[1] / 1000), float(xc[2] / 1000));
+}
+
+// Dense surface samples of the true shape (not the renderer's mesh), camera frame, m.
+std::vector<Eigen::Vector3f> surfaceSamples(const DetectedObject &o) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-1, 1), a(0, float(2 * CV_PI));
+    std::vector<Eigen::Vector3f> pts;
+    const Eigen::Matrix3f r = o.orientation.toRotationMatrix();
+    for (int i = 0; i < 40000; ++i) {
+        if (o.shape == ObjectShape::Sphere) {
+            Eigen::Vector3f d(u(rng), u(rng), u(rng));
+            if (d.norm() < 1e-3f)
+                continue;
+            pts.push_back(o.position + o.radius * d.normalized());
+        } else if (o.shape == ObjectShape::Cylinder) {
+            const Eigen::Vector3f ax = o.axis.normalized(), e1 = ax.unitOrthogonal(),
+                                  e2 = ax.cross(e1);
+            const float t = a(rng), h = u(rng) * o.size.z() / 2;
+            const float rr = (i % 3 == 0) ? o.radius * std::sqrt(std::abs(u(rng))) : o.radius;
+            const float hh = (i % 3 == 0) ? ((i % 2) ? 1.f : -1.f) * o.size.z() / 2 : h;
+            pts.push_back(o.position + ax * hh + rr * (std::cos(t) * e1 + std::sin(t) * e2));
+        } else {
+            Eigen::Vector3f l(u(rng), u(rng), u(rng));
+            l[i % 3] = (i % 2) ? 1.f : -1.f; // on a face
+            pts.push_back(o.position + r * Eigen::Vector3f(l.cwiseProduct(o.size / 2)));
+        }
+    }
+    return pts;
+}
+
+// Where the true projector model lights the object: convex hull of the undistorted
+// projections of its surface (a convex solid's silhouette), then the hull outline through
+// the lens distortion, filled.
+cv::Mat analyticMask(const DetectedObject &o, const ProcamCalibration &c) {
+    std::vector<cv::Point2f> normalised;
+    for (const Eigen::Vector3f &p : surfaceSamples(o)) {
+        const cv::Point3d q =
+            c.toProjector({double(p.x()) * 1000.0, double(p.y()) * 1000.0, double(p.z()) * 1000.0});
+        normalised.emplace_back(float(q.x / q.z), float(q.y / q.z));
+    }
+    std::vector<cv::Point2f> hull;
+    cv::convexHull(normalised, hull);
+    std::vector<cv::Point3f> outline;
+    for (size_t i = 0; i < hull.size(); ++i) {
+        const cv::Point2f a = hull[i], b = hull[(i + 1) % hull.size()];
+        for (int k = 0; k < 50; ++k) {
+            const cv::Point2f p = a + (b - a) * (k / 50.f);
+            outline.emplace_back(p.x, p.y, 1.f);
+        }
+    }
+    std::vector<cv::Point2f> px = c.projector.project(outline);
+    std::vector<cv::Point> poly;
+    for (const cv::Point2f &p : px)
+        poly.emplace_back(cvRound(p.x * 16), cvRound(p.y * 16));
+    cv::Mat mask(c.projector.size, CV_8UC1, cv::Scalar(0));
+    cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(255), cv::LINE_8, 4);
+    return mask;
+}
+
+// Largest distance (px) of any pixel of mask a from mask b.
+double farthestOutside(const cv::Mat &a, const cv::Mat &b) {
+    cv::Mat notB = 255 - b, dist;
+    cv::distanceTransform(notB, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    double worst = 0;
+    cv::minMaxLoc(dist, nullptr, &worst, nullptr, nullptr, a);
+    return worst;
+}
+
+cv::Mat colourMask(const cv::Mat &bgr, const std::array<std::uint8_t, 3> &rgb) {
+    cv::Mat mask;
+    const cv::Scalar c(rgb[2], rgb[1], rgb[0]);
+    cv::inRange(bgr, c - cv::Scalar::all(8), c + cv::Scalar::all(8), mask);
+    return mask;
+}
+
+class ProjectorWindowTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (m_display.name().empty())
+            GTEST_SKIP() << "no X display and no Xvfb to render the projector image";
+        m_calibration = ProcamSimulator::defaultParams().truth;
+    }
+    // Three objects on a table ~1 m in front of the projector, kept apart in its image.
+    ProjectorScene scene() const {
+        ProjectorScene s;
+        DetectedObject can;
+        can.id = 4;
+        can.shape = ObjectShape::Cylinder;
+        can.position = atProjectorPixel(m_calibration, 300, 380, 950);
+        can.axis = Eigen::Vector3f(0.1f, -0.85f, -0.5f).normalized(); // standing, seen from above
+        can.radius = 0.04f;
+        can.size = {0.08f, 0.08f, 0.12f};
+        DetectedObject box;
+        box.id = 7;
+        box.shape = ObjectShape::Box;
+        box.position = atProjectorPixel(m_calibration, 620, 330, 1050);
+        box.orientation = Eigen::Quaternionf(Eigen::AngleAxisf(0.6f, Eigen::Vector3f(0.1f, -0.9f, -0.4f).normalized()));
+        box.size = {0.10f, 0.06f, 0.15f};
+        DetectedObject ball;
+        ball.id = 9;
+        ball.shape = ObjectShape::Sphere;
+        ball.position = atProjectorPixel(m_calibration, 820, 520, 900);
+        ball.radius = 0.05f;
+        ball.size = {0.1f, 0.1f, 0.1f};
+        s.objects = {can, box, ball};
+        s.currentId = 4;
+        return s;
+    }
+
+    quadrobot::testing::XvfbDisplay m_display;
+    ProcamCalibration m_calibration;
+};
+
+} // namespace
+
+TEST_F(ProjectorWindowTest, HighlightsLandWithinThreePixelsOfTheTrueProjection) {
+    ProjectorWindow::Options options;
+    options.visible = false;
+    options.keepLastFrame = true;
+    options.style.animate = false;
+    ProjectorWindow window(m_calibration, options);
+    std::string error;
+    ASSERT_TRUE(window.start(&error)) << error;
+    const ProjectorScene s = scene();
+    window.setScene(s);
+    ASSERT_TRUE(window.waitForFrame(5000));
+    const cv::Mat frame = window.lastFrame();
+    ASSERT_EQ(frame.size(), m_calibration.projector.size);
+    cv::imwrite(std::string(QUADROBOT_BINARY_DIR) + "/procam_highlights.png", frame);
+
+    for (const DetectedObject &o : s.objects) {
+        const auto &colour = o.id == s.currentId ? options.style.currentColour
+                                                 : options.style.otherColour;
+        cv::Mat rendered = colourMask(frame, colour);
+        // Only this object's pixels: the others have the other colour or lie elsewhere.
+        const cv::Mat truth = analyticMask(o, m_calibration);
+        cv::Mat near;
+        cv::dilate(truth, near, cv::Mat(), {-1, -1}, 20);
+        rendered &= near;
+        ASSERT_GT(cv::countNonZero(rendered), 500) << "object " << o.id << " not drawn";
+        const double out = farthestOutside(rendered, truth);
+        const double missed = farthestOutside(truth, rendered);
+        EXPECT_LE(out, 3.0) << "object " << o.id << " drawn " << out << " px outside";
+        EXPECT_LE(missed, 3.0) << "object " << o.id << " misses " << missed << " px of itself";
+        std::printf("[ highlight ] object %d: %d px, drawn outside by %.2f px, missed by %.2f px\n",
+                    o.id, cv::countNonZero(rendered), out, missed);
+    }
+    // The current object is the only one in the current colour.
+    cv::Mat canArea;
+    cv::dilate(analyticMask(s.objects[0], m_calibration), canArea, cv::Mat(), {-1, -1}, 3);
+    EXPECT_EQ(cv::countNonZero(colourMask(frame, options.style.currentColour) & (255 - canArea)),
+              0);
+    // Outside the objects the projector stays dark.
+    cv::Mat grey, lit;
+    cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+    cv::Mat all = analyticMask(s.objects[0], m_calibration) |
+                  analyticMask(s.objects[1], m_calibration) |
+                  analyticMask(s.objects[2], m_calibration);
+    cv::dilate(all, all, cv::Mat(), {-1, -1}, 3);
+    EXPECT_EQ(cv::countNonZero((grey > 0) & (255 - all)), 0);
+}
+
+TEST_F(ProjectorWindowTest, CurrentObjectFollowsTheSceneAndPulses) {
+    ProjectorWindow::Options options;
+    options.visible = false;
+    options.keepLastFrame = true;
+    ProjectorWindow window(m_calibration, options);
+    std::string error;
+    ASSERT_TRUE(window.start(&error)) << error;
+    ProjectorScene s = scene();
+    s.currentId = 9; // the ball
+    const auto before = std::chrono::steady_clock::now();
+    window.setScene(s);
+    // setScene hands over and returns: the caller (GUI thread) never waits for GL.
+    const double handOverMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - before).count();
+    EXPECT_LT(handOverMs, 5.0);
+    ASSERT_TRUE(window.waitForFrame(5000));
+    const cv::Mat ballMask = analyticMask(s.objects[2], m_calibration);
+    const cv::Mat canMask = analyticMask(s.objects[0], m_calibration);
+    // Sample the pulsing ball over a second: its brightness changes, the can's does not.
+    double ballMin = 1e9, ballMax = 0, canMin = 1e9, canMax = 0;
+    for (int i = 0; i < 10; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        const cv::Mat f = window.lastFrame();
+        const double ball = cv::mean(f, ballMask)[1]; // green: yellow's strong channel
+        const double can = cv::mean(f, canMask)[0];   // blue
+        ballMin = std::min(ballMin, ball);
+        ballMax = std::max(ballMax, ball);
+        canMin = std::min(canMin, can);
+        canMax = std::max(canMax, can);
+    }
+    EXPECT_GT(ballMax - ballMin, 40) << "current object does not pulse";
+    EXPECT_LT(canMax - canMin, 3) << "other objects must stay steady";
+    EXPECT_GT(canMin, 150) << "the can is lit in the other-objects colour";
+    EXPECT_GT(window.framesDrawn(), 5);
+}
+
+TEST(ProjectorWindow, MissingMonitorIsReportedNotFatal) {
+    quadrobot::testing::XvfbDisplay display;
+    if (display.name().empty())
+        GTEST_SKIP() << "no X display and no Xvfb";
+    ProjectorWindow::Options options;
+    options.monitor = 5; // Xvfb has one screen
+    ProjectorWindow window(ProcamSimulator::defaultParams().truth, options);
+    std::string error;
+    EXPECT_FALSE(window.start(&error));
+    EXPECT_NE(error.find("projector monitor 5 not connected"), std::string::npos) << error;
+}
