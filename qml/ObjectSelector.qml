@@ -36,10 +36,34 @@ Item {
         horizontalAlignment: Text.AlignHCenter
     }
 
+    // What the list cannot show by itself, e.g. "Projector not calibrated ... listed on the
+    // screen only" (the model's `notice`): the patient and caregiver know why the table is dark.
+    Rectangle {
+        id: noticeBar
+        objectName: "noticeBar"
+        readonly property string notice: root.screen && root.screen.model
+            && typeof root.screen.model.notice === "string" ? root.screen.model.notice : ""
+        anchors { left: parent.left; right: parent.right; bottom: parent.bottom }
+        visible: notice.length > 0
+        height: visible ? noticeText.implicitHeight + 16 : 0
+        color: "#3a2a00"
+        Text {
+            id: noticeText
+            objectName: "noticeText"
+            anchors { left: parent.left; right: parent.right; verticalCenter: parent.verticalCenter
+                      margins: 12 }
+            text: noticeBar.notice
+            color: "#ffe08a"
+            font.pixelSize: Math.round(root.style.fontSize * 0.6)
+            wrapMode: Text.WordWrap
+        }
+    }
+
     GridView {
         id: grid
         objectName: "grid"
-        anchors { left: parent.left; right: parent.right; bottom: parent.bottom
+        anchors { left: parent.left; right: parent.right
+                  bottom: noticeBar.visible ? noticeBar.top : parent.bottom
                   top: titleText.visible ? titleText.bottom : parent.top }
         interactive: false
         model: root.screen ? root.screen.model : null

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "quadrobot/core/application.h"
 
+#include "quadrobot/core/objectselector.h"
 #include "quadrobot/core/textinput.h"
 #include "quadrobot/plugin/eventlog.h"
 #include "quadrobot/plugin/itexthandler.h"
@@ -10,6 +11,32 @@
 #include <QJsonObject>
 
 namespace quadrobot {
+
+namespace {
+// <screen type="ObjectSelector" handler="objects"/>: the screen lists the `objects` model of
+// that handler instance (the ObjectHandler, docs/objects.md). Returns the problems found.
+QStringList connectObjectSelectors(Navigator &navigator, HandlerManager &handlers) {
+    QStringList problems;
+    for (const QString &id : navigator.screenIds()) {
+        auto *screen = qobject_cast<ObjectSelectorScreen *>(navigator.screen(id));
+        const QString handlerId =
+            screen ? screen->config().properties.value(QStringLiteral("handler")) : QString();
+        if (handlerId.isEmpty())
+            continue;
+        QObject *handler = handlers.handler(handlerId);
+        auto *model = handler ? handler->property("objects").value<QAbstractItemModel *>()
+                              : nullptr;
+        if (!model) {
+            problems.append(QStringLiteral("Screen '%1': handler '%2' has no object list; the "
+                                           "screen stays empty")
+                                .arg(id, handlerId));
+            continue;
+        }
+        screen->setModel(model);
+    }
+    return problems;
+}
+} // namespace
 
 Application::Application(Options options, QObject *parent)
     : QObject(parent), m_options(std::move(options)) {}
@@ -117,6 +144,8 @@ bool Application::start(QString *fatal) {
         addProblem(msg);
     });
     for (const QString &p : m_navigator->createScreens(m_config))
+        addProblem(p);
+    for (const QString &p : connectObjectSelectors(*m_navigator, *m_handlers))
         addProblem(p);
     connectTextHandler();
 

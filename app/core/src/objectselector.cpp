@@ -10,7 +10,15 @@
 namespace quadrobot {
 
 ObjectSelectorScreen::ObjectSelectorScreen(const ScreenConfig &config, QObject *parent)
-    : Screen(config, parent) {}
+    : Screen(config, parent) {
+    connect(this, &Screen::currentIndexChanged, this, &ObjectSelectorScreen::publishCurrentRow);
+}
+
+void ObjectSelectorScreen::publishCurrentRow() {
+    QAbstractItemModel *model = m_model.data();
+    if (model && model->metaObject()->indexOfProperty("currentRow") >= 0)
+        model->setProperty("currentRow", count() > 0 ? currentIndex() : -1);
+}
 
 void ObjectSelectorScreen::setModel(QAbstractItemModel *model) {
     if (QAbstractItemModel *old = m_model.data())
@@ -26,6 +34,7 @@ void ObjectSelectorScreen::setModel(QAbstractItemModel *model) {
     }
     emit modelChanged();
     modelRowsChanged();
+    publishCurrentRow();
 }
 
 void ObjectSelectorScreen::modelRowsChanged() {
@@ -37,6 +46,7 @@ void ObjectSelectorScreen::modelRowsChanged() {
     // Objects come and go while the patient looks: keep the highlight inside the list.
     if (currentIndex() >= count())
         resetCurrent(std::max(0, count() - 1));
+    publishCurrentRow(); // the first objects arrive while the highlight already sits on 0
 }
 
 int ObjectSelectorScreen::roleOf(const QByteArray &name) const {

@@ -10,7 +10,9 @@ namespace quadrobot {
 
 /// Thesis 3.5.14: an ItemSelector over a model fed at run time (the ObjectHandler's list of
 /// detected objects). Any QAbstractItemModel with the roles "name" (and optionally "image")
-/// works; the grid follows the model as rows come and go.
+/// works; the grid follows the model as rows come and go. A model with a writable int
+/// property `currentRow` is told the current row (the ObjectHandler's projector highlights
+/// that object); a QString property `notice` is shown under the grid.
 ///   <screen id="objects" type="ObjectSelector" next="confirm"/>
 class ObjectSelectorScreen : public Screen {
     Q_OBJECT
@@ -46,6 +48,7 @@ protected:
 
 private:
     void modelRowsChanged();
+    void publishCurrentRow();
     int roleOf(const QByteArray &name) const;
 
     QPointer<QAbstractItemModel> m_model;
