@@ -114,8 +114,15 @@ void ObjectPipelineWorker::step() {
 // ---------------------------------------------------------------------------- handler
 
 ObjectHandler::ObjectHandler(Params params, QObject *parent)
-    : IControlHandler(parent), m_params(std::move(params)) {
+    : IControlHandler(parent), m_params(std::move(params)), m_projector(m_params.projector) {
     qRegisterMetaType<quadrobot::plugins::ObjectFrame>();
+    connect(&m_projector, &ProjectorLink::statusChanged, this, [this](const QString &status) {
+        // The list works without the projector; the screen says whether it highlights.
+        m_model.setNotice(m_projector.active() ? QString() : status);
+        emit projectorStatusChanged(status);
+    });
+    connect(&m_model, &ObjectListModel::currentRowChanged, this,
+            &ObjectHandler::highlightCurrentRow);
     m_thread.setObjectName(QStringLiteral("objecthandler"));
 }
 
@@ -124,6 +131,7 @@ ObjectHandler::~ObjectHandler() { stop(); }
 void ObjectHandler::start() {
     if (m_worker)
         return;
+    m_projector.start();
     std::string error;
     auto source = vision::openRgbdSource(m_params.source.toStdString(), m_params.loop, &error);
     if (!source) {
@@ -162,6 +170,7 @@ void ObjectHandler::start() {
 }
 
 void ObjectHandler::stop() {
+    m_projector.stop();
     if (!m_worker)
         return;
     QMetaObject::invokeMethod(m_worker, &ObjectPipelineWorker::halt, Qt::QueuedConnection);
@@ -197,8 +206,15 @@ void ObjectHandler::onFrame(const ObjectFrame &frame) {
         if (e.thumbnail.isNull())
             if (const auto *old = m_model.entry(m_model.rowOf(e.object.id)))
                 e.thumbnail = old->thumbnail;
+    m_projector.showObjects(entries);
     m_model.update(std::move(entries));
+    highlightCurrentRow(); // rows may have moved under the screen's current index
     emit objectsUpdated(m_model.rowCount());
+}
+
+void ObjectHandler::highlightCurrentRow() {
+    const ObjectEntry *e = m_model.entry(m_model.currentRow());
+    m_projector.setCurrentId(e ? e->object.id : -1);
 }
 
 bool ObjectHandler::selectObject(int row) {

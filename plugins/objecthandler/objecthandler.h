@@ -2,6 +2,7 @@
 #pragma once
 
 #include "objectlistmodel.h"
+#include "projectorlink.h"
 
 #include "quadrobot/plugin/icontrolhandler.h"
 #include "quadrobot/vision/object_tracker.h"
@@ -68,6 +69,7 @@ class ObjectHandler : public IControlHandler {
     Q_PROPERTY(QAbstractItemModel *objects READ objects CONSTANT)
     Q_PROPERTY(QVariantMap selectedObject READ selectedObject NOTIFY objectSelected)
     Q_PROPERTY(QString lastError READ lastError NOTIFY lastErrorChanged)
+    Q_PROPERTY(QString projectorStatus READ projectorStatus NOTIFY projectorStatusChanged)
 public:
     struct Params {
         QString source;          ///< .pcd file (repeated) or folder of .pcd frames
@@ -75,6 +77,7 @@ public:
         int periodMs = 100;      ///< wait between frames (10 fps camera rate)
         QString modelFolder;     ///< CAD models (.pcd / .obj); empty: shapes only
         vision::TabletopDetector::Params detector;
+        ProjectorLink::Params projector; ///< highlights (thesis 4.1.3); off without calibration
     };
 
     explicit ObjectHandler(Params params, QObject *parent = nullptr);
@@ -90,6 +93,9 @@ public:
     QString lastError() const { return m_lastError; }
     int framesProcessed() const { return m_frames; }
     const vision::StageTimings &lastTimings() const { return m_lastTimings; }
+    /// Whether the projector highlights objects, or why not ("Projector not calibrated ...").
+    QString projectorStatus() const { return m_projector.status(); }
+    const ProjectorLink &projector() const { return m_projector; }
 
     /// Selects the object in \a row of the model: logs it and publishes it.
     Q_INVOKABLE bool selectObject(int row);
@@ -98,12 +104,15 @@ signals:
     void objectSelected(const QVariantMap &object);
     void objectsUpdated(int count);
     void lastErrorChanged(const QString &error);
+    void projectorStatusChanged(const QString &status);
 
 private:
     void onFrame(const ObjectFrame &frame);
+    void highlightCurrentRow();
 
     Params m_params;
     ObjectListModel m_model;
+    ProjectorLink m_projector;
     QThread m_thread;
     ObjectPipelineWorker *m_worker = nullptr;
     QVariantMap m_selected;

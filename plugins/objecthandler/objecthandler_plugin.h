@@ -30,6 +30,9 @@ public:
         d.minClusterPoints = params.value(QStringLiteral("minClusterPoints"), 300).toInt();
         d.minHeight = params.value(QStringLiteral("minHeight"), 0.01).toFloat();
         d.planeDistance = params.value(QStringLiteral("planeDistance"), 0.015).toFloat();
+        p.projector.calibration = params.value(QStringLiteral("calibration")).toString();
+        p.projector.monitor = params.value(QStringLiteral("projectorMonitor"), 1).toInt();
+        p.projector.animate = params.value(QStringLiteral("animate"), true).toBool();
         return new ObjectHandler(p);
     }
 };

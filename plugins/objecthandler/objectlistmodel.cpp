@@ -131,4 +131,18 @@ void ObjectListModel::clear() {
     emit countChanged();
 }
 
+void ObjectListModel::setCurrentRow(int row) {
+    if (row == m_currentRow)
+        return;
+    m_currentRow = row;
+    emit currentRowChanged(row);
+}
+
+void ObjectListModel::setNotice(const QString &notice) {
+    if (notice == m_notice)
+        return;
+    m_notice = notice;
+    emit noticeChanged();
+}
+
 } // namespace quadrobot::plugins

@@ -29,6 +29,11 @@ struct ObjectEntry {
 class ObjectListModel : public QAbstractListModel {
     Q_OBJECT
     Q_PROPERTY(int count READ rowCount NOTIFY countChanged)
+    /// The row the screen shows as current (written by the ObjectSelector screen; the
+    /// projector highlights its object). -1: none.
+    Q_PROPERTY(int currentRow READ currentRow WRITE setCurrentRow NOTIFY currentRowChanged)
+    /// A sentence for the screen about the list's state, e.g. "Projector not calibrated".
+    Q_PROPERTY(QString notice READ notice NOTIFY noticeChanged)
 public:
     enum Role {
         IdRole = Qt::UserRole + 1,
@@ -61,11 +66,20 @@ public:
     /// The row as a map with the role names as keys (for logs and external systems).
     Q_INVOKABLE QVariantMap get(int row) const;
 
+    int currentRow() const { return m_currentRow; }
+    void setCurrentRow(int row);
+    QString notice() const { return m_notice; }
+    void setNotice(const QString &notice);
+
 signals:
     void countChanged();
+    void currentRowChanged(int row);
+    void noticeChanged();
 
 private:
     std::vector<ObjectEntry> m_rows;
+    int m_currentRow = -1;
+    QString m_notice;
 };
 
 } // namespace quadrobot::plugins
