@@ -59,3 +59,11 @@ pkg_get_variable(QUADROBOT_POCKETSPHINX_MODELDIR pocketsphinx modeldir)
 # have pkg-config files only.
 pkg_check_modules(Mosquitto REQUIRED IMPORTED_TARGET libmosquitto)
 pkg_check_modules(EspeakNg REQUIRED IMPORTED_TARGET espeak-ng)
+# vision: procam (camera-projector calibration and projector highlights, issue 11, thesis
+# 4.1.1/4.1.3): OpenCV contrib's structured_light (Gray code, Moreno & Taubin 2012) from
+# libopencv-contrib-dev; GLFW + OpenGL (Mesa) for the projector window.
+# (OpenCV_LIBS lists only the components named, so the line repeats the ones above.)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d photo videoio
+    structured_light)
+find_package(glfw3 3.3 REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
