@@ -15,6 +15,7 @@ IControlHandler *EyeTribeFactory::createHandler(const QString &instanceId,
     p.blinkMinMs = params.value(QStringLiteral("blinkMin"), p.blinkMinMs).toInt();
     p.blinkMaxMs = params.value(QStringLiteral("blinkMax"), p.blinkMaxMs).toInt();
     p.noGazeWarningMs = params.value(QStringLiteral("noGazeWarning"), p.noGazeWarningMs).toInt();
+    p.stream = devicekit::DeviceStreamOptions::fromParams(params);
     const auto refuse = [error](const QString &why) -> IControlHandler * {
         if (error)
             *error = QStringLiteral("EyeTribe: ") + why;

@@ -23,7 +23,8 @@ IControlHandler *MindWaveFactory::createHandler(const QString &instanceId,
     c.hysteresis = params.value(QStringLiteral("hysteresis"), c.hysteresis).toInt();
     c.refractoryMs = params.value(QStringLiteral("refractory"), c.refractoryMs).toInt();
     p.dataTimeoutMs = params.value(QStringLiteral("dataTimeout"), p.dataTimeoutMs).toInt();
-    if (p.port.trimmed().isEmpty()) {
+    p.stream = devicekit::DeviceStreamOptions::fromParams(params);
+    if (p.port.trimmed().isEmpty() && !p.stream.replaying()) {
         if (error)
             *error = QStringLiteral("MindWave: no serial port configured (parameter \"port\")");
         return nullptr;

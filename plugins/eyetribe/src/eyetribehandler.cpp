@@ -42,12 +42,61 @@ EyeTribeHandler::EyeTribeHandler(Params params, QObject *parent)
             });
 }
 
-EyeTribeHandler::~EyeTribeHandler() = default;
+EyeTribeHandler::~EyeTribeHandler() {
+    m_client.setRecorder(nullptr);
+}
 
 void EyeTribeHandler::start() {
+    if (m_params.stream.replaying()) {
+        startReplay();
+        return;
+    }
+    if (m_params.stream.record && !m_recorder) {
+        m_recorder = devicekit::StreamRecorder::forSession(QStringLiteral("plugins.eyetribe"),
+                                                           {QStringLiteral("EyeTribe"),
+                                                            instanceId(), QStringLiteral("tcp"),
+                                                            m_client.endpoint(), true},
+                                                           m_params.stream.recordLimitBytes);
+        m_client.setRecorder(m_recorder.get());
+    }
     changeHealth(DeviceHealth::Starting,
                  QStringLiteral("EyeTribe: connecting to %1").arg(m_client.endpoint()));
     m_client.start();
+}
+
+void EyeTribeHandler::startReplay() {
+    QString error;
+    auto recording = devicekit::StreamRecording::load(m_params.stream.replayFile,
+                                                      QStringLiteral("EyeTribe"), &error);
+    if (!recording) {
+        changeHealth(DeviceHealth::Unavailable,
+                     QStringLiteral("EyeTribe: cannot replay %1").arg(error));
+        return;
+    }
+    const QString what =
+        QStringLiteral("EyeTribe: replaying %1 (recorded from %2 at %3)")
+            .arg(m_params.stream.replayFile, recording->source, recording->started);
+    m_replayer = std::make_unique<devicekit::StreamReplayer>(std::move(*recording));
+    // The server's recorded bytes go through the client's own splitter and message handling
+    // (handshake replies, 800-802 notifications, frames), then the same gaze mapping and
+    // blink detection; frames carry the tracker's clock, so fast replay blinks alike.
+    connect(m_replayer.get(), &devicekit::StreamReplayer::opened, this,
+            [this] { m_client.replayConnected(); });
+    connect(m_replayer.get(), &devicekit::StreamReplayer::dataReceived, this,
+            [this](const QByteArray &bytes) { m_client.replayBytes(bytes); });
+    connect(
+        m_replayer.get(), &devicekit::StreamReplayer::lost, this, [this](const QString &reason) {
+            m_mapper.reset();
+            changeHealth(DeviceHealth::Lost,
+                         QStringLiteral("EyeTribe: connection lost (%1, recorded)").arg(reason));
+        });
+    connect(m_replayer.get(), &devicekit::StreamReplayer::finished, this, [this] {
+        changeHealth(
+            DeviceHealth::Unavailable,
+            QStringLiteral("EyeTribe: replay of %1 finished").arg(m_params.stream.replayFile));
+    });
+    changeHealth(DeviceHealth::Starting, what);
+    m_replayer->start(m_params.stream.replayTiming);
 }
 
 void EyeTribeHandler::setScreenGeometry(const QRectF &window) {

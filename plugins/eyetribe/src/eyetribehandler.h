@@ -2,6 +2,8 @@
 #pragma once
 
 #include "gazefilter.h"
+#include "quadrobot/devicekit/streamrecorder.h"
+#include "quadrobot/devicekit/streamreplayer.h"
 #include "quadrobot/plugin/icontrolhandler.h"
 #include "trackerclient.h"
 
@@ -29,6 +31,7 @@ public:
         /// ms without gaze before the user is told the tracker cannot see their eyes: well
         /// beyond the blink window, so a blink never flashes a warning.
         int noGazeWarningMs = 2000;
+        devicekit::DeviceStreamOptions stream; ///< record the server's bytes, or replay them
     };
 
     explicit EyeTribeHandler(Params params, QObject *parent = nullptr);
@@ -48,6 +51,7 @@ public:
 private:
     void updateHealth();
     void changeHealth(DeviceHealth health, const QString &message);
+    void startReplay();
 
     Params m_params;
     TrackerClient m_client;
@@ -57,6 +61,8 @@ private:
     std::optional<qint64> m_untrackedSince; ///< tracker ms of the first frame without gaze
     int m_blinks = 0;
     int m_nullPoints = 0;
+    std::unique_ptr<devicekit::StreamRecorder> m_recorder;
+    std::unique_ptr<devicekit::StreamReplayer> m_replayer;
     std::shared_ptr<spdlog::logger> m_log;
 };
 

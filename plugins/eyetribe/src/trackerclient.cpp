@@ -83,6 +83,8 @@ void TrackerClient::onConnected() {
     // Our messages are small: Nagle would hold heartbeats and calibration requests back.
     // Set here, on the connected socket, where the option reaches the kernel.
     m_socket.setSocketOption(QAbstractSocket::LowDelayOption, 1);
+    if (m_recorder)
+        m_recorder->recordOpen(endpoint());
     // API "Request set": push mode and protocol version 1, then read what the server is
     // (heartbeat interval, calibration, device state) before trusting its frames.
     m_socket.write(api::setPush());
@@ -93,7 +95,23 @@ void TrackerClient::onConnected() {
 }
 
 void TrackerClient::onReadyRead() {
-    for (const QByteArray &json : m_splitter.feed(m_socket.readAll())) {
+    const QByteArray bytes = m_socket.readAll();
+    if (m_recorder)
+        m_recorder->recordData(bytes);
+    handleIncoming(bytes, true);
+}
+
+void TrackerClient::replayConnected() {
+    m_splitter = {};
+    m_ready = false;
+}
+
+void TrackerClient::replayBytes(const QByteArray &bytes) {
+    handleIncoming(bytes, false);
+}
+
+void TrackerClient::handleIncoming(const QByteArray &bytes, bool live) {
+    for (const QByteArray &json : m_splitter.feed(bytes)) {
         QString error;
         const auto reply = TrackerReply::parse(json, &error);
         if (!reply) {
@@ -103,7 +121,7 @@ void TrackerClient::onReadyRead() {
             continue;
         }
         onMessage(*reply);
-        if (m_socket.state() != QAbstractSocket::ConnectedState)
+        if (live && m_socket.state() != QAbstractSocket::ConnectedState)
             return; // dropped while handling
     }
 }
@@ -200,6 +218,8 @@ void TrackerClient::drop(const QString &reason) {
     if (m_dropping || !m_running)
         return;
     m_dropping = true;
+    if (m_recorder)
+        m_recorder->recordLost(reason);
     m_heartbeatTimer.stop();
     m_connectTimeout.stop();
     m_socket.abort();

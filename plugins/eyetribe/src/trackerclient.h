@@ -2,6 +2,7 @@
 #pragma once
 
 #include "quadrobot/devicekit/backoff.h"
+#include "quadrobot/devicekit/streamrecorder.h"
 #include "trackerprotocol.h"
 
 #include <QElapsedTimer>
@@ -45,6 +46,15 @@ public:
     /// Sends one request line; false when not connected.
     bool send(const QByteArray &request);
 
+    /// Every byte read from the server (and each connect and drop) also goes to
+    /// \a recorder; null stops recording. The recorder must outlive the client's use of it.
+    void setRecorder(devicekit::StreamRecorder *recorder) { m_recorder = recorder; }
+    /// Replay (devicekit::StreamReplayer): a recorded connection opened: start a fresh
+    /// message stream, as a new connection does.
+    void replayConnected();
+    /// Replay: bytes the server sent in the recorded session, handled like live ones.
+    void replayBytes(const QByteArray &bytes);
+
     int heartbeatIntervalMs() const { return m_heartbeatMs; }
     std::optional<bool> isCalibrated() const { return m_calibrated; }
     std::optional<api::TrackerState> trackerState() const { return m_trackerState; }
@@ -67,6 +77,8 @@ private:
     void connectNow();
     void onConnected();
     void onReadyRead();
+    /// Splits \a bytes into messages and handles them; \a live stops at a dropped socket.
+    void handleIncoming(const QByteArray &bytes, bool live);
     void onMessage(const TrackerReply &reply);
     void onTrackerValues(const QJsonObject &values);
     void drop(const QString &reason);
@@ -86,6 +98,7 @@ private:
     bool m_ready = false;
     bool m_everReady = false;
     bool m_dropping = false;
+    devicekit::StreamRecorder *m_recorder = nullptr;
     std::optional<bool> m_calibrated;
     std::optional<api::TrackerState> m_trackerState;
 };

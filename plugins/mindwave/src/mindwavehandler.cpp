@@ -31,8 +31,11 @@ MindWaveHandler::MindWaveHandler(Params params, QObject *parent)
     m_dongleRetryTimer.setSingleShot(true);
     connect(&m_dongleRetryTimer, &QTimer::timeout, this,
             [this] { m_link.write(QByteArray(1, kDongleAutoConnect)); });
-    connect(&m_link, &SerialLink::bytesReceived, this,
-            [this](const QByteArray &bytes) { handleBytes(bytes); });
+    connect(&m_link, &SerialLink::bytesReceived, this, [this](const QByteArray &bytes) {
+        if (m_recorder)
+            m_recorder->recordData(bytes);
+        handleBytes(bytes);
+    });
     connect(&m_link, &SerialLink::failed, this, [this](const QString &reason) {
         m_dataWatchdog.stop();
         scheduleReconnect(
@@ -59,6 +62,15 @@ bool MindWaveHandler::usesDongle() const {
 }
 
 void MindWaveHandler::start() {
+    if (m_params.stream.replaying()) {
+        startReplay();
+        return;
+    }
+    if (m_params.stream.record && !m_recorder)
+        m_recorder = devicekit::StreamRecorder::forSession(
+            QStringLiteral("plugins.mindwave"),
+            {QStringLiteral("MindWave"), instanceId(), QStringLiteral("serial"), m_params.port},
+            m_params.stream.recordLimitBytes);
     changeHealth(DeviceHealth::Starting, QStringLiteral("MindWave: opening %1").arg(m_params.port));
     tryOpen();
 }
@@ -81,6 +93,9 @@ void MindWaveHandler::tryOpen() {
     m_log->info("opened {} at {} baud{}", m_params.port.toStdString(), m_params.baud,
                 usesDongle() ? " (USB dongle: auto-connect)" : "");
     m_parser.reset();
+    if (m_recorder)
+        m_recorder->recordOpen(
+            QStringLiteral("%1 at %2 bit/s").arg(m_params.port).arg(m_params.baud));
     if (usesDongle())
         m_link.write(QByteArray(1, kDongleAutoConnect));
     changeHealth(DeviceHealth::Starting,
@@ -90,6 +105,8 @@ void MindWaveHandler::tryOpen() {
 }
 
 void MindWaveHandler::scheduleReconnect(DeviceHealth health, const QString &why) {
+    if (m_recorder)
+        m_recorder->recordLost(why);
     const int delay = m_backoff.nextDelayMs();
     changeHealth(health, QStringLiteral("%1 — retrying in %2 s").arg(why).arg(delay / 1000.0));
     m_reconnectTimer.start(delay);
@@ -119,11 +136,53 @@ void MindWaveHandler::handlePacket(const ThinkGearPacket &packet) {
         updateSignalHealth(*packet.poorSignal);
     else if (wasDown)
         changeHealth(DeviceHealth::Connected, QStringLiteral("MindWave headset: connected"));
-    if (const auto command = m_logic.process(packet, m_clock.elapsed())) {
+    if (const auto command = m_logic.process(packet, m_replayMs.value_or(m_clock.elapsed()))) {
         m_log->info("{} (attention {}, meditation {})", commandName(*command).toStdString(),
                     packet.attention.value_or(-1), packet.meditation.value_or(-1));
         emitCommand(Command{*command, {}});
     }
+}
+
+void MindWaveHandler::startReplay() {
+    QString error;
+    auto recording = devicekit::StreamRecording::load(m_params.stream.replayFile,
+                                                      QStringLiteral("MindWave"), &error);
+    if (!recording) {
+        changeHealth(DeviceHealth::Unavailable,
+                     QStringLiteral("MindWave: cannot replay %1").arg(error));
+        return;
+    }
+    const QString what =
+        QStringLiteral("MindWave: replaying %1 (recorded from %2 at %3)")
+            .arg(m_params.stream.replayFile, recording->source, recording->started);
+    m_replayer = std::make_unique<devicekit::StreamReplayer>(std::move(*recording));
+    // The recorded bytes go through the same parser and command logic as live ones; the
+    // command logic's clock (refractory time) is the recording's, so a fast replay decides
+    // exactly as the session did.
+    connect(m_replayer.get(), &devicekit::StreamReplayer::opened, this,
+            [this](const QString &description, qint64 ms) {
+                m_replayMs = ms;
+                m_parser.reset();
+                m_log->info("replay: {} opened", description.toStdString());
+            });
+    connect(m_replayer.get(), &devicekit::StreamReplayer::dataReceived, this,
+            [this](const QByteArray &bytes, qint64 ms) {
+                m_replayMs = ms;
+                handleBytes(bytes);
+            });
+    connect(m_replayer.get(), &devicekit::StreamReplayer::lost, this,
+            [this](const QString &reason, qint64 ms) {
+                m_replayMs = ms;
+                changeHealth(m_headsetSeen ? DeviceHealth::Lost : DeviceHealth::Unavailable,
+                             QStringLiteral("%1 (recorded)").arg(reason));
+            });
+    connect(m_replayer.get(), &devicekit::StreamReplayer::finished, this, [this] {
+        changeHealth(
+            DeviceHealth::Unavailable,
+            QStringLiteral("MindWave: replay of %1 finished").arg(m_params.stream.replayFile));
+    });
+    changeHealth(DeviceHealth::Starting, what);
+    m_replayer->start(m_params.stream.replayTiming);
 }
 
 void MindWaveHandler::updateSignalHealth(int poorSignal) {

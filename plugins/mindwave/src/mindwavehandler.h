@@ -3,6 +3,8 @@
 
 #include "mindwavecommands.h"
 #include "quadrobot/devicekit/backoff.h"
+#include "quadrobot/devicekit/streamrecorder.h"
+#include "quadrobot/devicekit/streamreplayer.h"
 #include "quadrobot/plugin/icontrolhandler.h"
 #include "seriallink.h"
 #include "thinkgearparser.h"
@@ -13,6 +15,7 @@
 #include <spdlog/spdlog.h>
 
 #include <memory>
+#include <optional>
 
 namespace quadrobot::mindwave {
 
@@ -33,6 +36,7 @@ public:
         int dataTimeoutMs = 3000;
         int backoffInitialMs = devicekit::Backoff::kInitialMs;
         int backoffMaximumMs = devicekit::Backoff::kMaximumMs;
+        devicekit::DeviceStreamOptions stream; ///< record the bytes, or replay a recording
     };
 
     /// The dongle's "auto-connect to any headset" command byte.
@@ -57,6 +61,7 @@ private:
     void handleDongleStatus(const ThinkGearPacket &packet);
     void updateSignalHealth(int poorSignal);
     void changeHealth(DeviceHealth health, const QString &message);
+    void startReplay();
 
     Params m_params;
     SerialLink m_link;
@@ -69,6 +74,9 @@ private:
     QElapsedTimer m_clock;
     std::vector<ThinkGearPacket> m_packets;
     bool m_headsetSeen = false;
+    std::unique_ptr<devicekit::StreamRecorder> m_recorder;
+    std::unique_ptr<devicekit::StreamReplayer> m_replayer;
+    std::optional<qint64> m_replayMs; ///< while replaying: the recorded time of the bytes
     std::shared_ptr<spdlog::logger> m_log;
 };
 

@@ -51,6 +51,7 @@ std::optional<SipPuffHandler::Params> sipPuffParamsFromConfig(const QVariantMap 
         params.value(QStringLiteral("acceptance"), p.timing.acceptanceMs).toInt();
     p.timing.debounceMs = params.value(QStringLiteral("debounce"), p.timing.debounceMs).toInt();
     p.timing.quietMs = params.value(QStringLiteral("quietTime"), p.timing.quietMs).toInt();
+    p.stream = devicekit::DeviceStreamOptions::fromParams(params);
     return p;
 }
 

@@ -62,10 +62,7 @@ SipPuffHandler::SipPuffHandler(Params params, std::shared_ptr<IHidBackend> backe
     connect(
         &m_reader, &HidReader::lost, this,
         [this](const QString &, int retryMs) {
-            // A button held at the moment of unplugging will never report its release.
-            m_decoder.reset();
-            m_machine.emplace(m_params.table, m_params.timing);
-            m_quietTimer.stop();
+            forgetInput();
             changeHealth(DeviceHealth::Lost,
                          QStringLiteral("Sip/Puff: device unplugged — reconnecting in %1 s")
                              .arg(retryMs / 1000.0));
@@ -77,12 +74,93 @@ SipPuffHandler::~SipPuffHandler() {
     stop();
 }
 
+void SipPuffHandler::forgetInput() {
+    // A button held at the moment of unplugging will never report its release.
+    m_decoder.reset();
+    m_machine.emplace(m_params.table, m_params.timing);
+    m_quietTimer.stop();
+}
+
 void SipPuffHandler::start() {
+    if (m_params.stream.replaying()) {
+        startReplay();
+        return;
+    }
+    if (m_params.stream.record && !m_recorder)
+        startRecording();
     m_log->info("looking for {}; commands {}", m_params.match.describe().toStdString(),
                 m_params.table.toString().toStdString());
     changeHealth(DeviceHealth::Starting,
                  QStringLiteral("Sip/Puff: looking for %1").arg(m_params.match.describe()));
     m_reader.start();
+}
+
+void SipPuffHandler::startRecording() {
+    m_recorder = devicekit::StreamRecorder::forSession(
+        QStringLiteral("plugins.sippuff"),
+        {QStringLiteral("SipPuff"), instanceId(), QStringLiteral("hid"), m_params.match.describe()},
+        m_params.stream.recordLimitBytes);
+    if (!m_recorder)
+        return;
+    // Direct: recorded on the reader thread the moment hid_read returns, so the file has
+    // the report's own time, not the time the UI thread got round to it.
+    auto *rec = m_recorder.get();
+    connect(
+        &m_reader, &HidReader::reportReceived, this,
+        [rec](const QByteArray &report, qint64) { rec->recordData(report); }, Qt::DirectConnection);
+    connect(
+        &m_reader, &HidReader::opened, this,
+        [rec](const QString &device) { rec->recordOpen(device); }, Qt::DirectConnection);
+    connect(
+        &m_reader, &HidReader::lost, this,
+        [rec](const QString &device, int) {
+            rec->recordLost(device + QStringLiteral(" unplugged"));
+        },
+        Qt::DirectConnection);
+}
+
+void SipPuffHandler::startReplay() {
+    QString error;
+    auto recording = devicekit::StreamRecording::load(m_params.stream.replayFile,
+                                                      QStringLiteral("SipPuff"), &error);
+    if (!recording) {
+        changeHealth(DeviceHealth::Unavailable,
+                     QStringLiteral("Sip/Puff: cannot replay %1").arg(error));
+        return;
+    }
+    const QString file = m_params.stream.replayFile;
+    m_replayer = std::make_unique<devicekit::StreamReplayer>(std::move(*recording));
+    m_replayFast = m_params.stream.replayTiming == devicekit::ReplayTiming::Fast;
+    m_replayBaseMs = monotonicMs();
+    // Recorded reports go through the same decoder and fig. 3.5 state machine, stamped with
+    // their recorded times; in fast mode those times also end each quiet period (advance()
+    // inside press/release), so the commands are those of the session, only sooner.
+    connect(m_replayer.get(), &devicekit::StreamReplayer::opened, this,
+            [this, file](const QString &device) {
+                m_decoder.reset();
+                changeHealth(
+                    DeviceHealth::Connected,
+                    QStringLiteral("Sip/Puff: replaying %1 (recorded from %2)").arg(file, device));
+            });
+    connect(
+        m_replayer.get(), &devicekit::StreamReplayer::dataReceived, this,
+        [this](const QByteArray &report, qint64 ms) { handleReport(report, m_replayBaseMs + ms); });
+    connect(m_replayer.get(), &devicekit::StreamReplayer::lost, this, [this](const QString &why) {
+        forgetInput();
+        changeHealth(DeviceHealth::Lost, QStringLiteral("Sip/Puff: %1 (recorded)").arg(why));
+    });
+    connect(m_replayer.get(), &devicekit::StreamReplayer::finished, this, [this, file] {
+        // The last series ends with the quiet time after the recording: fast mode has no
+        // timer running, so it is ended here on the recorded clock.
+        if (m_replayFast) {
+            if (const auto deadline = m_machine->deadline())
+                issue(m_machine->advance(*deadline));
+        }
+        changeHealth(DeviceHealth::Unavailable,
+                     QStringLiteral("Sip/Puff: replay of %1 finished").arg(file));
+    });
+    changeHealth(DeviceHealth::Starting, QStringLiteral("Sip/Puff: replaying %1").arg(file));
+    m_replayer->start(m_params.stream.replayTiming);
 }
 
 void SipPuffHandler::stop() {
@@ -108,7 +186,7 @@ void SipPuffHandler::handleReport(const QByteArray &report, qint64 timeMs) {
 
 void SipPuffHandler::armQuietTimer() {
     const auto deadline = m_machine->deadline();
-    if (!deadline) {
+    if (!deadline || m_replayFast) {
         m_quietTimer.stop();
         return;
     }

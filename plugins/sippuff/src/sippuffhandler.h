@@ -3,6 +3,8 @@
 
 #include "hidreader.h"
 #include "hidreport.h"
+#include "quadrobot/devicekit/streamrecorder.h"
+#include "quadrobot/devicekit/streamreplayer.h"
 #include "quadrobot/plugin/icontrolhandler.h"
 #include "sippuffstatemachine.h"
 
@@ -27,6 +29,7 @@ public:
         SipPuffTiming timing;
         int backoffInitialMs = devicekit::Backoff::kInitialMs;
         int backoffMaximumMs = devicekit::Backoff::kMaximumMs;
+        devicekit::DeviceStreamOptions stream; ///< record the reports, or replay a recording
     };
 
     SipPuffHandler(Params params, std::shared_ptr<IHidBackend> backend, QObject *parent = nullptr);
@@ -46,6 +49,10 @@ private:
     void issue(const std::vector<CommandType> &commands);
     void armQuietTimer();
     void changeHealth(DeviceHealth health, const QString &message);
+    /// Forgets a half-finished press (device gone): its release will never be reported.
+    void forgetInput();
+    void startRecording();
+    void startReplay();
 
     Params m_params;
     std::shared_ptr<IHidBackend> m_backend;
@@ -54,6 +61,10 @@ private:
     std::optional<SipPuffStateMachine> m_machine;
     QTimer m_quietTimer;
     QStringList m_lastCandidates;
+    std::unique_ptr<devicekit::StreamRecorder> m_recorder;
+    std::unique_ptr<devicekit::StreamReplayer> m_replayer;
+    bool m_replayFast = false;       ///< fast replay: the recorded clock drives the quiet time
+    std::int64_t m_replayBaseMs = 0; ///< monotonicMs() at the start of a replay
     std::shared_ptr<spdlog::logger> m_log;
 };
 
