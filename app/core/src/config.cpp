@@ -176,6 +176,8 @@ ConfigLoadResult validateAppConfig(XmlDocument document, const QString &path) {
         }
         c.logging.viewerVisible =
             v.boolean(*logging, QStringLiteral("viewerVisible"), c.logging.viewerVisible);
+        c.logging.recordDevices =
+            v.boolean(*logging, QStringLiteral("recordDevices"), c.logging.recordDevices);
     }
 
     if (const XmlNode *style = root.firstElement(QStringLiteral("style"))) {

@@ -55,7 +55,12 @@ HandlerManager::Report HandlerManager::loadHandlers(const AppConfig &config) {
                       hc.plugin.toStdString());
             continue;
         }
-        auto created = m_catalog->createHandler(m_catalog->resolveFileParameters(hc, config.baseDir));
+        PluginInstanceConfig instance = m_catalog->resolveFileParameters(hc, config.baseDir);
+        if (config.logging.recordDevices && !instance.params.contains(QStringLiteral("record")))
+            if (const PluginInfo *info = m_catalog->find(hc.plugin);
+                info && info->parameters.find(QStringLiteral("record")))
+                instance.params.insert(QStringLiteral("record"), QStringLiteral("true"));
+        auto created = m_catalog->createHandler(instance);
         for (const QString &w : created.warnings)
             report.warnings.append(QStringLiteral("%1 (\"%2\"): %3").arg(hc.plugin, hc.id, w));
         if (created.error) {

@@ -11,3 +11,8 @@ set_target_properties(devicereplay_test PROPERTIES AUTOMOC ON)
 target_include_directories(devicereplay_test PRIVATE
     ${CMAKE_CURRENT_SOURCE_DIR}/../mindwave ${CMAKE_CURRENT_SOURCE_DIR}/../eyetribe
     ${CMAKE_CURRENT_SOURCE_DIR}/../sippuff)
+quadrobot_add_gtest(devicerecording_switch_test SOURCES recordswitch_test.cpp
+    LIBS Quadrobot::core device_test_support)
+target_include_directories(devicerecording_switch_test PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/../mindwave)
+add_dependencies(devicerecording_switch_test mindwave naivefuser autoscroll)

@@ -46,6 +46,9 @@ struct LoggingConfig {
     QStringList viewerTypes{QStringLiteral("warning"), QStringLiteral("error"),
                             QStringLiteral("critical")}; ///< shown to the patient
     bool viewerVisible = true;
+    /// <logging recordDevices="true">: every handler with a "record" parameter records its
+    /// raw device stream next to the session log (docs/report.md), unless it says otherwise.
+    bool recordDevices = false;
 };
 
 /// The typed main configuration (docs/configuration.md).
