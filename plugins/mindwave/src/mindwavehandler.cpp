@@ -45,7 +45,11 @@ MindWaveHandler::MindWaveHandler(Params params, QObject *parent)
     m_clock.start();
 }
 
-MindWaveHandler::~MindWaveHandler() = default;
+MindWaveHandler::~MindWaveHandler() {
+    // The link closes its port after our members (the recorder) are gone: nothing it says
+    // then may reach this handler.
+    disconnect(&m_link, nullptr, this, nullptr);
+}
 
 bool MindWaveHandler::usesDongle() const {
     switch (m_params.dongle) {
