@@ -293,21 +293,41 @@ Report analyze(const QList<Session> &sessions, const QList<TaskSpec> &tasks,
         if (firstText >= 0)
             t.typingMinutes += (lastText - firstText) / 60000.0;
 
-        // Device health timeline.
+        // Device health timeline, and the fallbacks taken: thesis 5.2.2 has the patient
+        // change devices when one fails; which device carried on is read from the commands
+        // forwarded while another one was down (lost, unavailable, poor_signal).
+        const auto firstHealthEntry = r.health.size();
         QMap<QString, int> lastIndex;
+        QMap<QString, qsizetype> downEntry; // device -> its open "down" entry in r.health
         for (const Event &e : s.events) {
-            if (e.type != QLatin1String("device_health") && !e.type.endsWith(QLatin1String("fallback")))
+            if (e.type == QLatin1String("command_forwarded")) {
+                const QString from = e.str("device");
+                for (auto it = downEntry.cbegin(); it != downEntry.cend(); ++it) {
+                    QStringList &used = r.health[it.value()].fallbackDevices;
+                    if (it.key() != from && !used.contains(from))
+                        used.append(from);
+                }
+                continue;
+            }
+            const bool isHealth = e.type == QLatin1String("device_health");
+            if (!isHealth && !e.type.endsWith(QLatin1String("fallback")))
                 continue;
             HealthEntry h{s.profile, s.file, e.time(), e.str("device"),
-                          e.type == QLatin1String("device_health") ? e.str("health") : e.type,
-                          e.str("message"), -1};
+                          isHealth ? e.str("health") : e.type, e.str("message"), -1, {}};
             if (lastIndex.contains(h.device)) {
                 HealthEntry &prev = r.health[lastIndex.value(h.device)];
                 prev.durationS = prev.time.msecsTo(e.time()) / 1000.0;
             }
             lastIndex.insert(h.device, static_cast<int>(r.health.size()));
+            downEntry.remove(h.device);
+            if (isHealth && (h.health == QLatin1String("lost") ||
+                             h.health == QLatin1String("unavailable") ||
+                             h.health == QLatin1String("poor_signal")))
+                downEntry.insert(h.device, r.health.size());
             r.health.append(h);
         }
+        for (auto i = firstHealthEntry; i < r.health.size(); ++i)
+            r.health[i].fallbackDevices.sort();
     }
 
     for (auto &[k, d] : devices)

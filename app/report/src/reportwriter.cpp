@@ -169,12 +169,13 @@ bool writeReport(const Report &report, const QString &outDir, QString *error) {
     for (const auto &p : phrases)
         phraseRows.append({p.first, QString::number(p.second)});
 
-    const QStringList healthHeader{"profile", "time", "device", "health", "duration_s", "message"};
+    const QStringList healthHeader{"profile",    "time",    "device",           "health",
+                                   "duration_s", "message", "fallback_devices"};
     QList<QStringList> healthRows;
     for (const auto &h : report.health)
         healthRows.append({h.profile, h.time.toString(Qt::ISODateWithMs), h.device, h.health,
                            h.durationS < 0 ? QStringLiteral("until end") : num(h.durationS, 1),
-                           h.message});
+                           h.message, h.fallbackDevices.join(QLatin1Char(' '))});
 
     const std::pair<const char *, QString> files[] = {
         {"devices.csv", csv(devHeader, devRows)},

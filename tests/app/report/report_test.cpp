@@ -182,6 +182,42 @@ TEST(Report, TextEntryRateKeystrokeSavingsAndPhrases) {
     EXPECT_EQ(r.phrases.value("pain"), 1);
 }
 
+TEST(Report, HealthTimelineHasLostAndPoorSignalPeriodsAndTheFallbackTaken) {
+    QTemporaryDir dir;
+    {
+        StreamWriter w(dir.filePath("logs/anna/events-1.jsonl"));
+        w.event(0, "config_fallback", {{"config", "/etc/quadrobot.xml"}, {"errors", 2}});
+        w.event(0, "device_health", {{"device", "eyes"}, {"health", "connected"}});
+        w.event(0, "device_health", {{"device", "sip"}, {"health", "connected"}});
+        w.command(1000, "eyes", "EyeTribe", "selectCurrent");
+        // The eye tracker loses the eyes for 4 s; the patient carries on with sip/puff.
+        w.event(2000, "device_health", {{"device", "eyes"}, {"health", "poor_signal"},
+                                        {"message", "EyeTribe: eyes not found"}});
+        w.command(3000, "sip", "SipPuff", "moveForward");
+        w.command(4000, "sip", "SipPuff", "selectCurrent");
+        w.command(5000, "eyes", "EyeTribe", "selectCurrent"); // its own command: no fallback
+        w.event(6000, "device_health", {{"device", "eyes"}, {"health", "connected"}});
+        // Then sip/puff is unplugged until the end of the session, and nothing else is used.
+        w.event(7000, "device_health", {{"device", "sip"}, {"health", "lost"}});
+        w.event(9000, "session_ended");
+    }
+    const Report r = analyze(readLogs({dir.filePath("logs")}), {});
+    ASSERT_EQ(r.health.size(), 6);
+    EXPECT_EQ(r.health[0].health, QStringLiteral("config_fallback"));
+    const HealthEntry &poor = r.health[3];
+    EXPECT_EQ(poor.device, QStringLiteral("eyes"));
+    EXPECT_EQ(poor.health, QStringLiteral("poor_signal"));
+    EXPECT_DOUBLE_EQ(poor.durationS, 4.0);
+    EXPECT_EQ(poor.fallbackDevices, QStringList{QStringLiteral("sip")});
+    EXPECT_TRUE(r.health[4].fallbackDevices.isEmpty()); // connected again: nothing to replace
+    const HealthEntry &lost = r.health[5];
+    EXPECT_EQ(lost.health, QStringLiteral("lost"));
+    EXPECT_DOUBLE_EQ(lost.durationS, -1.0); // until the end
+    EXPECT_TRUE(lost.fallbackDevices.isEmpty());
+    // sip was connected from 0 to 7 s.
+    EXPECT_DOUBLE_EQ(r.health[2].durationS, 7.0);
+}
+
 TEST(EventLogReader, TruncatedAndCorruptLinesAreCountedAndSkipped) {
     QTemporaryDir dir;
     {

@@ -94,6 +94,9 @@ struct HealthEntry {
     QString health;
     QString message;
     double durationS = -1; ///< until the next change of that device (-1: until the end)
+    /// While this device was down (lost, unavailable, poor_signal): the other devices whose
+    /// commands reached the screen — the fallback the patient actually took (sorted).
+    QStringList fallbackDevices;
 };
 
 struct Recommendation {
