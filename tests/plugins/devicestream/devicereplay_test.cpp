@@ -164,7 +164,11 @@ TEST_F(DeviceReplayTest, MindWaveReplayReproducesTheRecordedCommands) {
         EXPECT_EQ(commands.list, original) << (timing == ReplayTiming::Fast ? "fast" : "original");
         EXPECT_EQ(replay.parserStats().checksumErrors, 1u); // the bad packet, as recorded
         if (timing == ReplayTiming::Original) {
-            EXPECT_GE(clock.elapsed(), 1400); // the session's own length (~1.6 s)
+            // Never sooner than the session took: the last chunk's recorded time (~1.4 s).
+            const auto recording = quadrobot::devicekit::StreamRecording::load(file, {}, nullptr);
+            ASSERT_TRUE(recording);
+            EXPECT_GE(clock.elapsed(), recording->chunks.back().ms);
+            EXPECT_GT(recording->chunks.back().ms, 1000);
         }
     }
 
