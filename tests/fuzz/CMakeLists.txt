@@ -38,5 +38,6 @@ quadrobot_add_fuzzer(middlebury_calib SOURCES vision_fuzz.cpp
     CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/calib)
 quadrobot_add_fuzzer(eventlog SOURCES eventlog_fuzz.cpp LIBS quadrobot_report
     CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/eventlog)
-# Item actions (MQTT/HTTP definitions in list XML), once that branch is merged:
-# quadrobot_add_fuzzer(actions SOURCES actions_fuzz.cpp LIBS Quadrobot::core CORPUS ${_cfg}/lists)
+# Item actions (MQTT/HTTP/serial/program definitions in list and main XML).
+quadrobot_add_fuzzer(actions SOURCES actions_fuzz.cpp LIBS Quadrobot::actions
+    CORPUS ${_cfg}/lists ${_cfg})
