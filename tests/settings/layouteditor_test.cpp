@@ -256,7 +256,8 @@ TEST_F(LayoutEditorTest, ATherapistMakesALayoutByKeyboardAndTheAppLoadsIt) {
                   {QStringLiteral("pqrs 7"), QStringLiteral("tuv 8"), QStringLiteral("wxyz 9")},
                   {QStringLiteral("ghi 4"), QStringLiteral("jkl 5"), QStringLiteral("mno 6"),
                    QStringLiteral("ÄÖÜ")},
-                  {QStringLiteral("Space"), QStringLiteral("Delete"), QStringLiteral("Exit")}}));
+                  {QStringLiteral("Space"), QStringLiteral("Delete"), QStringLiteral("Exit"),
+                   QStringLiteral("Speak")}}));
     EXPECT_EQ(layout.layout->rows[2][3].chars, QStringLiteral("äöü"));
     QString error;
     auto screen = ScreenRegistry::create(*sc, *loaded.config, &error);

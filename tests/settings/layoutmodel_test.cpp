@@ -103,9 +103,9 @@ TEST_F(LayoutModelTest, ALayoutBuiltFromScratchIsWhatTheAppLoads) {
     const QString path = m_dir.filePath(QStringLiteral("layouts/abc.xml"));
     LayoutModel model;
     model.create(path);
-    // The new layout starts with the four special keys in one row.
+    // The new layout starts with the five special keys in one row.
     ASSERT_EQ(model.rowCount(), 1);
-    EXPECT_EQ(model.keyCount(0), 4);
+    EXPECT_EQ(model.keyCount(0), 5);
     model.setLayoutAttribute(QStringLiteral("multitap"), QStringLiteral("true"));
     model.setLayoutAttribute(QStringLiteral("multitapTimeout"), QStringLiteral("900"));
     EXPECT_EQ(model.insertRow(0, {{}, QStringLiteral("abc"), QStringLiteral("ABC")}), 0);
@@ -121,7 +121,8 @@ TEST_F(LayoutModelTest, ALayoutBuiltFromScratchIsWhatTheAppLoads) {
     EXPECT_EQ(labels(*loaded.layout),
               (QList<QStringList>{{QStringLiteral("Gap"), QStringLiteral("ABC"), QStringLiteral("def")},
                                   {QStringLiteral("Space"), QStringLiteral("Delete"),
-                                   QStringLiteral("Clear"), QStringLiteral("Exit")}}));
+                                   QStringLiteral("Clear"), QStringLiteral("Exit"),
+                                   QStringLiteral("Speak")}}));
     EXPECT_EQ(loaded.layout->rows[0][1].chars, QStringLiteral("abc"));
     EXPECT_EQ(loaded.layout->rows[0][0].action, KeyboardKey::Action::Space);
     EXPECT_FALSE(model.isModified());
@@ -180,8 +181,8 @@ TEST_F(LayoutModelTest, OptionalKeysAndTheDeleteTheAppAdds) {
     QStringList last;
     for (const auto &k : loaded.layout->rows.last())
         last.append(k.label);
-    EXPECT_EQ(last, (QStringList{QStringLiteral("Space"), QStringLiteral("Exit"),
-                                 QStringLiteral("Delete")}));
+    EXPECT_EQ(last, (QStringList{QStringLiteral("Space"), QStringLiteral("Speak"),
+                                 QStringLiteral("Exit"), QStringLiteral("Delete")}));
 }
 
 TEST_F(LayoutModelTest, AnErrorNamesFileLineColumnAndItsKeyAndNothingIsWritten) {

@@ -166,6 +166,8 @@ TEST_F(ActionServiceTest, AttentionAlertGoesToMqttAndWebhookAndTheScreen) {
     ASSERT_TRUE(waitFor([&] { return m_results.size() == 3; }));
     for (const auto &r : m_results)
         EXPECT_EQ(r.status, ActionResult::Status::Ok) << r.target.toStdString() << ": " << r.message.toStdString();
+    // "ok" means the broker has the message; the subscriber gets it a moment later.
+    ASSERT_TRUE(m_sub->waitCount(1));
     const auto alert = on("care/alert");
     ASSERT_EQ(alert.size(), 1u);
     EXPECT_EQ(alert[0].payload, R"({"alert":"attention","from":"home"})");
