@@ -627,14 +627,9 @@ ConfigModel::SaveResult ConfigModel::saveImpl(bool overwrite, QString *message) 
                        .arg(problems.first());
         return SaveResult::Invalid;
     }
-    if (!overwrite && m_file.changedOnDisk()) {
-        *message = QStringLiteral("%1 was changed by another program since it was opened. "
-                                  "Reload it, or keep your version.")
-                       .arg(QFileInfo(path()).fileName());
-        return SaveResult::ChangedOnDisk;
-    }
-    if (!m_file.write(m_doc.serialize(), message))
-        return SaveResult::WriteFailed;
+    if (const SaveResult r = m_file.save(m_doc.serialize(), overwrite, message);
+        r != SaveResult::Saved)
+        return r;
     m_modified = false;
     *message = QStringLiteral("Saved %1 (previous version kept as %2.bak)")
                    .arg(path(), QFileInfo(path()).fileName());

@@ -353,15 +353,9 @@ ListModel::SaveResult ListModel::save(bool overwrite, QString *message) {
         *message = tr("List not saved: %1").arg(problems.first());
         return SaveResult::Invalid;
     }
-    if (!overwrite && m_file.changedOnDisk()) {
-        *message = tr("%1 was changed by another program since it was opened. Reload it, or "
-                      "keep your version.")
-                       .arg(QFileInfo(path()).fileName());
-        return SaveResult::ChangedOnDisk;
-    }
-    QDir().mkpath(QFileInfo(path()).absolutePath());
-    if (!m_file.write(m_doc.serialize(), message))
-        return SaveResult::WriteFailed;
+    if (const SaveResult r = m_file.save(m_doc.serialize(), overwrite, message);
+        r != SaveResult::Saved)
+        return r;
     m_modified = false;
     emit modifiedChanged();
     *message = tr("Saved %1").arg(path());

@@ -3,7 +3,9 @@
 
 #include "quadrobot/core/xmltree.h"
 
+#include <QCoreApplication>
 #include <QCryptographicHash>
+#include <QDir>
 #include <QFile>
 #include <QFileInfo>
 
@@ -50,6 +52,18 @@ bool WatchedFile::write(const QByteArray &data, QString *error) {
         return false;
     m_hash = hash(data);
     return true;
+}
+
+SaveResult WatchedFile::save(const QByteArray &data, bool overwrite, QString *message) {
+    if (!overwrite && changedOnDisk()) {
+        *message = QCoreApplication::translate("quadrobot::settings::WatchedFile",
+                                               "%1 was changed by another program since it was "
+                                               "opened. Reload it, or keep your version.")
+                       .arg(QFileInfo(m_path).fileName());
+        return SaveResult::ChangedOnDisk;
+    }
+    QDir().mkpath(QFileInfo(m_path).absolutePath());
+    return write(data, message) ? SaveResult::Saved : SaveResult::WriteFailed;
 }
 
 } // namespace quadrobot::settings

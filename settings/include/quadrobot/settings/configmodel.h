@@ -46,7 +46,7 @@ struct HandlerEntry {
 class ConfigModel : public QObject {
     Q_OBJECT
 public:
-    enum class SaveResult { Saved, Invalid, ChangedOnDisk, WriteFailed };
+    using SaveResult = settings::SaveResult;
 
     /// \a catalog (may be null) supplies the parameter metadata for validation.
     explicit ConfigModel(const PluginCatalog *catalog = nullptr, QObject *parent = nullptr);

@@ -51,7 +51,7 @@ struct LayoutCheck {
 class LayoutModel : public QObject {
     Q_OBJECT
 public:
-    enum class SaveResult { Saved, Invalid, ChangedOnDisk, WriteFailed };
+    using SaveResult = settings::SaveResult;
 
     explicit LayoutModel(QObject *parent = nullptr);
 

@@ -17,7 +17,7 @@ class ListModel : public QAbstractItemModel {
     Q_OBJECT
 public:
     enum Column { Name, Image, Next, Say, ColumnCount };
-    enum class SaveResult { Saved, Invalid, ChangedOnDisk, WriteFailed };
+    using SaveResult = settings::SaveResult;
 
     explicit ListModel(QObject *parent = nullptr);
 

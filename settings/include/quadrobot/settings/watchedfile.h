@@ -6,6 +6,9 @@
 
 namespace quadrobot::settings {
 
+/// What saving one of the editors' files came to (ConfigModel, ListModel, LayoutModel).
+enum class SaveResult { Saved, Invalid, ChangedOnDisk, WriteFailed };
+
 /// Remembers what a file looked like when it was read (the SHA-256 of its bytes) so that an
 /// editor can tell, before writing, whether the app or another editor has changed it since. Saving over such a change is refused, never done silently (issue 7).
 class WatchedFile {
@@ -22,6 +25,11 @@ public:
     /// Writes \a data atomically, keeping the previous version as "<path>.bak", and
     /// remembers the new state.
     bool write(const QByteArray &data, QString *error);
+
+    /// The editors' save step after validation: refuses (ChangedOnDisk, *message says so)
+    /// when the file changed on disk and \a overwrite is false, else creates the folder and
+    /// writes (Saved, or WriteFailed with *message the reason).
+    SaveResult save(const QByteArray &data, bool overwrite, QString *message);
 
     static QByteArray hash(const QByteArray &data);
 
