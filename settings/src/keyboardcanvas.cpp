@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "quadrobot/settings/keyboardcanvas.h"
 
+#include "quadrobot/settings/patientcolours.h"
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -11,15 +13,7 @@
 namespace quadrobot::settings {
 namespace {
 
-// The TextInput screen's colours (Application::style(), default theme, and
-// qml/TextInput.qml), so the therapist sees the keys as the patient will.
-const QColor kBackground(0x1d, 0x27, 0x33);
-const QColor kCell(0xf4, 0xf1, 0xe8);
-const QColor kCellText(0x10, 0x14, 0x18);
-const QColor kCurrentCell(0xff, 0xf3, 0xb0);
-const QColor kHighlight(0xff, 0xd4, 0x00);
-const QColor kDestructiveCell(0xf6, 0xd5, 0xd5);
-const QColor kDestructiveBorder(0xb0, 0x00, 0x20);
+using namespace patientcolours;
 // The editor's own marks: the dark red of the field messages (8:1 on the light keys) and a
 // white dashed frame while the grid has the keyboard focus (visible on the dark background).
 const QColor kProblem(0xa0, 0x00, 0x00);

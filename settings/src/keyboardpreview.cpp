@@ -2,6 +2,7 @@
 #include "quadrobot/settings/keyboardpreview.h"
 
 #include "quadrobot/core/textinput.h"
+#include "quadrobot/settings/patientcolours.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -12,15 +13,7 @@
 namespace quadrobot::settings {
 namespace {
 
-// The patient's colours (Application::style(), default theme) as in KeyboardCanvas.
-const QColor kBackground(0x1d, 0x27, 0x33);
-const QColor kText(0xf4, 0xf1, 0xe8);
-const QColor kCell(0xf4, 0xf1, 0xe8);
-const QColor kCellText(0x10, 0x14, 0x18);
-const QColor kCurrentCell(0xff, 0xf3, 0xb0);
-const QColor kHighlight(0xff, 0xd4, 0x00);
-const QColor kDestructiveCell(0xf6, 0xd5, 0xd5);
-const QColor kDestructiveBorder(0xb0, 0x00, 0x20);
+using namespace patientcolours;
 constexpr int kGapPx = 6;
 
 } // namespace
