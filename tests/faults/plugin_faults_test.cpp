@@ -26,6 +26,33 @@ PluginInstanceConfig instance(const char *plugin, const char *id) {
     return c;
 }
 
+// Options for an app with a KeySwitch and one fixture plugin instance on a Yes/No screen,
+// its configuration and logs in \a dir.
+Application::Options switchAndFixture(const QTemporaryDir &dir, const char *plugin,
+                                      const char *id) {
+    const QString config = dir.filePath(QStringLiteral("q.xml"));
+    QFile f(config);
+    if (f.open(QIODevice::WriteOnly))
+        f.write(QStringLiteral(R"(<?xml version="1.0"?>
+<quadrobot version="1">
+  <handlers>
+    <handler plugin="KeySwitch" id="switch"/>
+    <handler plugin="%1" id="%2"/>
+  </handlers>
+  <fuser plugin="NaiveFuser"/>
+  <screens start="yesno"><screen id="yesno" type="YesNoSelector"/></screens>
+</quadrobot>
+)")
+                    .arg(QLatin1String(plugin), QLatin1String(id))
+                    .toUtf8());
+    Application::Options o;
+    o.configPath = config;
+    o.logDir = dir.filePath(QStringLiteral("logs"));
+    o.pluginDirs = {QStringLiteral(QUADROBOT_PLUGIN_DIR),
+                    QStringLiteral(QUADROBOT_FIXTURE_PLUGIN_DIR)};
+    return o;
+}
+
 } // namespace
 
 TEST(PluginFaults, AFactoryThatThrowsIsReportedAndSkipped) {
@@ -91,25 +118,7 @@ TEST(PluginFaults, AFactoryThatReturnsInTimeDoesNotTriggerTheWatchdog) {
 TEST(PluginFaults, TheAppSkipsAThrowingPluginAndKeepsTheOtherInputs) {
     testing_env::ensureApp();
     QTemporaryDir dir;
-    const QString config = dir.filePath(QStringLiteral("q.xml"));
-    QFile f(config);
-    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
-    f.write(R"(<?xml version="1.0"?>
-<quadrobot version="1">
-  <handlers>
-    <handler plugin="KeySwitch" id="switch"/>
-    <handler plugin="FixtureThrowing" id="headset"/>
-  </handlers>
-  <fuser plugin="NaiveFuser"/>
-  <screens start="yesno"><screen id="yesno" type="YesNoSelector"/></screens>
-</quadrobot>
-)");
-    f.close();
-    Application::Options o;
-    o.configPath = config;
-    o.logDir = dir.filePath(QStringLiteral("logs"));
-    o.pluginDirs = {QStringLiteral(QUADROBOT_PLUGIN_DIR),
-                    QStringLiteral(QUADROBOT_FIXTURE_PLUGIN_DIR)};
+    Application::Options o = switchAndFixture(dir, "FixtureThrowing", "headset");
     Application app(o);
     QString fatal;
     ASSERT_TRUE(app.start(&fatal)) << fatal.toStdString();
@@ -125,25 +134,7 @@ TEST(PluginFaults, TheAppSkipsAThrowingPluginAndKeepsTheOtherInputs) {
 TEST(PluginFaults, InstancesSkippedAfterABlockedStartAreNamedToTheUser) {
     testing_env::ensureApp();
     QTemporaryDir dir;
-    const QString config = dir.filePath(QStringLiteral("q.xml"));
-    QFile f(config);
-    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
-    f.write(R"(<?xml version="1.0"?>
-<quadrobot version="1">
-  <handlers>
-    <handler plugin="KeySwitch" id="switch"/>
-    <handler plugin="FixtureBlocking" id="tracker"/>
-  </handlers>
-  <fuser plugin="NaiveFuser"/>
-  <screens start="yesno"><screen id="yesno" type="YesNoSelector"/></screens>
-</quadrobot>
-)");
-    f.close();
-    Application::Options o;
-    o.configPath = config;
-    o.logDir = dir.filePath(QStringLiteral("logs"));
-    o.pluginDirs = {QStringLiteral(QUADROBOT_PLUGIN_DIR),
-                    QStringLiteral(QUADROBOT_FIXTURE_PLUGIN_DIR)};
+    Application::Options o = switchAndFixture(dir, "FixtureBlocking", "tracker");
     o.skipInstances = {QStringLiteral("tracker")}; // as after the restart
     Application app(o);
     QString fatal;
