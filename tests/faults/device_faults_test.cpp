@@ -9,6 +9,7 @@
 #include "faketrackerserver.h"
 #include "ptypair.h"
 #include "qt_test_env.h"
+#include "yesno_app.h"
 #include "../plugins/mindwave/thinkgearbytes.h"
 
 #include <QFile>
@@ -25,29 +26,10 @@ using testing_env::waitFor;
 
 namespace {
 
+// The device under test next to a KeySwitch (the other input the user is pointed to).
 std::unique_ptr<Application> startApp(const QTemporaryDir &dir, const QString &handlers) {
-    const QString config = dir.filePath(QStringLiteral("q.xml"));
-    QFile f(config);
-    EXPECT_TRUE(f.open(QIODevice::WriteOnly));
-    f.write(QStringLiteral(R"(<?xml version="1.0"?>
-<quadrobot version="1">
-  <handlers>
-    <handler plugin="KeySwitch" id="switch"/>
-    %1
-  </handlers>
-  <fuser plugin="NaiveFuser"/>
-  <screens start="yesno"><screen id="yesno" type="YesNoSelector"/></screens>
-</quadrobot>
-)").arg(handlers).toUtf8());
-    f.close();
-    Application::Options o;
-    o.configPath = config;
-    o.logDir = dir.filePath(QStringLiteral("logs"));
-    o.pluginDirs = {QStringLiteral(QUADROBOT_PLUGIN_DIR)};
-    auto app = std::make_unique<Application>(o);
-    QString fatal;
-    EXPECT_TRUE(app->start(&fatal)) << fatal.toStdString();
-    return app;
+    return testing_env::startYesNoApp(
+        dir, QStringLiteral("<handler plugin=\"KeySwitch\" id=\"switch\"/>") + handlers);
 }
 
 /// Counts the fallback scanner's steps that reached the screen, from the event stream.

@@ -4,6 +4,7 @@
 #include "quadrobot/core/application.h"
 
 #include "qt_test_env.h"
+#include "yesno_app.h"
 #include "quadrobot/plugin/icontrolhandler.h"
 
 #include <QFile>
@@ -16,25 +17,7 @@ using namespace quadrobot;
 namespace {
 
 std::unique_ptr<Application> start(const QTemporaryDir &dir, const QString &handlers) {
-    const QString config = dir.filePath(QStringLiteral("q.xml"));
-    QFile f(config);
-    EXPECT_TRUE(f.open(QIODevice::WriteOnly));
-    f.write(QStringLiteral(R"(<?xml version="1.0"?>
-<quadrobot version="1">
-  <handlers>%1</handlers>
-  <fuser plugin="NaiveFuser"/>
-  <screens start="yesno"><screen id="yesno" type="YesNoSelector"/></screens>
-</quadrobot>
-)").arg(handlers).toUtf8());
-    f.close();
-    Application::Options o;
-    o.configPath = config;
-    o.logDir = dir.filePath(QStringLiteral("logs"));
-    o.pluginDirs = {QStringLiteral(QUADROBOT_PLUGIN_DIR)};
-    auto app = std::make_unique<Application>(o);
-    QString fatal;
-    EXPECT_TRUE(app->start(&fatal)) << fatal.toStdString();
-    return app;
+    return testing_env::startYesNoApp(dir, handlers);
 }
 
 } // namespace
