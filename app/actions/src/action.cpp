@@ -4,6 +4,10 @@
 #include <QDateTime>
 #include <QDir>
 #include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QRegularExpression>
+#include <QUrl>
 
 namespace quadrobot::actions {
 namespace {
@@ -113,6 +117,12 @@ std::optional<Action::Type> parseType(const QString &name) {
     return *it;
 }
 
+/// {item}, {say}, {screen}, {time}: the placeholders of action texts.
+const QRegularExpression &placeholderPattern() {
+    static const QRegularExpression pattern(QStringLiteral("\\{(item|say|screen|time)\\}"));
+    return pattern;
+}
+
 } // namespace
 
 QString Action::typeName(Type type) {
@@ -141,17 +151,57 @@ QString Action::target() const {
     return {};
 }
 
-QString ActionContext::expand(const QString &text) const {
+QString ActionContext::expand(const QString &text, Escape escape) const {
     if (!text.contains(QLatin1Char('{')))
         return text;
-    QString out = text;
-    out.replace(QLatin1String("{item}"), item);
-    out.replace(QLatin1String("{say}"), say.isEmpty() ? item : say);
-    out.replace(QLatin1String("{screen}"), screen);
-    out.replace(QLatin1String("{time}"),
-                QDateTime::currentDateTime().toOffsetFromUtc(
-                    QDateTime::currentDateTime().offsetFromUtc()).toString(Qt::ISODateWithMs));
+    auto escaped = [escape](const QString &value) -> QString {
+        switch (escape) {
+        case Escape::Literal: return value;
+        case Escape::Json: {
+            // Qt's JSON writer: " \\ and control characters escaped, other text as UTF-8
+            // (Lithuanian letters stay readable). ["..."] minus its brackets and quotes.
+            const QByteArray doc = QJsonDocument(QJsonArray{value}).toJson(QJsonDocument::Compact);
+            return QString::fromUtf8(doc.mid(2, doc.size() - 4));
+        }
+        case Escape::Url: return QString::fromLatin1(QUrl::toPercentEncoding(value));
+        case Escape::Header: {
+            QString v = value;
+            v.replace(QLatin1Char('\r'), QLatin1Char(' ')).replace(QLatin1Char('\n'), QLatin1Char(' '));
+            return v;
+        }
+        }
+        return value;
+    };
+    const QString time = QDateTime::currentDateTime()
+                             .toOffsetFromUtc(QDateTime::currentDateTime().offsetFromUtc())
+                             .toString(Qt::ISODateWithMs);
+    // One pass over the template: a value that itself contains "{say}" is not expanded again.
+    const QRegularExpression &kPlaceholder = placeholderPattern();
+    QString out;
+    qsizetype last = 0;
+    for (auto it = kPlaceholder.globalMatch(text); it.hasNext();) {
+        const auto m = it.next();
+        out += text.mid(last, m.capturedStart() - last);
+        const QString name = m.captured(1);
+        const QString value = name == QLatin1String("item")     ? item
+                              : name == QLatin1String("say")    ? (say.isEmpty() ? item : say)
+                              : name == QLatin1String("screen") ? screen
+                                                                : time;
+        out += escaped(value);
+        last = m.capturedEnd();
+    }
+    out += text.mid(last);
     return out;
+}
+
+ActionContext::Escape ActionContext::escapeFor(const QString &text) {
+    const QRegularExpression &kPlaceholder = placeholderPattern();
+    const QString trimmed = text.trimmed();
+    if (!trimmed.startsWith(QLatin1Char('{')) && !trimmed.startsWith(QLatin1Char('[')))
+        return Escape::Literal;
+    QJsonParseError error;
+    QJsonDocument::fromJson(QString(trimmed).remove(kPlaceholder).toUtf8(), &error);
+    return error.error == QJsonParseError::NoError ? Escape::Json : Escape::Literal;
 }
 
 std::optional<Action> parseAction(const XmlNode &node, QList<ConfigError> *errors) {

@@ -174,7 +174,8 @@ int ActionRunner::run(const Action &action, const ActionContext &context) {
     }
     case Action::Type::Http: {
         const int id = begin(action, c,
-                             QStringLiteral("%1 %2").arg(action.method, c.expand(action.url)));
+                             QStringLiteral("%1 %2").arg(action.method,
+                                                         c.expand(action.url, ActionContext::Escape::Url)));
         runHttp(id, action, c);
         return id;
     }
@@ -239,19 +240,31 @@ void ActionRunner::runMqtt(int id, const Action &a, const ActionContext &c) {
         });
         return;
     }
-    client->publish(id, c.expand(a.topic), c.expand(a.payload).toUtf8(), a.qos, a.retain,
-                    a.timeoutMs);
+    // A JSON payload ({"item":"{item}"}) gets JSON-escaped values: an item called
+    // 'Say "hi"' must not break the caregiver's parser.
+    client->publish(id, c.expand(a.topic),
+                    c.expand(a.payload, ActionContext::escapeFor(a.payload)).toUtf8(), a.qos,
+                    a.retain, a.timeoutMs);
 }
 
 void ActionRunner::runHttp(int id, const Action &a, const ActionContext &c) {
     if (!m_network)
         m_network = std::make_unique<QNetworkAccessManager>();
-    const QUrl url(c.expand(a.url));
+    // Values are percent-encoded into the URL, stripped of line breaks in headers, and
+    // JSON-escaped in a JSON body (declared by Content-Type or recognised by its shape).
+    const QUrl url(c.expand(a.url, ActionContext::Escape::Url));
     QNetworkRequest request(url);
     request.setTransferTimeout(a.timeoutMs);
-    for (const auto &[name, value] : a.headers)
-        request.setRawHeader(name.toUtf8(), c.expand(value).toUtf8());
-    const QByteArray body = c.expand(a.body).toUtf8();
+    bool jsonBody = ActionContext::escapeFor(a.body) == ActionContext::Escape::Json;
+    for (const auto &[name, value] : a.headers) {
+        request.setRawHeader(name.toUtf8(), c.expand(value, ActionContext::Escape::Header).toUtf8());
+        if (name.compare(QLatin1String("Content-Type"), Qt::CaseInsensitive) == 0 &&
+            value.contains(QLatin1String("json"), Qt::CaseInsensitive))
+            jsonBody = true;
+    }
+    const QByteArray body =
+        c.expand(a.body, jsonBody ? ActionContext::Escape::Json : ActionContext::Escape::Literal)
+            .toUtf8();
     if (!body.isEmpty() && !request.hasRawHeader("Content-Type"))
         request.setHeader(QNetworkRequest::ContentTypeHeader, QStringLiteral("text/plain; charset=utf-8"));
     QNetworkReply *reply = m_network->sendCustomRequest(request, a.method.toLatin1(), body);

@@ -7,6 +7,10 @@
 #include <QFile>
 #include <QTemporaryDir>
 
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QUrl>
+
 #include <gtest/gtest.h>
 
 using namespace quadrobot;
@@ -122,6 +126,51 @@ TEST(ActionParser, ContextFillsPlaceholders) {
     ActionContext c{QStringLiteral("Head"), QStringLiteral("My head hurts"), QStringLiteral("body")};
     EXPECT_EQ(c.expand("{item}|{say}|{screen}"), "Head|My head hurts|body");
     EXPECT_TRUE(c.expand("{time}").contains('T'));
+}
+
+// Item names a therapist may type: quotes, a backslash, a line break, Lithuanian letters.
+TEST(ActionContext, EscapesEachValueForWhereItStands) {
+    const QString item = QStringLiteral("Say \"labas\" \\ Jūratė\nąčęėįšųūž");
+    const ActionContext c{item, {}, QStringLiteral("main")};
+    using E = ActionContext::Escape;
+
+    // JSON: the payload still parses, and the value read back is the item name exactly.
+    const QString json = c.expand(QStringLiteral(R"({"item":"{item}","say":"{say}"})"), E::Json);
+    QJsonParseError error;
+    const QJsonDocument doc = QJsonDocument::fromJson(json.toUtf8(), &error);
+    ASSERT_EQ(error.error, QJsonParseError::NoError) << json.toStdString();
+    EXPECT_EQ(doc.object().value("item").toString(), item);
+    EXPECT_EQ(doc.object().value("say").toString(), item);
+    EXPECT_TRUE(json.contains(QStringLiteral("Jūratė"))) << "non-ASCII stays readable UTF-8";
+    EXPECT_TRUE(json.contains(QStringLiteral(R"(\"labas\")")));
+    EXPECT_TRUE(json.contains(QStringLiteral(R"(\\)")));
+    EXPECT_TRUE(json.contains(QStringLiteral(R"(\n)")));
+
+    // URL: percent-encoded UTF-8, nothing of the name can end the query or start a new one.
+    const QString url = c.expand(QStringLiteral("http://h/alert?who={item}&x=1"), E::Url);
+    EXPECT_EQ(url.count('&'), 1);
+    EXPECT_FALSE(url.contains(' '));
+    EXPECT_TRUE(url.contains(QStringLiteral("J%C5%AB")));
+    EXPECT_EQ(QUrl(url).query(QUrl::FullyDecoded), QStringLiteral("who=") + item + "&x=1");
+
+    // Program arguments, speech: literal. Headers: literal without the line break.
+    EXPECT_EQ(c.expand(QStringLiteral("{item}")), item);
+    EXPECT_EQ(c.expand(QStringLiteral("{item}"), E::Header),
+              QString(item).replace('\n', ' '));
+
+    // A value is never expanded again: an item called "{time}" stays "{time}".
+    const ActionContext braces{QStringLiteral("{time}"), {}, {}};
+    EXPECT_EQ(braces.expand("[{item}]", E::Json), "[{time}]");
+}
+
+TEST(ActionContext, RecognisesJsonTemplatesByTheirShape) {
+    using E = ActionContext::Escape;
+    EXPECT_EQ(ActionContext::escapeFor(R"({"alert":"attention","item":"{item}"})"), E::Json);
+    EXPECT_EQ(ActionContext::escapeFor(R"( ["{item}", "{time}"] )"), E::Json);
+    EXPECT_EQ(ActionContext::escapeFor("{item}"), E::Literal);
+    EXPECT_EQ(ActionContext::escapeFor("TOGGLE"), E::Literal);
+    EXPECT_EQ(ActionContext::escapeFor("Patient: {item}"), E::Literal);
+    EXPECT_EQ(ActionContext::escapeFor(R"({"broken": )"), E::Literal);
 }
 
 TEST(ActionSettingsParser, ReadsBrokerAndSpeechAndReportsBadValues) {

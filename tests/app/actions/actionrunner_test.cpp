@@ -7,7 +7,9 @@
 #include "../core/qt_test_env.h"
 
 #include <QElapsedTimer>
+#include <QJsonDocument>
 #include <QJsonObject>
+#include <QUrl>
 #include <QSignalSpy>
 #include <QTcpServer>
 #include <QTcpSocket>
@@ -82,11 +84,12 @@ struct Events {
     ~Events() { EventLog::removeObserver(id); }
 };
 
-std::optional<ActionResult> runAndWait(ActionRunner &runner, const Action &a, int timeoutMs = 5000) {
+std::optional<ActionResult> runAndWait(ActionRunner &runner, const Action &a, int timeoutMs = 5000,
+                                       const QString &item = QStringLiteral("Call nurse")) {
     std::optional<ActionResult> result;
     auto c = QObject::connect(&runner, &ActionRunner::finished,
                               [&](const ActionResult &r) { result = r; });
-    const int id = runner.run(a, {QStringLiteral("Call nurse"), {}, QStringLiteral("main")});
+    const int id = runner.run(a, {item, {}, QStringLiteral("main")});
     waitFor([&] { return result.has_value(); }, timeoutMs);
     QObject::disconnect(c);
     if (result) {
@@ -128,6 +131,38 @@ TEST(HttpAction, PostsTheExpandedBodyAndReportsOk) {
     EXPECT_EQ(events.results[0].value("status").toString(), "ok");
     EXPECT_EQ(events.results[0].value("action").toString(), "http");
     EXPECT_EQ(events.results[0].value("item").toString(), "Call nurse");
+}
+
+// An item name with quotes, a backslash, a line break and Lithuanian letters reaches the
+// webhook intact: JSON-escaped in the JSON body, percent-encoded in the URL.
+TEST(HttpAction, ItemNamesAreEscapedForTheBodyAndTheUrl) {
+    ensureApp();
+    TestHttpServer server;
+    ActionRunner runner({});
+    const QString item = QStringLiteral("Sakyk \"ačiū\" \\ ir\nlabanakt");
+    auto r = runAndWait(runner, http(server.port()), 5000, item);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, ActionResult::Status::Ok) << r->message.toStdString();
+    ASSERT_EQ(server.requests.size(), 1);
+    const QByteArray req = server.requests[0];
+    const QByteArray requestLine = req.left(req.indexOf("\r\n"));
+    EXPECT_FALSE(requestLine.contains('"')) << requestLine.toStdString();
+    const QUrl url(QString::fromLatin1(requestLine.split(' ').value(1)));
+    EXPECT_EQ(url.query(QUrl::FullyDecoded), QStringLiteral("who=") + item);
+    QJsonParseError error;
+    const QByteArray body = req.mid(req.indexOf("\r\n\r\n") + 4);
+    const auto doc = QJsonDocument::fromJson(body, &error);
+    ASSERT_EQ(error.error, QJsonParseError::NoError) << body.toStdString();
+    EXPECT_EQ(doc.object().value("alert").toString(), item);
+
+    // A plain-text body (not JSON) gets the name as it is.
+    Action plain = http(server.port());
+    plain.headers.clear();
+    plain.body = QStringLiteral("Patient chose: {item}");
+    r = runAndWait(runner, plain, 5000, item);
+    ASSERT_TRUE(r);
+    ASSERT_EQ(server.requests.size(), 2);
+    EXPECT_TRUE(server.requests[1].endsWith(("Patient chose: " + item).toUtf8()));
 }
 
 TEST(HttpAction, ServerErrorIsAFailureWithTheStatus) {
@@ -287,6 +322,20 @@ TEST(ProgramAction, RunsWithoutAShellAndReportsExitCodes) {
     r = runAndWait(runner, a);
     ASSERT_TRUE(r);
     EXPECT_EQ(r->status, ActionResult::Status::TimedOut);
+}
+
+TEST(ProgramAction, ArgumentsGetTheItemNameLiterally) {
+    ensureApp();
+    ActionRunner runner({});
+    Action a;
+    a.type = Action::Type::Program;
+    a.program = QStringLiteral("/usr/bin/printf");
+    a.arguments = {QStringLiteral("[%s]"), QStringLiteral("{item}")};
+    const QString item = QStringLiteral("\"Gerti\" \\ $(id) ąžuolas\nantra eilutė");
+    const auto r = runAndWait(runner, a, 5000, item);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, ActionResult::Status::Ok) << r->message.toStdString();
+    EXPECT_EQ(r->message, "[" + item + "]");
 }
 
 TEST(MessageAction, IsShownAndOk) {

@@ -6,6 +6,9 @@
 
 #include "broker.h"
 
+#include <QJsonDocument>
+#include <QJsonObject>
+
 #include <gtest/gtest.h>
 
 #include <optional>
@@ -157,4 +160,29 @@ TEST_F(MqttActions, UsernameAndPasswordAreUsedAndARefusedLoginSaysSo) {
     ASSERT_TRUE(waitFor([&] { return result.has_value(); }, 6000));
     EXPECT_EQ(result->status, ActionResult::Status::TimedOut);
     EXPECT_TRUE(result->message.contains("not authorised")) << result->message.toStdString();
+}
+
+// The caregiver's phone parses the alert as JSON: an item name with quotes, a backslash, a
+// line break or Lithuanian letters must arrive as that name, not break the message.
+TEST_F(MqttActions, JsonPayloadsCarryAnyItemNameIntact) {
+    MosquittoBroker broker;
+    ASSERT_TRUE(broker.start()) << broker.output().toStdString();
+    Subscriber sub(broker.port());
+    ASSERT_TRUE(sub.waitSubscribed());
+    ActionRunner runner(settingsFor(broker.port()));
+    int done = 0;
+    QObject::connect(&runner, &ActionRunner::finished, [&](const ActionResult &) { ++done; });
+    const QString item = QStringLiteral("Skauda \"čia\" \\ nugarą\nlabai");
+    runner.run(mqtt("quadrobot/alert", R"({"alert":"attention","item":"{item}"})", 1, false),
+               {item, {}, QStringLiteral("main")});
+    runner.run(mqtt("quadrobot/selected", "{item}", 1, false), {item, {}, QStringLiteral("main")});
+    ASSERT_TRUE(waitFor([&] { return done == 2; }));
+    ASSERT_TRUE(sub.waitCount(2));
+    auto m = sub.messages();
+    std::sort(m.begin(), m.end(), [](const auto &a, const auto &b) { return a.topic < b.topic; });
+    QJsonParseError error;
+    const QJsonDocument doc = QJsonDocument::fromJson(m[0].payload, &error);
+    ASSERT_EQ(error.error, QJsonParseError::NoError) << m[0].payload.toStdString();
+    EXPECT_EQ(doc.object().value("item").toString(), item);
+    EXPECT_EQ(m[1].payload, item.toUtf8()) << "a plain-text payload is the name as it is";
 }

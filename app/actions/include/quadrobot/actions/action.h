@@ -67,11 +67,24 @@ struct Action {
 
 /// What the placeholders of an action are replaced with when it runs.
 struct ActionContext {
+    /// How a substituted value is written into its surrounding text.
+    enum class Escape {
+        Literal, ///< as it is (MQTT text payloads, program arguments, serial text, speech)
+        Json,    ///< JSON string escaping (" \\ control characters) for a placeholder that
+                 ///< stands inside a "..." string of a JSON payload or body
+        Url,     ///< percent-encoding (RFC 3986 unreserved characters stay) for URLs
+        Header,  ///< literal, with line breaks replaced by spaces (no header injection)
+    };
+
     QString item;   ///< the selected item's name
     QString say;    ///< the item's say text, or its name
     QString screen; ///< screen id
-    /// Replaces {item}, {say}, {screen} and {time} (ISO-8601 with milliseconds) in \a text.
-    QString expand(const QString &text) const;
+    /// Replaces {item}, {say}, {screen} and {time} (ISO-8601 with milliseconds) in \a text,
+    /// each value escaped as \a escape says; the template's own text is never changed.
+    QString expand(const QString &text, Escape escape = Escape::Literal) const;
+    /// Json when \a text is a JSON document once its placeholders are taken out
+    /// ({"item":"{item}"}), else Literal ({item}, ON, "Call {item}").
+    static Escape escapeFor(const QString &text);
 };
 
 /// Parses one <action> element. Pure: reads only \a node (file paths are resolved against
