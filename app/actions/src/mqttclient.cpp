@@ -32,7 +32,33 @@ void initLibrary() {
     std::call_once(once, [] { mosquitto_lib_init(); });
 }
 
+/// "OpenSSL Error[0]: error:0A000086:SSL routines::certificate verify failed" -> "certificate
+/// verify failed"; "Error: host name verification failed." -> "host name verification failed".
+QString readableError(QString line) {
+    line = line.trimmed();
+    if (line.startsWith(QLatin1String("OpenSSL Error"))) {
+        const qsizetype cut = line.lastIndexOf(QLatin1Char(':'));
+        if (cut >= 0)
+            line = line.mid(cut + 1);
+    }
+    if (line.startsWith(QLatin1String("Error: ")))
+        line = line.mid(7);
+    if (line.endsWith(QLatin1Char('.')))
+        line.chop(1);
+    return line.trimmed();
+}
+
 } // namespace
+
+QString MqttClient::Link::takeErrors() {
+    std::lock_guard lock(errorsMutex);
+    QStringList unique;
+    for (const QString &e : errors)
+        if (!unique.contains(e))
+            unique.append(e);
+    errors.clear();
+    return unique.join(QStringLiteral(", "));
+}
 
 MqttClient::MqttClient(ActionSettings::Mqtt settings, QObject *parent)
     : QObject(parent), m_settings(std::move(settings)) {
@@ -66,13 +92,17 @@ void MqttClient::networkLoop(std::shared_ptr<Link> link) {
     unsigned delayS = kReconnectMinS;
     while (!link->stop) {
         if (!up) {
+            link->takeErrors(); // reasons of an earlier attempt do not explain this one
             const int rc = first ? mosquitto_connect(link->mosq, link->host.constData(), link->port,
                                                      link->keepaliveS)
                                  : mosquitto_reconnect(link->mosq);
             first = false;
             if (rc != MOSQ_ERR_SUCCESS) {
-                const QString why = rc == MOSQ_ERR_ERRNO ? QString::fromLocal8Bit(strerror(errno))
-                                                         : QString::fromUtf8(mosquitto_strerror(rc));
+                QString why = rc == MOSQ_ERR_ERRNO ? QString::fromLocal8Bit(strerror(errno))
+                                                   : QString::fromUtf8(mosquitto_strerror(rc));
+                if (const QString detail = link->takeErrors(); !detail.isEmpty())
+                    why = rc == MOSQ_ERR_TLS ? QStringLiteral("TLS: %1").arg(detail)
+                                             : QStringLiteral("%1: %2").arg(why, detail);
                 const QPointer<MqttClient> owner = link->owner;
                 QMetaObject::invokeMethod(qApp, [owner, why] {
                     if (MqttClient *c = owner.data())
@@ -91,8 +121,23 @@ void MqttClient::networkLoop(std::shared_ptr<Link> link) {
         }
         // 100 ms: how fast the thread notices a shutdown; publishes are written by
         // mosquitto_publish itself, acknowledgements read here.
-        if (mosquitto_loop(link->mosq, 100, 1) != MOSQ_ERR_SUCCESS) {
+        if (const int rc = mosquitto_loop(link->mosq, 100, 1); rc != MOSQ_ERR_SUCCESS) {
             up = false; // the disconnect callback has told the GUI thread
+            const QString detail = link->takeErrors();
+            if (rc == MOSQ_ERR_TLS && !link->accepted) {
+                // The TLS handshake failed inside the loop (wrong CA, wrong host name): no
+                // disconnect callback comes, and the patient's alert must say why it waits.
+                const QString why = detail.isEmpty()
+                                        ? QString::fromUtf8(mosquitto_strerror(rc))
+                                        : QStringLiteral("TLS: %1").arg(detail);
+                const QPointer<MqttClient> owner = link->owner;
+                QMetaObject::invokeMethod(qApp, [owner, why] {
+                    if (MqttClient *c = owner.data())
+                        c->m_lastError = why;
+                }, Qt::QueuedConnection);
+                log->debug("MQTT broker {}:{}: {}", link->host.toStdString(), link->port,
+                           why.toStdString());
+            }
             if (!link->accepted) {
                 // The broker answered but refused (bad login): back off like a refused TCP
                 // connect instead of hammering it.
@@ -149,6 +194,15 @@ bool MqttClient::start(QString *error) {
             if (MqttClient *c = owner.data())
                 c->onDisconnect(rc);
         }, Qt::QueuedConnection);
+    });
+    mosquitto_log_callback_set(m_mosq, [](mosquitto *, void *obj, int level, const char *text) {
+        if ((level & MOSQ_LOG_ERR) == 0 || !text)
+            return;
+        auto *link = static_cast<Link *>(obj);
+        std::lock_guard lock(link->errorsMutex);
+        // A handful per attempt; bounded so that a chattering library cannot grow it.
+        if (link->errors.size() < 8)
+            link->errors.append(readableError(QString::fromUtf8(text)));
     });
     mosquitto_publish_callback_set(m_mosq, [](mosquitto *, void *obj, int mid) {
         const QPointer<MqttClient> owner = static_cast<Link *>(obj)->owner;

@@ -8,11 +8,13 @@
 #include <QObject>
 #include <QPointer>
 #include <QString>
+#include <QStringList>
 #include <QTimer>
 
 #include <atomic>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 struct mosquitto;
@@ -78,6 +80,13 @@ private:
         std::atomic<bool> stop{false};
         std::atomic<bool> accepted{false}; ///< the broker accepted the last connection
         std::atomic<bool> done{false};
+        /// libmosquitto's error log lines of the current connection attempt ("host name
+        /// verification failed", OpenSSL's reason): libmosquitto returns only "A TLS error
+        /// occurred", the reason is in its log.
+        std::mutex errorsMutex;
+        QStringList errors;
+        /// The reasons collected since the last call, joined for a message; clears them.
+        QString takeErrors();
     };
     /// The network thread: connect (blocking, on this thread only), loop, reconnect.
     static void networkLoop(std::shared_ptr<Link> link);
