@@ -62,16 +62,48 @@ bool KeySwitch::fire(int switchId, CommandType type) {
     return true;
 }
 
+void KeySwitch::selectDown(int switchId) {
+    // After the select: the hold-to-run item it starts is running when this arrives.
+    m_selectsDown.insert(switchId);
+    emit switchHeld();
+}
+
+void KeySwitch::selectUp(int switchId) {
+    if (!m_selectsDown.remove(switchId))
+        return;
+    if (m_selectsDown.isEmpty())
+        emit switchReleased();
+}
+
+void KeySwitch::releaseAll() {
+    if (m_selectsDown.isEmpty())
+        return;
+    m_selectsDown.clear();
+    emit switchReleased();
+}
+
 bool KeySwitch::handleKey(int key, bool autoRepeat) {
-    if (autoRepeat)
-        return false; // a held key is one press, not a stream of them
+    if (autoRepeat) {
+        // A held key is one press, not a stream of them; its repeats only say "still down".
+        if (m_selectsDown.contains(key))
+            emit switchHeld();
+        return false;
+    }
     if (m_params.forwardKeys.contains(key))
         return fire(key, CommandType::MoveForward);
     if (m_params.backwardKeys.contains(key))
         return fire(key, CommandType::MoveBackward);
-    if (m_params.selectKeys.contains(key))
-        return fire(key, CommandType::SelectCurrent);
+    if (m_params.selectKeys.contains(key)) {
+        const bool fired = fire(key, CommandType::SelectCurrent);
+        selectDown(key); // down even when debounced: its release must still be seen
+        return fired;
+    }
     return false;
+}
+
+void KeySwitch::handleKeyRelease(int key, bool autoRepeat) {
+    if (!autoRepeat)
+        selectUp(key);
 }
 
 bool KeySwitch::handleButton(Qt::MouseButton button) {
@@ -79,9 +111,17 @@ bool KeySwitch::handleButton(Qt::MouseButton button) {
         return false;
     if (button == m_params.forwardButton)
         return fire(kButtonBase + static_cast<int>(button), CommandType::MoveForward);
-    if (button == m_params.selectButton)
-        return fire(kButtonBase + static_cast<int>(button), CommandType::SelectCurrent);
+    if (button == m_params.selectButton) {
+        const bool fired = fire(kButtonBase + static_cast<int>(button), CommandType::SelectCurrent);
+        selectDown(kButtonBase + static_cast<int>(button));
+        return fired;
+    }
     return false;
+}
+
+void KeySwitch::handleButtonRelease(Qt::MouseButton button) {
+    if (button != Qt::NoButton)
+        selectUp(kButtonBase + static_cast<int>(button));
 }
 
 bool KeySwitch::eventFilter(QObject *watched, QEvent *event) {
@@ -92,8 +132,16 @@ bool KeySwitch::eventFilter(QObject *watched, QEvent *event) {
     if (event->type() == QEvent::KeyPress) {
         auto *ke = static_cast<QKeyEvent *>(event);
         handleKey(ke->key(), ke->isAutoRepeat());
+    } else if (event->type() == QEvent::KeyRelease) {
+        auto *ke = static_cast<QKeyEvent *>(event);
+        handleKeyRelease(ke->key(), ke->isAutoRepeat());
     } else if (event->type() == QEvent::MouseButtonPress) {
         handleButton(static_cast<QMouseEvent *>(event)->button());
+    } else if (event->type() == QEvent::MouseButtonRelease) {
+        handleButtonRelease(static_cast<QMouseEvent *>(event)->button());
+    } else if (event->type() == QEvent::FocusOut || event->type() == QEvent::WindowDeactivate) {
+        // Another window has the keyboard now; a key held down here will release there.
+        releaseAll();
     }
     return false;
 }

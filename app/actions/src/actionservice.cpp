@@ -2,6 +2,7 @@
 #include "quadrobot/actions/actionservice.h"
 
 #include "quadrobot/core/application.h"
+#include "quadrobot/core/handlermanager.h"
 #include "quadrobot/core/itemselector.h"
 #include "quadrobot/core/objectselector.h"
 #include "quadrobot/core/textinput.h"
@@ -92,6 +93,17 @@ ActionService::ActionService(Application *app, QObject *parent)
         stopHold(QStringLiteral("deadman"));
     });
 
+    if (app && app->handlers()) {
+        // Devices that know when their switch is let go (KeySwitch: key-up, button-up)
+        // declare these signals; connected by signature like HandlerManager's screens.
+        for (IControlHandler *h : app->handlers()->handlers()) {
+            const QMetaObject *mo = h->metaObject();
+            if (mo->indexOfSignal("switchHeld()") >= 0)
+                connect(h, SIGNAL(switchHeld()), this, SLOT(onSwitchHeld()));
+            if (mo->indexOfSignal("switchReleased()") >= 0)
+                connect(h, SIGNAL(switchReleased()), this, SLOT(onSwitchReleased()));
+        }
+    }
     if (!app || !app->navigator())
         return;
     Navigator *nav = app->navigator();
@@ -216,6 +228,29 @@ void ActionService::onItemSelected(Screen *screen, int index, const QString &nam
     }
 }
 
+void ActionService::onSwitchHeld() {
+    if (!m_hold.active)
+        return;
+    m_hold.deadman.start(); // the switch is still down: the device is alive and pressed
+    if (!m_hold.switchHeld) {
+        m_hold.switchHeld = true;
+        // The patient holds a switch: say what stops it.
+        const QString running = QStringLiteral("%1: running - keep selecting").arg(m_hold.context.item);
+        const qsizetype at = m_feedback.lastIndexOf(running);
+        if (at >= 0) {
+            m_feedback[at] = QStringLiteral("%1: running - release to stop").arg(m_hold.context.item);
+            emit feedbackChanged();
+        }
+    }
+}
+
+void ActionService::onSwitchReleased() {
+    // Any release stops: stopping is the safe direction, and a patient who lets go of one
+    // switch while the chair moves means "stop" whatever started it.
+    if (m_hold.active)
+        stopHold(QStringLiteral("released"));
+}
+
 void ActionService::runAll(const QList<Action> &actions, const ActionContext &context) {
     for (const Action &a : actions)
         m_runner.run(a, context);
@@ -232,6 +267,7 @@ void ActionService::startHold(Screen *screen, int index, const ParsedItem &item,
     m_hold.onStop = item.onStop;
     m_hold.context = context;
     m_hold.inFlight.clear();
+    m_hold.switchHeld = false;
     // The first hold action sets the pace; one item drives one device.
     m_hold.repeatTimer.start(item.onSelect.first().repeatMs);
     m_hold.deadman.start(item.onSelect.first().deadmanMs);

@@ -19,6 +19,7 @@
 #include <QTcpServer>
 #include <QTcpSocket>
 #include <QVector3D>
+#include <QWindow>
 
 #include <gtest/gtest.h>
 
@@ -205,6 +206,64 @@ TEST_F(ActionServiceTest, HoldToRunStopsAtOnceWhenThePatientMovesOn) {
     QTest::qWait(150);
     m_app->navigator()->current()->moveForward();
     EXPECT_FALSE(m_service->holding());
+    ASSERT_TRUE(waitFor([&] { return !on("chair/drive").empty() && on("chair/drive").back().payload == "STOP"; }));
+}
+
+// The configured KeySwitch ("keys", Space selects) as the patient uses it: real key events
+// to a window, through the fuser to the screen. Holding Space drives the chair for as long as
+// it is down (the system's auto-repeat keeps the 400 ms dead-man armed), letting go stops it.
+TEST_F(ActionServiceTest, HoldToRunStopsWhenTheSwitchIsReleased) {
+    QWindow window;
+    window.show();
+    ASSERT_TRUE(m_app->navigator()->show("home"));
+    m_app->navigator()->current()->setCurrentIndex(2); // "Forward"
+    QTest::keyPress(&window, Qt::Key_Space);
+    ASSERT_TRUE(m_service->holding());
+    // Held for 1.2 s, three dead-man times: auto-repeat every 30 ms after a 500 ms delay.
+    QTest::qWait(350);
+    QElapsedTimer held;
+    held.start();
+    while (held.elapsed() < 850) {
+        QKeyEvent repeat(QEvent::KeyPress, Qt::Key_Space, Qt::NoModifier, QString(), true);
+        QCoreApplication::sendEvent(&window, &repeat);
+        QTest::qWait(30);
+    }
+    ASSERT_TRUE(m_service->holding()) << "a held switch keeps the chair going past the dead-man";
+    EXPECT_TRUE(m_service->feedback().contains("Forward: running - release to stop"))
+        << m_service->feedback().join('|').toStdString();
+    QElapsedTimer sinceRelease;
+    sinceRelease.start();
+    QTest::keyRelease(&window, Qt::Key_Space);
+    EXPECT_FALSE(m_service->holding()) << "stopped by the release itself, not a timer";
+    ASSERT_TRUE(waitFor([&] { return !on("chair/drive").empty() && on("chair/drive").back().payload == "STOP"; }));
+    const qint64 stopMs = sinceRelease.elapsed();
+    std::printf("release -> STOP at the subscriber: %lld ms\n", static_cast<long long>(stopMs));
+    // The broker round trip on loopback; far below the 400 ms the dead-man would take.
+    EXPECT_LT(stopMs, 200);
+    const auto drive = on("chair/drive");
+    const auto forwards = std::count_if(drive.begin(), drive.end(),
+                                        [](const auto &m) { return m.payload == "FWD"; });
+    EXPECT_GE(forwards, 9) << "1.2 s at one repeat per 100 ms";
+    QTest::qWait(300);
+    EXPECT_EQ(on("chair/drive").back().payload, "STOP") << "no FWD after the release";
+}
+
+// A device lost while its switch is down (unplugged, hung): no auto-repeat and no release
+// ever come. The dead-man timer is the safety net and stops the chair after 400 ms.
+TEST_F(ActionServiceTest, HoldToRunOfALostSwitchStopsByTheDeadman) {
+    QWindow window;
+    window.show();
+    ASSERT_TRUE(m_app->navigator()->show("home"));
+    m_app->navigator()->current()->setCurrentIndex(2);
+    QElapsedTimer since;
+    since.start();
+    QTest::keyPress(&window, Qt::Key_Space);
+    ASSERT_TRUE(m_service->holding());
+    ASSERT_TRUE(waitFor([&] { return !m_service->holding(); }, 2000));
+    const qint64 stoppedMs = since.elapsed();
+    std::printf("lost switch: stopped by the dead-man after %lld ms\n", static_cast<long long>(stoppedMs));
+    EXPECT_GE(stoppedMs, 390);
+    EXPECT_LT(stoppedMs, 700);
     ASSERT_TRUE(waitFor([&] { return !on("chair/drive").empty() && on("chair/drive").back().payload == "STOP"; }));
 }
 

@@ -73,3 +73,57 @@ TEST(KeySwitch, AutoRepeatAndBouncesAreOnePress) {
     EXPECT_TRUE(sw.handleKey(Qt::Key_Space, false));
     EXPECT_EQ(select.size(), 2);
 }
+
+// Hold-to-run needs to know when the patient lets go: select keys and the select button
+// report "held" with the press and each auto-repeat, and "released" with the key-up.
+TEST(KeySwitch, SelectSwitchReportsHeldWhileDownAndReleasedOnKeyUp) {
+    ensureApp();
+    KeySwitch sw(defaults());
+    sw.start();
+    QSignalSpy select(&sw, &IControlHandler::selectCurrent);
+    QSignalSpy held(&sw, &KeySwitch::switchHeld);
+    QSignalSpy released(&sw, &KeySwitch::switchReleased);
+    QWindow window;
+    window.show();
+
+    QTest::keyPress(&window, Qt::Key_Space);
+    EXPECT_EQ(select.size(), 1);
+    EXPECT_EQ(held.size(), 1);
+    // The system's auto-repeat while the key stays down: "still held", no new selection.
+    for (int i = 0; i < 3; ++i) {
+        QKeyEvent repeat(QEvent::KeyPress, Qt::Key_Space, Qt::NoModifier, QString(), true);
+        QCoreApplication::sendEvent(&window, &repeat);
+        QKeyEvent repeatUp(QEvent::KeyRelease, Qt::Key_Space, Qt::NoModifier, QString(), true);
+        QCoreApplication::sendEvent(&window, &repeatUp); // X11 pairs each repeat with an up
+    }
+    EXPECT_EQ(select.size(), 1);
+    EXPECT_EQ(held.size(), 4);
+    EXPECT_EQ(released.size(), 0) << "auto-repeat key-ups are not a release";
+    QTest::keyRelease(&window, Qt::Key_Space);
+    EXPECT_EQ(released.size(), 1);
+
+    // Other keys never report hold or release; the mouse select button does.
+    QTest::keyClick(&window, Qt::Key_Right);
+    EXPECT_EQ(held.size(), 4);
+    EXPECT_EQ(released.size(), 1);
+    QTest::mousePress(&window, Qt::LeftButton);
+    EXPECT_EQ(held.size(), 5);
+    QTest::mouseRelease(&window, Qt::LeftButton);
+    EXPECT_EQ(released.size(), 2);
+
+    // Two select keys down: released only when the last one goes up.
+    QTest::keyPress(&window, Qt::Key_Space);
+    QTest::keyPress(&window, Qt::Key_Return);
+    QTest::keyRelease(&window, Qt::Key_Space);
+    EXPECT_EQ(released.size(), 2);
+    QTest::keyRelease(&window, Qt::Key_Return);
+    EXPECT_EQ(released.size(), 3);
+
+    // The window loses the keyboard while the key is down: its key-up will go elsewhere.
+    QTest::keyPress(&window, Qt::Key_Space);
+    QFocusEvent out(QEvent::FocusOut);
+    QCoreApplication::sendEvent(&window, &out);
+    EXPECT_EQ(released.size(), 4);
+    QTest::keyRelease(&window, Qt::Key_Space);
+    EXPECT_EQ(released.size(), 4) << "already released";
+}

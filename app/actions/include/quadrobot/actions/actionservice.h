@@ -28,8 +28,13 @@ namespace quadrobot::actions {
 /// and logged by the ActionRunner. Nothing here blocks the GUI thread.
 ///
 /// Hold-to-run items (<action hold="true" repeat="250" deadman="1000">) repeat while the
-/// patient keeps selecting the item; the dead-man timer, moving to another item or leaving
-/// the screen stops them and runs the item's <action when="stop"> actions.
+/// patient keeps selecting the item or holds down a switch that reports its release; the
+/// release, the dead-man timer, moving to another item or leaving the screen stops them and
+/// runs the item's <action when="stop"> actions.
+///
+/// A control handler reports its switch by declaring the signals `switchHeld()` (down, and
+/// again while it stays down) and `switchReleased()` (KeySwitch does); they are connected
+/// by signature, so the plugin API is unchanged.
 class ActionService : public QObject {
     Q_OBJECT
     /// Lines shown over the screen, newest last: "Light on: done", "Call nurse: failed - ...".
@@ -57,6 +62,12 @@ public:
 signals:
     void feedbackChanged();
     void holdingChanged();
+
+private slots:
+    /// A switch that reports its release is down: keeps a running hold alive (dead-man).
+    void onSwitchHeld();
+    /// ... and was let go: a running hold stops at once.
+    void onSwitchReleased();
 
 private:
     struct ParsedItem {
@@ -93,6 +104,7 @@ private:
         QList<int> inFlight; ///< run ids not finished yet (a tick never piles runs up)
         QTimer repeatTimer;
         QTimer deadman;
+        bool switchHeld = false; ///< a switch that will report its release keeps it going
     } m_hold;
 };
 
