@@ -24,11 +24,18 @@
     <item name="Call nurse" say="Please come, I need help" next="confirm">
         <!-- The caregiver alert: a chime in the room, a message on this screen, and the alert
              on the bus for the caregiver's phone or the nurse call system (waits up to 60 s
-             for a broker that is restarting). -->
+             for a broker that is restarting). It goes out at once, before the confirmation
+             question: a patient who cannot answer any more is still heard. "No" (selected by
+             mistake) sends a cancellation, "Yes" a confirmation (docs/actions.md). -->
         <action type="sound" file="../sounds/attention.wav"/>
         <action type="message" text="The patient asks for the nurse"/>
         <action type="mqtt" topic="quadrobot/alert" qos="1" timeout="60000"
                 payload='{"alert":"attention","item":"{item}","screen":"{screen}","time":"{time}"}'/>
+        <action type="mqtt" topic="quadrobot/alert" qos="1" timeout="60000" when="cancelled"
+                payload='{"alert":"cancelled","item":"{item}","screen":"{screen}","time":"{time}"}'/>
+        <action type="message" when="cancelled" text="Nurse call cancelled"/>
+        <action type="mqtt" topic="quadrobot/alert" qos="1" timeout="60000" when="confirmed"
+                payload='{"alert":"confirmed","item":"{item}","screen":"{screen}","time":"{time}"}'/>
     </item>
     <!-- The bed motor runs only while the patient keeps selecting (hold-to-run); 0.8 s without
          a select stops it (dead-man), and so does moving to another item. -->

@@ -16,6 +16,7 @@
 #include <QVector3D>
 
 #include <functional>
+#include <utility>
 
 namespace quadrobot::actions {
 namespace {
@@ -108,10 +109,19 @@ ActionService::ActionService(Application *app, QObject *parent)
         return;
     Navigator *nav = app->navigator();
     for (const QString &id : nav->screenIds())
-        attach(nav->screen(id));
+        attach(nav->screen(id), nav);
     connect(nav, &Navigator::currentScreenChanged, this, [this, nav] {
         if (m_hold.active && nav->current() != m_hold.screen.data())
             stopHold(QStringLiteral("left_screen"));
+        // Left for anything but its question (the item's own screen first hands over to
+        // it): no answer will come, and what was sent stands.
+        if (m_confirmation.active && nav->current() &&
+            nav->current()->screenId() != m_confirmation.screen) {
+            log::get("actions")->info("\"{}\": {} left without an answer; what was sent stands",
+                                      m_confirmation.context.item.toStdString(),
+                                      m_confirmation.screen.toStdString());
+            m_confirmation = {};
+        }
     });
 }
 
@@ -135,16 +145,24 @@ ActionService::ParsedItem ActionService::parse(const QList<std::shared_ptr<const
         auto a = parseAction(*node, &errors);
         if (!a)
             continue;
-        if (node->attribute(QStringLiteral("when"), QStringLiteral("select")) ==
-            QLatin1String("stop"))
+        const QString when = node->attribute(QStringLiteral("when"), QStringLiteral("select"));
+        if (when == QLatin1String("stop"))
             p.onStop.append(*a);
+        else if (when == QLatin1String("confirmed"))
+            p.onConfirmed.append(*a);
+        else if (when == QLatin1String("cancelled"))
+            p.onCancelled.append(*a);
         else
             p.onSelect.append(*a);
     }
     for (const auto &node : nodes) {
         const QString when = node->attribute(QStringLiteral("when"), QStringLiteral("select"));
-        if (when != QLatin1String("select") && when != QLatin1String("stop"))
-            errors.append({node->where, QStringLiteral("when=\"%1\": expected select or stop").arg(when)});
+        if (when != QLatin1String("select") && when != QLatin1String("stop") &&
+            when != QLatin1String("confirmed") && when != QLatin1String("cancelled"))
+            errors.append({node->where,
+                           QStringLiteral("when=\"%1\": expected select, stop, confirmed or "
+                                          "cancelled")
+                               .arg(when)});
     }
     if (report) {
         for (const auto &e : errors)
@@ -153,15 +171,26 @@ ActionService::ParsedItem ActionService::parse(const QList<std::shared_ptr<const
     return p;
 }
 
-void ActionService::attach(Screen *screen) {
+void ActionService::attach(Screen *screen, Navigator *nav) {
     if (!screen)
         return;
     if (auto *items = qobject_cast<ItemSelectorScreen *>(screen)) {
         // Report every bad <action> once, at start-up, with its file:line:column.
         std::function<void(const QList<ListItem> &)> check = [&](const QList<ListItem> &list) {
             for (const ListItem &i : list) {
-                parse(i.actions, true);
+                const ParsedItem p = parse(i.actions, true);
                 check(i.children);
+                if (p.onConfirmed.isEmpty() && p.onCancelled.isEmpty())
+                    continue;
+                // confirmed/cancelled need a question to answer: the item's next= screen.
+                if (!qobject_cast<YesNoScreen *>(nav->screen(i.next))) {
+                    const Action &a = p.onConfirmed.isEmpty() ? p.onCancelled.first()
+                                                              : p.onConfirmed.first();
+                    problem({a.where, QStringLiteral("when=\"confirmed\"/\"cancelled\" on \"%1\" "
+                                                     "needs next=\"...\" naming a YesNoSelector "
+                                                     "screen (next=\"%2\")")
+                                          .arg(i.name, i.next)});
+                }
             }
         };
         parse(items->list().actions, true);
@@ -174,8 +203,11 @@ void ActionService::attach(Screen *screen) {
         });
     } else if (auto *yesNo = qobject_cast<YesNoScreen *>(screen)) {
         connect(yesNo, &YesNoScreen::answeredChanged, this, [this, yesNo] {
-            if (yesNo->answered() && m_settings.speech.speakAnswers)
+            if (!yesNo->answered())
+                return;
+            if (m_settings.speech.speakAnswers)
                 m_runner.speak(yesNo->answer(), {yesNo->answer(), yesNo->answer(), yesNo->screenId()});
+            onAnswered(yesNo, yesNo->currentIndex() == 0);
         });
     } else if (auto *keyboard = qobject_cast<TextInputScreen *>(screen)) {
         connect(keyboard, &TextInputScreen::speakRequested, this, [this, keyboard](const QString &text) {
@@ -218,6 +250,16 @@ void ActionService::onItemSelected(Screen *screen, int index, const QString &nam
     if (m_settings.speech.speakItems && !speaks)
         m_runner.speak(context.say, context);
     runAll(now, context);
+    // The select actions have gone out already (a nurse call is never held back by the
+    // question); the answer on the next screen decides what follows them.
+    m_confirmation = {};
+    if (!own.onConfirmed.isEmpty() || !own.onCancelled.isEmpty()) {
+        m_confirmation.active = true;
+        m_confirmation.screen = item.next;
+        m_confirmation.context = context;
+        m_confirmation.onConfirmed = own.onConfirmed;
+        m_confirmation.onCancelled = own.onCancelled;
+    }
     if (!held.isEmpty()) {
         ParsedItem hold;
         hold.onSelect = held;
@@ -226,6 +268,25 @@ void ActionService::onItemSelected(Screen *screen, int index, const QString &nam
     } else if (!own.onStop.isEmpty()) {
         runAll(own.onStop, context);
     }
+}
+
+void ActionService::onAnswered(Screen *yesNo, bool yes) {
+    if (!m_confirmation.active || yesNo->screenId() != m_confirmation.screen)
+        return;
+    const Confirmation c = std::exchange(m_confirmation, {});
+    EventLog::record(QStringLiteral("action_confirmation"),
+                     {{QStringLiteral("item"), c.context.item},
+                      {QStringLiteral("screen"), c.screen},
+                      {QStringLiteral("answer"), yes ? QStringLiteral("confirmed")
+                                                     : QStringLiteral("cancelled")}});
+    log::get("actions")->info("\"{}\" {} on {}", c.context.item.toStdString(),
+                              yes ? "confirmed" : "cancelled", c.screen.toStdString());
+    const QList<Action> &follow = yes ? c.onConfirmed : c.onCancelled;
+    if (!yes && !follow.isEmpty())
+        show(QStringLiteral("%1: cancelled").arg(c.context.item), QStringLiteral("message"));
+    ActionContext context = c.context;
+    context.screen = c.screen;
+    runAll(follow, context);
 }
 
 void ActionService::onSwitchHeld() {

@@ -65,6 +65,12 @@ protected:
     </item>
     <item name="Broken"><action type="lasers" topic="x"/></item>
     <item name="Rooms"><item name="Fan"><action type="mqtt" topic="home/fan/set" payload="ON"/></item></item>
+    <item name="Call nurse" next="confirm">
+        <action type="mqtt" topic="care/alert" qos="1" payload='{"alert":"attention","item":"{item}"}'/>
+        <action type="mqtt" topic="care/alert" qos="1" when="cancelled" payload='{"alert":"cancelled","item":"{item}"}'/>
+        <action type="message" when="cancelled" text="Nurse call cancelled"/>
+        <action type="mqtt" topic="care/alert" qos="1" when="confirmed" payload='{"alert":"confirmed","item":"{item}"}'/>
+    </item>
 </list>)").arg(m_webhook.serverPort()));
         writeFile(dir + "/kb.xml", QStringLiteral(R"(<layout name="test">
     <row><key chars="hi"/><key action="space"/><key action="speak"/></row></layout>)"));
@@ -79,6 +85,7 @@ protected:
     <screens start="home">
         <screen id="home" type="ItemSelector" list="home.xml"/>
         <screen id="yesno" type="YesNoSelector" questions="Are you in pain?"/>
+        <screen id="confirm" type="YesNoSelector" questions="Is that what you want?" next="home"/>
         <screen id="keyboard" type="TextInput" layout="kb.xml" predictions="0"/>
         <screen id="objects" type="ObjectSelector"/>
     </screens>
@@ -262,9 +269,54 @@ TEST_F(ActionServiceTest, HoldToRunOfALostSwitchStopsByTheDeadman) {
     ASSERT_TRUE(waitFor([&] { return !m_service->holding(); }, 2000));
     const qint64 stoppedMs = since.elapsed();
     std::printf("lost switch: stopped by the dead-man after %lld ms\n", static_cast<long long>(stoppedMs));
-    EXPECT_GE(stoppedMs, 390);
+    EXPECT_GE(stoppedMs, 360) << "Qt's coarse timers fire up to 5 % early";
     EXPECT_LT(stoppedMs, 700);
     ASSERT_TRUE(waitFor([&] { return !on("chair/drive").empty() && on("chair/drive").back().payload == "STOP"; }));
+}
+
+// The nurse call goes out the moment it is selected, before the confirmation question: a
+// patient who cannot answer any more is still heard. "No" (selected by mistake) sends a
+// cancellation the caregiver's phone can show; "Yes" confirms it. Through the real screens:
+// the item's next= is the Yes/No screen "confirm".
+TEST_F(ActionServiceTest, NurseCallGoesOutAtOnceAndNoSendsACancellation) {
+    Navigator *nav = m_app->navigator();
+    select("home", 5); // "Call nurse"
+    ASSERT_EQ(nav->current()->screenId(), "confirm") << "the question follows the item";
+    ASSERT_TRUE(waitFor([&] { return on("care/alert").size() == 1; }));
+    EXPECT_EQ(on("care/alert")[0].payload, R"({"alert":"attention","item":"Call nurse"})")
+        << "sent before any answer";
+    QTest::qWait(200);
+    EXPECT_EQ(on("care/alert").size(), 1u) << "nothing more until the patient answers";
+
+    nav->current()->setCurrentIndex(1); // "No"
+    nav->current()->selectCurrent();
+    ASSERT_TRUE(waitFor([&] { return on("care/alert").size() == 2; }));
+    EXPECT_EQ(on("care/alert")[1].payload, R"({"alert":"cancelled","item":"Call nurse"})");
+    EXPECT_TRUE(m_service->feedback().contains("Nurse call cancelled"))
+        << m_service->feedback().join('|').toStdString();
+    QTest::qWait(200);
+    EXPECT_EQ(on("care/alert").size(), 2u) << "no confirmation after a No";
+
+    // Again, answered Yes: the alert is confirmed.
+    nav->current()->selectCurrent(); // leaves the full-screen answer for "home"
+    ASSERT_EQ(nav->current()->screenId(), "home");
+    select("home", 5);
+    ASSERT_TRUE(waitFor([&] { return on("care/alert").size() == 3; }));
+    nav->current()->setCurrentIndex(0); // "Yes"
+    nav->current()->selectCurrent();
+    ASSERT_TRUE(waitFor([&] { return on("care/alert").size() == 4; }));
+    EXPECT_EQ(on("care/alert")[3].payload, R"({"alert":"confirmed","item":"Call nurse"})");
+
+    // No answer at all (the screen is left another way): the alert stands, nothing follows,
+    // and a later answer on that screen does not cancel an old alert.
+    nav->current()->selectCurrent();
+    select("home", 5);
+    ASSERT_TRUE(waitFor([&] { return on("care/alert").size() == 5; }));
+    ASSERT_TRUE(nav->show("home"));
+    select("confirm", 1);
+    QTest::qWait(300);
+    EXPECT_EQ(on("care/alert").size(), 5u);
+    EXPECT_EQ(on("care/alert")[4].payload, R"({"alert":"attention","item":"Call nurse"})");
 }
 
 TEST_F(ActionServiceTest, SelectedObjectIsHandedToTheArmAsJson) {
@@ -324,4 +376,36 @@ TEST_F(ActionServiceTest, YesNoAnswerAndSpeakKeyAreSpoken) {
     EXPECT_EQ(kb->text(), "hi") << "speaking keeps the text";
     const QStringList wavs = QDir(m_dir.path() + "/speech").entryList({"*.wav"}, QDir::Files);
     EXPECT_EQ(wavs.size(), 2);
+}
+
+// A cancellation needs a question to answer: without a Yes/No next= screen it is reported
+// at start-up with its position, and the item's own alert still works.
+TEST(ActionServiceConfirmation, CancelledWithoutAYesNoScreenIsReported) {
+    ensureApp();
+    QTemporaryDir dir;
+    writeFile(dir.filePath("home.xml"), QStringLiteral(R"(<list title="Home">
+    <item name="Call nurse">
+        <action type="message" text="Nurse!"/>
+        <action type="message" when="cancelled" text="Cancelled"/>
+    </item>
+</list>)"));
+    writeFile(dir.filePath("main.xml"), QStringLiteral(R"(<quadrobot version="1">
+    <handlers><handler plugin="KeySwitch" id="keys"/></handlers>
+    <fuser plugin="NaiveFuser"/>
+    <screens start="home"><screen id="home" type="ItemSelector" list="home.xml"/></screens>
+</quadrobot>)"));
+    Application::Options o;
+    o.configPath = dir.filePath("main.xml");
+    o.logDir = dir.filePath("logs");
+    o.pluginDirs = {QStringLiteral(QUADROBOT_PLUGIN_DIR)};
+    Application app(o);
+    QString fatal;
+    ASSERT_TRUE(app.start(&fatal)) << fatal.toStdString();
+    ActionService service(&app);
+    ASSERT_EQ(service.problems().size(), 1) << service.problems().join('\n').toStdString();
+    EXPECT_EQ(service.problems()[0],
+              "home.xml:4:66: when=\"confirmed\"/\"cancelled\" on \"Call nurse\" needs next=\"...\" "
+              "naming a YesNoSelector screen (next=\"\")");
+    app.navigator()->current()->selectCurrent();
+    EXPECT_TRUE(waitFor([&] { return service.feedback().contains("Nurse!"); }));
 }

@@ -16,6 +16,7 @@ class QAbstractItemModel;
 
 namespace quadrobot {
 class Application;
+class Navigator;
 class Screen;
 } // namespace quadrobot
 
@@ -73,14 +74,17 @@ private:
     struct ParsedItem {
         QList<Action> onSelect;
         QList<Action> onStop;
+        QList<Action> onConfirmed; ///< when="confirmed": the Yes of the item's next screen
+        QList<Action> onCancelled; ///< when="cancelled": its No
     };
-    void attach(Screen *screen);
+    void attach(Screen *screen, Navigator *nav);
     void onItemSelected(Screen *screen, int index, const QString &name);
     void onObjectSelected(Screen *screen, int row, const QString &name);
     void runAll(const QList<Action> &actions, const ActionContext &context);
     void startHold(Screen *screen, int index, const ParsedItem &item, const ActionContext &context);
     void stopHold(const QString &reason);
     void onResult(const ActionResult &result);
+    void onAnswered(Screen *yesNo, bool yes);
     void show(const QString &line, const QString &state);
     void problem(const ConfigError &error);
     ParsedItem parse(const QList<std::shared_ptr<const XmlNode>> &nodes, bool report);
@@ -93,6 +97,16 @@ private:
     QString m_feedbackState;
     QTimer m_feedbackTimer;
     QStringList m_problems;
+
+    /// An item whose actions wait for the answer on its Yes/No screen (the nurse call went
+    /// out at once; "No" sends its cancellation, "Yes" its confirmation).
+    struct Confirmation {
+        bool active = false;
+        QString screen; ///< the YesNoSelector's id (the item's next=)
+        ActionContext context;
+        QList<Action> onConfirmed;
+        QList<Action> onCancelled;
+    } m_confirmation;
 
     struct Hold {
         bool active = false;
