@@ -98,9 +98,15 @@ void ObjectPipelineWorker::step() {
                                                     : std::vector<vision::DetectedObject>{};
     if (!r.ok)
         out.error = QString::fromStdString(r.error);
+    if (r.ok && r.table.found)
+        if (auto table = TableFrame::fromPlane(r.table.coefficients))
+            m_table = *table;
     const auto tracked = m_tracker.update(seen);
     for (const auto &o : tracked) {
-        ObjectEntry e{o, {}};
+        ObjectEntry e{o, {}, {}};
+        // The hand-off's table-frame pose (docs/actions.md): the arm works on the table.
+        if (m_table)
+            e.tablePosition = m_table->toTable(o.position);
         // Only objects seen in this frame have pixels in it; coasting ones keep no picture
         // here and the model keeps the last one (see ObjectHandler::onFrame).
         const bool inFrame = std::any_of(seen.begin(), seen.end(),

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "objectlistmodel.h"
+#include "tableframe.h"
 #include "projectorlink.h"
 
 #include "quadrobot/plugin/icontrolhandler.h"
@@ -53,6 +54,9 @@ private:
     std::unique_ptr<vision::RgbdSource> m_source;
     vision::TabletopDetector m_detector;
     vision::ObjectTracker m_tracker;
+    /// The last table plane found: a frame without one (a hand over the table) keeps it, the
+    /// table has not moved.
+    std::optional<TableFrame> m_table;
     std::vector<vision::ObjectModel> m_models; ///< described in begin(), on the worker thread
     int m_periodMs;
     QTimer *m_timer = nullptr;

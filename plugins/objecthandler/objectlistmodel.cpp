@@ -58,6 +58,8 @@ QVariant ObjectListModel::data(const QModelIndex &index, int role) const {
         return QColor(o.colour[0], o.colour[1], o.colour[2]);
     case FitRole:
         return double(o.fitInlierRatio);
+    case TablePoseRole:
+        return e.tablePosition ? QVariant(toQt(*e.tablePosition)) : QVariant();
     default:
         return {};
     }
@@ -67,7 +69,8 @@ QHash<int, QByteArray> ObjectListModel::roleNames() const {
     return {{IdRole, "id"},         {NameRole, "name"},     {ShapeRole, "shape"},
             {ImageRole, "image"},   {PoseRole, "pose"},     {XRole, "x"},
             {YRole, "y"},           {ZRole, "z"},           {SizeRole, "size"},
-            {RadiusRole, "radius"}, {ColourRole, "colour"}, {FitRole, "fit"}};
+            {RadiusRole, "radius"}, {ColourRole, "colour"}, {FitRole, "fit"},
+            {TablePoseRole, "tablePose"}};
 }
 
 int ObjectListModel::rowOf(int id) const {

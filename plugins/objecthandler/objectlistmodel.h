@@ -7,6 +7,7 @@
 #include <QImage>
 #include <QVector3D>
 
+#include <optional>
 #include <vector>
 
 namespace quadrobot::plugins {
@@ -15,6 +16,9 @@ namespace quadrobot::plugins {
 struct ObjectEntry {
     vision::DetectedObject object;
     QImage thumbnail; ///< the object's pixels cut from the colour image (may be null)
+    /// The object's centre in the table frame (TableFrame), m; none while no table plane
+    /// is known.
+    std::optional<Eigen::Vector3f> tablePosition;
 };
 
 /// The current tabletop objects for the ObjectSelector screen (thesis 3.5.14) and the
@@ -25,7 +29,8 @@ struct ObjectEntry {
 /// Roles (QML names): id (int), name (class or shape, QString), shape (QString),
 /// image (data: URL of the thumbnail, or ""), pose (QVector3D, m, camera frame: x right,
 /// y down, z forward), x, y, z (double, m), size (QVector3D, m), radius (double, m),
-/// colour (QColor), fit (double 0..1).
+/// colour (QColor), fit (double 0..1), tablePose (QVector3D, m, table frame - see
+/// TableFrame; an invalid QVariant while no table plane is known).
 class ObjectListModel : public QAbstractListModel {
     Q_OBJECT
     Q_PROPERTY(int count READ rowCount NOTIFY countChanged)
@@ -48,6 +53,7 @@ public:
         RadiusRole,
         ColourRole,
         FitRole,
+        TablePoseRole,
     };
 
     explicit ObjectListModel(QObject *parent = nullptr);

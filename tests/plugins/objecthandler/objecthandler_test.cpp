@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "objecthandler.h"
 #include "objectlistmodel.h"
+#include "tableframe.h"
 
 #include "quadrobot/plugin/eventlog.h"
 #include "quadrobot/vision/rgbd_source.h"
@@ -17,6 +18,10 @@
 #include <QVector3D>
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <tuple>
 
 using namespace quadrobot;
 using namespace quadrobot::plugins;
@@ -230,4 +235,75 @@ TEST_F(ObjectHandlerTest, FramesWithoutATableClearTheListAfterAFewFrames) {
     // Kept through three bad frames (tracker coasting), cleared on the fourth.
     EXPECT_EQ(counts, (std::vector<int>{1, 1, 1, 1, 1, 0}));
     EXPECT_TRUE(handler.lastError().contains("no table")) << handler.lastError().toStdString();
+}
+
+// The table frame of the arm hand-off against the synthetic scene's own table: scene table
+// coordinates (a, b, h) are the frame's (a, b + cos tilt, h) - the origin lies below the
+// camera, cos(tilt) metres nearer than the table centre the optical axis meets.
+TEST(TableFrame, MatchesTheSyntheticTableExactly) {
+    for (const float tilt : {45.0F, 30.0F, 70.0F}) {
+        SyntheticScene s;
+        s.tiltDeg = tilt;
+        const Eigen::Vector3f n = s.up();
+        const Eigen::Vector4f plane(n.x(), n.y(), n.z(), -n.dot(s.centre()));
+        const auto frame = TableFrame::fromPlane(plane);
+        ASSERT_TRUE(frame);
+        const float c = std::cos(tilt * float(M_PI) / 180.0F);
+        for (const auto &[a, b, h] : {std::tuple{0.0F, 0.0F, 0.0F}, std::tuple{-0.3F, 0.1F, 0.06F},
+                                      std::tuple{0.25F, -0.2F, 0.3F}}) {
+            const Eigen::Vector3f t = frame->toTable(s.toCamera(a, b, h));
+            EXPECT_NEAR(t.x(), a, 1e-5) << tilt;
+            EXPECT_NEAR(t.y(), b + c, 1e-5) << tilt;
+            EXPECT_NEAR(t.z(), h, 1e-5) << "height above the table, tilt " << tilt;
+        }
+        // The same plane written the other way round (normal away from the camera).
+        const auto flipped = TableFrame::fromPlane(-plane * 2.0F);
+        ASSERT_TRUE(flipped);
+        EXPECT_TRUE(flipped->axes().isApprox(frame->axes(), 1e-6F));
+        EXPECT_TRUE(flipped->origin().isApprox(frame->origin(), 1e-6F));
+    }
+    // A camera rolled onto its side (its x axis along the normal): x comes from its z axis.
+    const auto rolled = TableFrame::fromPlane({-1.0F, 0.0F, 0.0F, 0.8F});
+    ASSERT_TRUE(rolled);
+    EXPECT_TRUE(rolled->axes().col(2).isApprox(Eigen::Vector3f(-1, 0, 0)));
+    EXPECT_TRUE(rolled->axes().col(0).isApprox(Eigen::Vector3f(0, 0, 1)));
+    EXPECT_NEAR(rolled->toTable({0.8F, 0.0F, 1.0F}).z(), 0.0F, 1e-6);
+    EXPECT_FALSE(TableFrame::fromPlane({0, 0, 0, 1}));
+}
+
+// The whole pipeline on a rendered scene: each object's tablePose is where the scene put it
+// (centre at half its height above the table); a model without a plane has none.
+TEST_F(ObjectHandlerTest, ObjectsCarryTheirTableFramePose) {
+    QTemporaryDir dir;
+    ObjectHandler::Params p;
+    p.source = writeSequence(dir, 1); // can at (-0.3, 0.1) h 0.12; box at (0.3, 0.1) h 0.1
+    p.loop = false;
+    p.periodMs = 0;
+    ObjectHandler handler(p);
+    handler.start();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return handler.model().rowCount() == 2; }, 60000));
+    handler.stop();
+    const float c = std::cos(45.0F * float(M_PI) / 180.0F);
+    const std::map<QString, QVector3D> expected{{"cylinder", {-0.3F, 0.1F + c, 0.06F}},
+                                                {"box", {0.3F, 0.1F + c, 0.05F}}};
+    for (int row = 0; row < 2; ++row) {
+        const QVariantMap o = handler.model().get(row);
+        const QString name = o.value("name").toString();
+        ASSERT_TRUE(expected.count(name)) << name.toStdString();
+        ASSERT_TRUE(o.value("tablePose").isValid()) << name.toStdString();
+        const QVector3D t = o.value("tablePose").value<QVector3D>();
+        const QVector3D want = expected.at(name);
+        std::printf("%s table pose (%.4f, %.4f, %.4f), scene (%.4f, %.4f, %.4f)\n",
+                    qPrintable(name), double(t.x()), double(t.y()), double(t.z()),
+                    double(want.x()), double(want.y()), double(want.z()));
+        // The fits see only the camera-facing side with 1 mm depth noise: 1.5 cm.
+        EXPECT_NEAR(t.x(), want.x(), 0.015) << name.toStdString();
+        EXPECT_NEAR(t.y(), want.y(), 0.015) << name.toStdString();
+        EXPECT_NEAR(t.z(), want.z(), 0.015) << name.toStdString();
+    }
+    ObjectListModel model;
+    model.update({entry(7, vision::ObjectShape::Cylinder, 0.2F)});
+    EXPECT_FALSE(model.data(model.index(0), ObjectListModel::TablePoseRole).isValid())
+        << "no plane known: no table pose";
+    EXPECT_TRUE(model.roleNames().values().contains("tablePose"));
 }
