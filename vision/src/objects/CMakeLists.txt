@@ -1,9 +1,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # vision area "objects": RGB-D sources, tabletop detection (thesis 4.1.2), tracking.
-# Only pcl_pipeline.cpp and pcl_classify.cpp include PCL headers; the public headers use plain
-# structs + Eigen.
+# Only pcl_pipeline.cpp, pcl_classify.cpp and openni2_source.cpp include PCL headers; the public
+# headers use plain structs + Eigen (+ OpenCV for the stereo source).
 target_sources(quadrobot_vision PRIVATE
     rgbd_source.cpp
+    rgbd_source_factory.cpp
+    stereo_rgbd_source.cpp
+    openni2_source.cpp
     object_tracker.cpp
     organised_segmentation.cpp
     pcl_pipeline.cpp
@@ -18,6 +21,18 @@ foreach(dir IN LISTS PCL_INCLUDE_DIRS)
 endforeach()
 set_source_files_properties(pcl_pipeline.cpp pcl_classify.cpp
     TARGET_DIRECTORY quadrobot_vision PROPERTIES COMPILE_OPTIONS "${_objects_pcl_includes}")
+# The OpenNI2 source (Kinect v1 / Xtion) when PCL's io library has the OpenNI2 grabber (Debian
+# 12's does, with libopenni2-dev); otherwise openni2_source.cpp builds a stub that says so.
+find_file(QUADROBOT_PCL_OPENNI2_GRABBER pcl/io/openni2_grabber.h PATHS ${PCL_INCLUDE_DIRS}
+    NO_DEFAULT_PATH)
+if(QUADROBOT_PCL_OPENNI2_GRABBER AND OPENNI2_INCLUDE_DIR)
+    set_source_files_properties(openni2_source.cpp TARGET_DIRECTORY quadrobot_vision PROPERTIES
+        COMPILE_OPTIONS "${_objects_pcl_includes};-isystem${OPENNI2_INCLUDE_DIR}"
+        COMPILE_DEFINITIONS QUADROBOT_HAVE_OPENNI2=1)
+    message(STATUS "vision/objects: OpenNI2 source with ${QUADROBOT_PCL_OPENNI2_GRABBER}")
+else()
+    message(STATUS "vision/objects: no OpenNI2 grabber in PCL; the OpenNI2 source is off")
+endif()
 # The PCL component libraries themselves, not ${PCL_LIBRARIES}: that list also names the
 # VTK Qt 5 GUI targets (PCL's optional io/visualisation deps), and Qt 5 must not be linked
 # into a Qt 6 process. The libraries' own DT_NEEDED entries bring what they need at run time.
