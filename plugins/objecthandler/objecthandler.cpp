@@ -19,6 +19,10 @@ auto logger() { return log::get("plugins.objecthandler"); }
 /// enough that a data: URL per object per frame stays a few kB.
 constexpr int kThumbnailSide = 160;
 
+/// Retry period for a camera missing at start, ms: a USB camera enumerates within 1-2 s of
+/// being plugged in, and probing OpenNI2 more often only costs CPU while nobody plugs.
+constexpr int kReopenIntervalMs = 5000;
+
 QImage thumbnail(const vision::RgbdFrame &frame, const vision::DetectedObject &o) {
     if (!frame.isOrganised() || o.pointIndices.empty())
         return {};
@@ -128,6 +132,8 @@ ObjectHandler::ObjectHandler(Params params, QObject *parent)
     connect(&m_model, &ObjectListModel::currentRowChanged, this,
             &ObjectHandler::highlightCurrentRow);
     m_thread.setObjectName(QStringLiteral("objecthandler"));
+    m_reopen.setSingleShot(true);
+    connect(&m_reopen, &QTimer::timeout, this, &ObjectHandler::openSource);
 }
 
 ObjectHandler::~ObjectHandler() { stop(); }
@@ -136,13 +142,32 @@ void ObjectHandler::start() {
     if (m_worker)
         return;
     m_projector.start();
+    openSource();
+}
+
+void ObjectHandler::openSource() {
+    if (m_worker)
+        return;
     std::string error;
-    auto source = vision::openRgbdSource(m_params.source.toStdString(), m_params.loop, &error);
+    vision::RgbdSourceConfig config = m_params.sourceConfig;
+    config.path = m_params.source.toStdString();
+    config.loop = m_params.loop;
+    auto source = vision::openRgbdSource(config, &error);
     if (!source) {
-        m_lastError = QString::fromStdString(error);
-        logger()->error("{}: {}", instanceId().toStdString(), error);
-        setHealth(DeviceHealth::Unavailable, m_lastError);
-        emit lastErrorChanged(m_lastError);
+        // The app goes on without objects; a camera (OpenNI2, live stereo pair) may be
+        // plugged in later, so it is tried again, and logged again only if the reason changes.
+        const bool camera = config.type == vision::RgbdSourceType::OpenNI2 ||
+                            (config.type == vision::RgbdSourceType::Stereo && config.path.empty());
+        const QString why = QString::fromStdString(error);
+        if (why != m_lastError) {
+            logger()->error("{}: {}{}", instanceId().toStdString(), error,
+                            camera ? "; trying again every 5 s" : "");
+            m_lastError = why;
+            setHealth(DeviceHealth::Unavailable, m_lastError);
+            emit lastErrorChanged(m_lastError);
+        }
+        if (camera)
+            m_reopen.start(kReopenIntervalMs);
         return;
     }
     std::vector<vision::ObjectModel> models;
@@ -174,6 +199,7 @@ void ObjectHandler::start() {
 }
 
 void ObjectHandler::stop() {
+    m_reopen.stop();
     m_projector.stop();
     if (!m_worker)
         return;

@@ -7,6 +7,7 @@
 #include "quadrobot/plugin/icontrolhandler.h"
 #include "quadrobot/vision/object_tracker.h"
 #include "quadrobot/vision/rgbd_source.h"
+#include "quadrobot/vision/rgbd_source_factory.h"
 #include "quadrobot/vision/tabletop_detector.h"
 
 #include <QElapsedTimer>
@@ -73,8 +74,11 @@ class ObjectHandler : public IControlHandler {
     Q_PROPERTY(QString projectorStatus READ projectorStatus NOTIFY projectorStatusChanged)
 public:
     struct Params {
-        QString source;          ///< .pcd file (repeated) or folder of .pcd frames
+        QString source;          ///< .pcd file (repeated) or folder of .pcd frames; stereo pairs
         bool loop = true;        ///< replay a sequence forever
+        /// Which source and its own options (type, stereo calibration and devices, OpenNI2
+        /// device); `source` and `loop` above fill its path and loop.
+        vision::RgbdSourceConfig sourceConfig;
         int periodMs = 100;      ///< wait between frames (10 fps camera rate)
         QString modelFolder;     ///< CAD models (.pcd / .obj); empty: shapes only
         vision::TabletopDetector::Params detector;
@@ -108,6 +112,8 @@ signals:
     void projectorStatusChanged(const QString &status);
 
 private:
+    /// Opens the source and starts the worker; a missing camera is retried (m_reopen).
+    void openSource();
     void onFrame(const ObjectFrame &frame);
     void highlightCurrentRow();
 
@@ -116,6 +122,7 @@ private:
     ProjectorLink m_projector;
     QThread m_thread;
     ObjectPipelineWorker *m_worker = nullptr;
+    QTimer m_reopen; ///< retries a camera that was not there at start (plugged in later)
     QVariantMap m_selected;
     QString m_lastError;
     int m_frames = 0;

@@ -16,9 +16,33 @@ public:
                                    QString *error) override {
         ObjectHandler::Params p;
         p.source = params.value(QStringLiteral("source")).toString();
-        if (p.source.isEmpty()) {
+        const QString type = params.value(QStringLiteral("sourceType"), QStringLiteral("pcd"))
+                                 .toString();
+        const auto parsed = vision::parseRgbdSourceType(type.toStdString());
+        if (!parsed) {
             if (error)
-                *error = QStringLiteral("parameter 'source' (a .pcd file or folder) is empty");
+                *error = QStringLiteral("parameter 'sourceType': '%1' is not pcd, stereo or "
+                                        "openni2").arg(type);
+            return nullptr;
+        }
+        auto &c = p.sourceConfig;
+        c.type = *parsed;
+        c.calibration = params.value(QStringLiteral("stereoCalibration")).toString().toStdString();
+        c.leftDevice = params.value(QStringLiteral("stereoLeftDevice")).toString().toStdString();
+        c.rightDevice = params.value(QStringLiteral("stereoRightDevice")).toString().toStdString();
+        c.numDisparities = params.value(QStringLiteral("stereoDisparities"), 0).toInt();
+        c.maxDepth = params.value(QStringLiteral("stereoMaxDepth"), 5.0).toFloat();
+        c.cyclopsOptions = params.value(QStringLiteral("cyclopsOptions")).toString().toStdString();
+        c.device = params.value(QStringLiteral("openni2Device")).toString().toStdString();
+        const bool liveStereo = c.type == vision::RgbdSourceType::Stereo &&
+                                !c.leftDevice.empty() && !c.rightDevice.empty();
+        if (p.source.isEmpty() && c.type != vision::RgbdSourceType::OpenNI2 && !liveStereo) {
+            if (error)
+                *error = c.type == vision::RgbdSourceType::Pcd
+                             ? QStringLiteral("parameter 'source' (a .pcd file or folder) is "
+                                              "empty")
+                             : QStringLiteral("parameter 'source' (a folder of stereo pairs) "
+                                              "is empty and no stereo camera devices are set");
             return nullptr;
         }
         p.loop = params.value(QStringLiteral("loop"), true).toBool();
