@@ -11,20 +11,32 @@
 //   table grey, foreground in no cluster dark red)
 //   object_eval --scene FILE.pcd [--models DIR]   (unlabelled: lists what was found)
 //   (--models loads every .pcd / .obj of DIR for SHOT classification, e.g. config/models)
+//   object_eval --source stereo --pair DIR [--calibration FILE] [--disparities N]
+//               [--cyclops OPTS] [--source pcd --pcd PATH] [--source openni2 [--device URI]]
+//               [--frames N]
+//   (stream mode: each --source is opened as the ObjectHandler opens it and N frames go
+//   through source + pipeline; one row per source with the source's and each stage's time,
+//   CPU time and frames per second; the machine's load average is printed with them)
 #include "quadrobot/vision/rgbd_source.h"
+#include "quadrobot/vision/rgbd_source_factory.h"
+#include "quadrobot/vision/stereo_rgbd_source.h"
 #include "quadrobot/vision/tabletop_detector.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <ctime>
 #include <cstring>
 #include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 using namespace quadrobot::vision;
 
@@ -108,11 +120,124 @@ void addTimes(StageTimings &a, const StageTimings &b, double w) {
     a.total += w * b.total;
 }
 
+/// "1.53 0.58 0.82" from /proc/loadavg: the 1, 5 and 15 minute load averages.
+std::string loadAverage() {
+    std::ifstream in("/proc/loadavg");
+    double a = 0, b = 0, c = 0;
+    in >> a >> b >> c;
+    char text[64];
+    std::snprintf(text, sizeof text, "%.2f %.2f %.2f", a, b, c);
+    return text;
+}
+
+void dumpScene(const std::filesystem::path &out, const RgbdFrame &frame,
+               const DetectionResult &r);
+
+/// Stream mode: `frames` frames of each source through the pipeline, as the ObjectHandler's
+/// worker runs them (grab, then detect). The first frame of each source is a warm-up (maps,
+/// caches, first file read) and is left out of the means.
+int runStreams(const std::vector<RgbdSourceConfig> &sources, const TabletopDetector::Params &params,
+               int frames, const std::string &dumpDir) {
+    std::printf("load average before: %s (1, 5, 15 min; %u cores)\n", loadAverage().c_str(),
+                std::max(1u, unsigned(sysconf(_SC_NPROCESSORS_ONLN))));
+    std::printf("source  | size    | frames | read  match conv | source ms | conv  plane prism "
+                "clust class shape | pipeline ms | wall ms | cpu ms | fps wall | fps cpu | "
+                "table | objects\n");
+    int failed = 0;
+    for (const auto &config : sources) {
+        std::string error;
+        auto source = openRgbdSource(config, &error);
+        if (!source) {
+            std::fprintf(stderr, "object_eval: %s\n", error.c_str());
+            ++failed;
+            continue;
+        }
+        const auto *stereo = dynamic_cast<const StereoRgbdSource *>(source.get());
+        TabletopDetector detector(params);
+        StageTimings mean;
+        StereoTimings stereoMean;
+        double sourceMs = 0, wallMs = 0, cpuMs = 0, lastStamp = -1;
+        int n = 0, tables = 0, width = 0, height = 0;
+        std::size_t objects = 0;
+        bool increasing = true;
+        for (int k = 0; k <= frames; ++k) {
+            const auto t0 = std::chrono::steady_clock::now();
+            const std::clock_t c0 = std::clock();
+            auto frame = source->grab(&error);
+            const auto t1 = std::chrono::steady_clock::now();
+            if (!frame) {
+                if (error != "end of sequence") {
+                    std::fprintf(stderr, "object_eval: %s\n", error.c_str());
+                    ++failed;
+                }
+                break;
+            }
+            const DetectionResult r = detector.detect(*frame);
+            const auto t2 = std::chrono::steady_clock::now();
+            const std::clock_t c1 = std::clock();
+            increasing = increasing && frame->timestamp > lastStamp;
+            lastStamp = frame->timestamp;
+            width = frame->width;
+            height = frame->height;
+            if (k == 0)
+                continue; // warm-up
+            ++n;
+            addTimes(mean, r.timings, 1.0);
+            if (stereo) {
+                stereoMean.read += stereo->lastTimings().read;
+                stereoMean.match += stereo->lastTimings().match;
+                stereoMean.convert += stereo->lastTimings().convert;
+            }
+            sourceMs += std::chrono::duration<double, std::milli>(t1 - t0).count();
+            wallMs += std::chrono::duration<double, std::milli>(t2 - t0).count();
+            cpuMs += 1000.0 * double(c1 - c0) / CLOCKS_PER_SEC;
+            tables += r.table.found ? 1 : 0;
+            objects = r.objects.size();
+            if (!dumpDir.empty() && k == frames) {
+                std::error_code ec;
+                std::filesystem::create_directories(dumpDir, ec);
+                dumpScene(std::filesystem::path(dumpDir) /
+                              (std::string(config.type == RgbdSourceType::Stereo ? "stereo"
+                                                                                 : "source") +
+                               "_" + std::filesystem::path(frame->origin).parent_path()
+                                         .filename().string() + ".png"),
+                          *frame, r);
+            }
+        }
+        if (n == 0) {
+            std::fprintf(stderr, "object_eval: %s: fewer than 2 frames\n",
+                         source->describe().c_str());
+            ++failed;
+            continue;
+        }
+        const double w = 1.0 / n;
+        const char *name = config.type == RgbdSourceType::Stereo   ? "stereo"
+                           : config.type == RgbdSourceType::OpenNI2 ? "openni2"
+                                                                     : "pcd";
+        char size[32];
+        std::snprintf(size, sizeof size, "%dx%d", width, height);
+        std::printf("%-7s | %-7s | %6d | %5.1f %5.1f %4.1f | %9.1f | %5.1f %5.1f %5.1f %5.1f "
+                    "%5.1f %5.1f | %11.1f | %7.1f | %6.1f | %8.1f | %7.1f | %2d/%-2d | %zu\n",
+                    name, size, n, w * stereoMean.read, w * stereoMean.match,
+                    w * stereoMean.convert, w * sourceMs, w * mean.convert, w * mean.plane,
+                    w * mean.prism, w * mean.cluster, w * mean.classify, w * mean.shapes,
+                    w * mean.total, w * wallMs, w * cpuMs, 1000.0 / (w * wallMs),
+                    1000.0 / (w * cpuMs), tables, n, objects);
+        std::printf("        %s; timestamps %s\n", source->describe().c_str(),
+                    increasing ? "increasing" : "NOT increasing");
+    }
+    std::printf("load average after: %s\n", loadAverage().c_str());
+    return failed ? 1 : 0;
+}
+
 int usage() {
     std::fprintf(stderr, "usage: object_eval --data DIR [--repeat N] [--min-points N] "
                          "[--decimation N] [--tolerance M] [--concave DEG] [--normal-window PX] "
                          "[--crease-offset PX] [--objects] [--dump DIR] [--models DIR]\n"
-                         "       object_eval --scene FILE.pcd [--models DIR]\n");
+                         "       object_eval --scene FILE.pcd [--models DIR]\n"
+                         "       object_eval --source stereo --pair DIR [--calibration FILE] "
+                         "[--disparities N] [--cyclops OPTS] [--source pcd --pcd PATH] "
+                         "[--source openni2 [--device URI]] [--frames N]\n");
     return 2;
 }
 
@@ -158,12 +283,30 @@ void dumpScene(const std::filesystem::path &out, const RgbdFrame &frame,
     for (std::size_t c = 0; c < r.clusters.size(); ++c)
         for (int i : r.clusters[c])
             img.at<cv::Vec3b>(i / w, 2 * w + i % w) = idColour(int(c) + 2);
-    // The table outline, drawn with the Kinect v1 intrinsics (f 525 px, centre 319.5 239.5).
+    // The table outline, drawn with the frame's own intrinsics: u = f x/z + cx (and v) fitted
+    // by least squares to its valid points (Kinect v1: f 525 px, centre 319.5 239.5; the
+    // stereo source: its calibration's).
+    double su = 0, sa = 0, saa = 0, sau = 0, sv = 0, sb = 0, sbb = 0, sbv = 0;
+    int n = 0;
+    for (int i = 0; i < w * h; i += 7) {
+        const RgbdPoint &p = frame.points[std::size_t(i)];
+        if (!p.isValid() || p.z <= 0)
+            continue;
+        const double a = double(p.x / p.z), b = double(p.y / p.z);
+        const double u = i % w, v = i / w;
+        su += u, sa += a, saa += a * a, sau += a * u;
+        sv += v, sb += b, sbb += b * b, sbv += b * v;
+        ++n;
+    }
+    const double fx = n > 2 ? (n * sau - sa * su) / (n * saa - sa * sa) : 525.0;
+    const double cx = n > 2 ? (su - fx * sa) / n : 319.5;
+    const double fy = n > 2 ? (n * sbv - sb * sv) / (n * sbb - sb * sb) : 525.0;
+    const double cy = n > 2 ? (sv - fy * sb) / n : 239.5;
     std::vector<cv::Point> hull;
     for (const auto &p : r.table.hull)
         if (p.z() > 0)
-            hull.emplace_back(2 * w + int(525.0F * p.x() / p.z() + 319.5F),
-                              int(525.0F * p.y() / p.z() + 239.5F));
+            hull.emplace_back(2 * w + int(fx * double(p.x() / p.z()) + cx),
+                              int(fy * double(p.y() / p.z()) + cy));
     if (hull.size() >= 3)
         cv::polylines(img, hull, true, cv::Scalar(255, 255, 255), 1);
     cv::imwrite(out.string(), img);
@@ -179,6 +322,8 @@ int main(int argc, char **argv) {
     std::string dumpDir;
     std::string modelDir;
     TabletopDetector::Params params;
+    std::vector<RgbdSourceConfig> sources; // stream mode, one per --source
+    int frames = 20;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto next = [&]() -> const char * { return i + 1 < argc ? argv[++i] : nullptr; };
@@ -195,6 +340,12 @@ int main(int argc, char **argv) {
             params.planeDecimation = std::atoi(v);
         else if (a == "--tolerance" && (v = next()))
             params.clusterTolerance = float(std::atof(v));
+        else if (a == "--plane-distance" && (v = next()))
+            params.planeDistance = float(std::atof(v));
+        else if (a == "--plane-angle" && (v = next()))
+            params.planeAngleDeg = float(std::atof(v));
+        else if (a == "--plane-points" && (v = next()))
+            params.minPlanePoints = std::atoi(v);
         else if (a == "--concave" && (v = next()))
             params.concaveAngleDeg = float(std::atof(v));
         else if (a == "--normal-window" && (v = next()))
@@ -207,9 +358,33 @@ int main(int argc, char **argv) {
             dumpDir = v;
         else if (a == "--objects")
             listObjects = true;
+        else if (a == "--source" && (v = next())) {
+            const auto type = parseRgbdSourceType(v);
+            if (!type)
+                return usage();
+            sources.emplace_back();
+            sources.back().type = *type;
+        } else if (a == "--frames" && (v = next()))
+            frames = std::max(1, std::atoi(v));
+        else if (!sources.empty() && (a == "--pair" || a == "--pcd") && (v = next()))
+            sources.back().path = v;
+        else if (!sources.empty() && a == "--calibration" && (v = next()))
+            sources.back().calibration = v;
+        else if (!sources.empty() && a == "--left" && (v = next()))
+            sources.back().leftDevice = v;
+        else if (!sources.empty() && a == "--right" && (v = next()))
+            sources.back().rightDevice = v;
+        else if (!sources.empty() && a == "--disparities" && (v = next()))
+            sources.back().numDisparities = std::atoi(v);
+        else if (!sources.empty() && a == "--cyclops" && (v = next()))
+            sources.back().cyclopsOptions = v;
+        else if (!sources.empty() && a == "--device" && (v = next()))
+            sources.back().device = v;
         else
             return usage();
     }
+    if (!sources.empty())
+        return runStreams(sources, params, frames, dumpDir);
     if (data.empty() == scene.empty())
         return usage();
 
