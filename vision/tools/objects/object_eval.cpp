@@ -15,8 +15,9 @@
 //               [--cyclops OPTS] [--source pcd --pcd PATH] [--source openni2 [--device URI]]
 //               [--frames N]
 //   (stream mode: each --source is opened as the ObjectHandler opens it and N frames go
-//   through source + pipeline; one row per source with the source's and each stage's time,
-//   CPU time and frames per second; the machine's load average is printed with them)
+//   through source + pipeline; detector options after a --source apply to it alone, e.g.
+//   --plane-distance 0.03 --min-height 0.03 for stereo; one row per source with the source's
+//   and each stage's time, CPU time and frames per second, and the machine's load average)
 #include "quadrobot/vision/rgbd_source.h"
 #include "quadrobot/vision/rgbd_source_factory.h"
 #include "quadrobot/vision/stereo_rgbd_source.h"
@@ -136,15 +137,18 @@ void dumpScene(const std::filesystem::path &out, const RgbdFrame &frame,
 /// Stream mode: `frames` frames of each source through the pipeline, as the ObjectHandler's
 /// worker runs them (grab, then detect). The first frame of each source is a warm-up (maps,
 /// caches, first file read) and is left out of the means.
-int runStreams(const std::vector<RgbdSourceConfig> &sources, const TabletopDetector::Params &params,
-               int frames, const std::string &dumpDir) {
+int runStreams(const std::vector<RgbdSourceConfig> &sources,
+               const std::vector<TabletopDetector::Params> &sourceParams, int frames,
+               const std::string &dumpDir) {
     std::printf("load average before: %s (1, 5, 15 min; %u cores)\n", loadAverage().c_str(),
                 std::max(1u, unsigned(sysconf(_SC_NPROCESSORS_ONLN))));
     std::printf("source  | size    | frames | read  match conv | source ms | conv  plane prism "
                 "clust class shape | pipeline ms | wall ms | cpu ms | fps wall | fps cpu | "
                 "table | objects\n");
     int failed = 0;
-    for (const auto &config : sources) {
+    for (std::size_t si = 0; si < sources.size(); ++si) {
+        const RgbdSourceConfig &config = sources[si];
+        const TabletopDetector::Params &params = sourceParams[si];
         std::string error;
         auto source = openRgbdSource(config, &error);
         if (!source) {
@@ -237,7 +241,9 @@ int usage() {
                          "       object_eval --scene FILE.pcd [--models DIR]\n"
                          "       object_eval --source stereo --pair DIR [--calibration FILE] "
                          "[--disparities N] [--cyclops OPTS] [--source pcd --pcd PATH] "
-                         "[--source openni2 [--device URI]] [--frames N]\n");
+                         "[--source openni2 [--device URI]] [--frames N]\n"
+                         "       (detector options: --plane-distance M --plane-angle DEG "
+                         "--min-height M --plane-points N, and those above)\n");
     return 2;
 }
 
@@ -323,6 +329,11 @@ int main(int argc, char **argv) {
     std::string modelDir;
     TabletopDetector::Params params;
     std::vector<RgbdSourceConfig> sources; // stream mode, one per --source
+    std::vector<TabletopDetector::Params> sourceParams; // detector options given after it
+    // Detector options apply to all scenes, or in stream mode to the --source they follow.
+    auto P = [&]() -> TabletopDetector::Params & {
+        return sourceParams.empty() ? params : sourceParams.back();
+    };
     int frames = 20;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -335,23 +346,25 @@ int main(int argc, char **argv) {
         else if (a == "--repeat" && (v = next()))
             repeat = std::max(1, std::atoi(v));
         else if (a == "--min-points" && (v = next()))
-            params.minClusterPoints = std::atoi(v);
+            P().minClusterPoints = std::atoi(v);
         else if (a == "--decimation" && (v = next()))
-            params.planeDecimation = std::atoi(v);
+            P().planeDecimation = std::atoi(v);
         else if (a == "--tolerance" && (v = next()))
-            params.clusterTolerance = float(std::atof(v));
+            P().clusterTolerance = float(std::atof(v));
         else if (a == "--plane-distance" && (v = next()))
-            params.planeDistance = float(std::atof(v));
+            P().planeDistance = float(std::atof(v));
         else if (a == "--plane-angle" && (v = next()))
-            params.planeAngleDeg = float(std::atof(v));
+            P().planeAngleDeg = float(std::atof(v));
+        else if (a == "--min-height" && (v = next()))
+            P().minHeight = float(std::atof(v));
         else if (a == "--plane-points" && (v = next()))
-            params.minPlanePoints = std::atoi(v);
+            P().minPlanePoints = std::atoi(v);
         else if (a == "--concave" && (v = next()))
-            params.concaveAngleDeg = float(std::atof(v));
+            P().concaveAngleDeg = float(std::atof(v));
         else if (a == "--normal-window" && (v = next()))
-            params.normalWindow = std::atoi(v);
+            P().normalWindow = std::atoi(v);
         else if (a == "--crease-offset" && (v = next()))
-            params.creaseOffset = std::atoi(v);
+            P().creaseOffset = std::atoi(v);
         else if (a == "--models" && (v = next()))
             modelDir = v;
         else if (a == "--dump" && (v = next()))
@@ -364,6 +377,7 @@ int main(int argc, char **argv) {
                 return usage();
             sources.emplace_back();
             sources.back().type = *type;
+            sourceParams.push_back(params);
         } else if (a == "--frames" && (v = next()))
             frames = std::max(1, std::atoi(v));
         else if (!sources.empty() && (a == "--pair" || a == "--pcd") && (v = next()))
@@ -384,7 +398,7 @@ int main(int argc, char **argv) {
             return usage();
     }
     if (!sources.empty())
-        return runStreams(sources, params, frames, dumpDir);
+        return runStreams(sources, sourceParams, frames, dumpDir);
     if (data.empty() == scene.empty())
         return usage();
 
