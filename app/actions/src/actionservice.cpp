@@ -286,7 +286,9 @@ void ActionService::onAnswered(Screen *yesNo, bool yes) {
         show(QStringLiteral("%1: cancelled").arg(c.context.item), QStringLiteral("message"));
     ActionContext context = c.context;
     context.screen = c.screen;
-    runAll(follow, context);
+    for (const Action &a : follow)
+        m_followUps.insert(m_runner.run(a, context),
+                           yes ? QStringLiteral("confirmation") : QStringLiteral("cancellation"));
 }
 
 void ActionService::onSwitchHeld() {
@@ -419,9 +421,13 @@ void ActionService::onObjectSelected(Screen *screen, int row, const QString &nam
 
 void ActionService::onResult(const ActionResult &result) {
     m_hold.inFlight.removeAll(result.id);
+    const QString followUp = m_followUps.take(result.id);
     if (result.type == Action::Type::Message && result.status == ActionResult::Status::Ok)
         return; // the message itself is on screen already
-    const QString label = result.item.isEmpty() ? Action::typeName(result.type) : result.item;
+    QString label = result.item.isEmpty() ? Action::typeName(result.type) : result.item;
+    // "Call nurse cancellation: sent", not a second "Call nurse: sent" that reads as a new call.
+    if (!followUp.isEmpty())
+        label += QLatin1Char(' ') + followUp;
     switch (result.status) {
     case ActionResult::Status::Ok:
         if (m_hold.active && result.item == m_hold.context.item)

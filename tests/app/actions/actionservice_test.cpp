@@ -294,6 +294,9 @@ TEST_F(ActionServiceTest, NurseCallGoesOutAtOnceAndNoSendsACancellation) {
     EXPECT_EQ(on("care/alert")[1].payload, R"({"alert":"cancelled","item":"Call nurse"})");
     EXPECT_TRUE(m_service->feedback().contains("Nurse call cancelled"))
         << m_service->feedback().join('|').toStdString();
+    ASSERT_TRUE(waitFor([&] {
+        return m_service->feedback().contains("\u2714 Call nurse cancellation: sent");
+    })) << m_service->feedback().join('|').toStdString();
     QTest::qWait(200);
     EXPECT_EQ(on("care/alert").size(), 2u) << "no confirmation after a No";
 

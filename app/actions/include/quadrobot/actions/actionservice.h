@@ -4,6 +4,7 @@
 #include "quadrobot/actions/action.h"
 #include "quadrobot/actions/actionrunner.h"
 
+#include <QHash>
 #include <QJsonObject>
 #include <QObject>
 #include <QPointer>
@@ -107,6 +108,9 @@ private:
         QList<Action> onConfirmed;
         QList<Action> onCancelled;
     } m_confirmation;
+    /// Run ids of confirmation / cancellation follow-ups -> "confirmation" / "cancellation",
+    /// so that their results read as such on the screen.
+    QHash<int, QString> m_followUps;
 
     struct Hold {
         bool active = false;
