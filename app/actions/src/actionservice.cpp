@@ -281,9 +281,9 @@ void ActionService::onAnswered(Screen *yesNo, bool yes) {
                                                      : QStringLiteral("cancelled")}});
     log::get("actions")->info("\"{}\" {} on {}", c.context.item.toStdString(),
                               yes ? "confirmed" : "cancelled", c.screen.toStdString());
+    // What the patient sees is the list's own follow-up: its message ("Nurse call
+    // cancelled") and the results, which read "Call nurse cancellation: sent".
     const QList<Action> &follow = yes ? c.onConfirmed : c.onCancelled;
-    if (!yes && !follow.isEmpty())
-        show(QStringLiteral("%1: cancelled").arg(c.context.item), QStringLiteral("message"));
     ActionContext context = c.context;
     context.screen = c.screen;
     for (const Action &a : follow)
