@@ -6,6 +6,9 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -78,6 +81,9 @@ TEST(ProcamCalibration, DotsMethodRecoversSimulatedCameraAndProjector) {
     expectIntrinsicsWithin(c.camera, truth.camera, 0.01, "camera");
     expectIntrinsicsWithin(c.projector, truth.projector, 0.01, "projector");
     EXPECT_LE(c.cameraRms, 0.5);
+    // 9 views spread over both images pin the principal points down (no tool warning).
+    EXPECT_FALSE(principalPointUncertain(c.camera, c.cameraStd)) << c.cameraStd;
+    EXPECT_FALSE(principalPointUncertain(c.projector, c.projectorStd)) << c.projectorStd;
     EXPECT_LE(c.projectorRms, 1.0);
     EXPECT_LE(c.stereoRms, 1.0);
     // Extrinsics: translation within 2 % of the 121 mm baseline, rotation within 0.3 deg.
@@ -87,11 +93,13 @@ TEST(ProcamCalibration, DotsMethodRecoversSimulatedCameraAndProjector) {
     EXPECT_LT(cv::norm(dr) * 180 / CV_PI, 0.3);
     std::printf("[ synthetic dots ] camera f %.1f %.1f c %.1f %.1f (true 1050 1046 485 362) "
                 "projector f %.1f %.1f c %.1f %.1f (true 1800 1790 520 700) rms cam %.3f "
-                "proj %.3f stereo %.3f px, T %.1f %.1f %.1f mm\n",
+                "proj %.3f stereo %.3f px, T %.1f %.1f %.1f mm, sigma c camera %.2f %.2f "
+                "projector %.2f %.2f px\n",
                 c.camera.K(0, 0), c.camera.K(1, 1), c.camera.K(0, 2), c.camera.K(1, 2),
                 c.projector.K(0, 0), c.projector.K(1, 1), c.projector.K(0, 2),
                 c.projector.K(1, 2), c.cameraRms, c.projectorRms, c.stereoRms, c.T_cp[0],
-                c.T_cp[1], c.T_cp[2]);
+                c.T_cp[1], c.T_cp[2], c.cameraStd[2], c.cameraStd[3], c.projectorStd[2],
+                c.projectorStd[3]);
 }
 
 TEST(ProcamCalibration, TooFewViewsSaysHowMany) {
@@ -147,6 +155,7 @@ TEST(ProcamCalibrationFile, RoundTripsEveryValue) {
     c.projectorViewErrors = {0.4, 0.45};
     c.method = "dots";
     c.views = 2;
+    c.projectorStd = {3.5, 3.25, 1.5, 40.25};
     const fs::path file = tempDir("io") / "calibration.yml";
     std::string error;
     ASSERT_TRUE(saveCalibration(file.string(), c, &error)) << error;
@@ -160,6 +169,7 @@ TEST(ProcamCalibrationFile, RoundTripsEveryValue) {
     EXPECT_DOUBLE_EQ(back.projectorRms, 0.43);
     EXPECT_EQ(back.projectorViewErrors.size(), 2u);
     EXPECT_EQ(back.method, "dots");
+    EXPECT_DOUBLE_EQ(back.projectorStd[3], 40.25);
     fs::remove_all(file.parent_path());
 }
 
@@ -181,56 +191,149 @@ TEST(ProcamCalibrationFile, MissingAndBrokenFilesNameTheProblem) {
 // with the README's parameters (1024x768, step 1) f comes out at 0.50x the reference's while
 // T_cp agrees within 2 %, i.e. the same geometry in pixels twice as small. The reference tool's
 // own option for that is a 2048x1536 projector with graycode_step 2, used here.
-TEST(ProcamGrayCode, RealCapturesMatchTheReferenceProjector) {
-    if (!fs::exists(kGrayCode / "calibration_result.xml"))
-        GTEST_SKIP() << "no Gray-code captures in " << kGrayCode;
+namespace {
+
+struct GrayCodeReal {
     std::vector<GrayCodeCapture> captures;
-    for (const auto &entry : fs::directory_iterator(kGrayCode)) {
-        if (entry.path().filename().string().rfind("capture_", 0) != 0)
-            continue;
-        GrayCodeCapture c;
-        std::string error;
-        ASSERT_TRUE(loadGrayCodeCapture(entry.path().string(), &c, &error)) << error;
-        captures.push_back(std::move(c));
+    GrayCodeParams params;
+    cv::Mat refProj, refProjDist, refCam, refT, refR;
+    double refRms = 0;
+};
+
+bool loadGrayCodeReal(GrayCodeReal *g, std::string *why) {
+    if (!fs::exists(kGrayCode / "calibration_result.xml")) {
+        *why = "no Gray-code captures in " + kGrayCode.string();
+        return false;
     }
-    ASSERT_GE(captures.size(), 3u);
-    GrayCodeParams params; // the reference's README: 9x7 corners, 75 mm, thresholds 40 / 5
-    params.projector = {2048, 1536};
-    params.step = 2;
+    std::vector<fs::path> dirs;
+    for (const auto &entry : fs::directory_iterator(kGrayCode))
+        if (entry.path().filename().string().rfind("capture_", 0) == 0)
+            dirs.push_back(entry.path());
+    std::sort(dirs.begin(), dirs.end());
+    for (const fs::path &d : dirs) {
+        GrayCodeCapture c;
+        EXPECT_TRUE(loadGrayCodeCapture(d.string(), &c, why)) << *why;
+        g->captures.push_back(std::move(c));
+    }
+    g->params.projector = {2048, 1536}; // the README's 9x7 corners, 75 mm, thresholds 40 / 5
+    g->params.step = 2;
+    cv::FileStorage ref((kGrayCode / "calibration_result.xml").string(), cv::FileStorage::READ);
+    ref["proj_int"] >> g->refProj;
+    ref["proj_dist"] >> g->refProjDist;
+    ref["cam_int"] >> g->refCam;
+    ref["translation"] >> g->refT;
+    ref["roration"] >> g->refR; // sic, the reference file's spelling
+    ref["rms"] >> g->refRms;
+    return true;
+}
+
+// Tilt about the x axis of R_cp, degrees (where the projector's principal-point row trades).
+double tiltDeg(const cv::Mat &r) { return std::asin(r.at<double>(1, 2)) * 180.0 / CV_PI; }
+
+} // namespace
+
+TEST(ProcamGrayCode, RealCapturesMatchTheReferenceProjector) {
+    GrayCodeReal g;
+    std::string why;
+    if (!loadGrayCodeReal(&g, &why))
+        GTEST_SKIP() << why;
+    ASSERT_GE(g.captures.size(), 3u);
     ProcamCalibration c;
     std::string error;
     std::vector<std::string> skipped;
-    ASSERT_TRUE(calibrateGrayCode(captures, params, &c, &error, &skipped)) << error;
+    ASSERT_TRUE(calibrateGrayCode(g.captures, g.params, &c, &error, &skipped)) << error;
     EXPECT_TRUE(skipped.empty()) << skipped.front();
-    EXPECT_EQ(c.views, static_cast<int>(captures.size()));
-
-    cv::FileStorage ref((kGrayCode / "calibration_result.xml").string(), cv::FileStorage::READ);
-    cv::Mat refProj, refCam, refT;
-    double refRms = 0;
-    ref["proj_int"] >> refProj;
-    ref["cam_int"] >> refCam;
-    ref["translation"] >> refT;
-    ref["rms"] >> refRms;
-    // Focal lengths and cy within 5 %. cx is not (25 % off, see docs/procam.md): with 3
-    // poses it trades off against the tangential distortion p2, which the reference itself
-    // puts at an unusual -0.021.
-    EXPECT_LT(rel(c.projector.K(0, 0), refProj.at<double>(0, 0)), 0.05);
-    EXPECT_LT(rel(c.projector.K(1, 1), refProj.at<double>(1, 1)), 0.05);
-    EXPECT_LT(rel(c.projector.K(1, 2), refProj.at<double>(1, 2)), 0.05);
-    EXPECT_LT(rel(c.camera.K(0, 0), refCam.at<double>(0, 0)), 0.05);
-    EXPECT_LT(rel(c.camera.K(1, 1), refCam.at<double>(1, 1)), 0.05);
-    const cv::Vec3d tRef(refT.at<double>(0), refT.at<double>(1), refT.at<double>(2));
-    EXPECT_LT(cv::norm(c.T_cp - tRef), 0.05 * cv::norm(tRef)) << cv::Mat(c.T_cp);
-    EXPECT_LT(c.stereoRms, refRms * 1.5);
-    std::printf("[ graycode real ] projector f %.1f %.1f c %.1f %.1f (reference %.1f %.1f %.1f "
-                "%.1f); camera f %.1f %.1f c %.1f %.1f (reference %.1f %.1f %.1f %.1f); T_cp "
-                "%.1f %.1f %.1f mm (reference %.1f %.1f %.1f); rms camera %.3f projector %.3f "
-                "stereo %.3f px (reference stereo %.3f)\n",
+    EXPECT_EQ(c.views, static_cast<int>(g.captures.size()));
+    // Focal lengths within 5 %; the principal point is not (docs/procam.md): 3 poses leave it
+    // in a valley with the projector's tilt, and the tool says so (sigma > 2 % of the image).
+    EXPECT_LT(rel(c.projector.K(0, 0), g.refProj.at<double>(0, 0)), 0.05);
+    EXPECT_LT(rel(c.projector.K(1, 1), g.refProj.at<double>(1, 1)), 0.05);
+    EXPECT_LT(rel(c.camera.K(0, 0), g.refCam.at<double>(0, 0)), 0.05);
+    EXPECT_LT(rel(c.camera.K(1, 1), g.refCam.at<double>(1, 1)), 0.05);
+    EXPECT_TRUE(principalPointUncertain(c.projector, c.projectorStd)) << c.projectorStd;
+    EXPECT_LT(c.stereoRms, g.refRms);
+    const cv::Vec3d tRef(g.refT.at<double>(0), g.refT.at<double>(1), g.refT.at<double>(2));
+    std::printf("[ graycode real ] projector f %.1f %.1f c %.1f %.1f (sigma c %.1f %.1f; "
+                "reference %.1f %.1f %.1f %.1f); camera f %.1f %.1f c %.1f %.1f (reference "
+                "%.1f %.1f %.1f %.1f); T_cp %.1f %.1f %.1f mm (reference %.1f %.1f %.1f); rms "
+                "camera %.3f projector %.3f stereo %.3f px (reference stereo %.3f)\n",
                 c.projector.K(0, 0), c.projector.K(1, 1), c.projector.K(0, 2),
-                c.projector.K(1, 2), refProj.at<double>(0, 0), refProj.at<double>(1, 1),
-                refProj.at<double>(0, 2), refProj.at<double>(1, 2), c.camera.K(0, 0),
-                c.camera.K(1, 1), c.camera.K(0, 2), c.camera.K(1, 2), refCam.at<double>(0, 0),
-                refCam.at<double>(1, 1), refCam.at<double>(0, 2), refCam.at<double>(1, 2),
+                c.projector.K(1, 2), c.projectorStd[2], c.projectorStd[3],
+                g.refProj.at<double>(0, 0), g.refProj.at<double>(1, 1),
+                g.refProj.at<double>(0, 2), g.refProj.at<double>(1, 2), c.camera.K(0, 0),
+                c.camera.K(1, 1), c.camera.K(0, 2), c.camera.K(1, 2), g.refCam.at<double>(0, 0),
+                g.refCam.at<double>(1, 1), g.refCam.at<double>(0, 2), g.refCam.at<double>(1, 2),
                 c.T_cp[0], c.T_cp[1], c.T_cp[2], tRef[0], tRef[1], tRef[2], c.cameraRms,
-                c.projectorRms, c.stereoRms, refRms);
+                c.projectorRms, c.stereoRms, g.refRms);
+}
+
+// Why cx (and cy) differ from the reference, shown on the data rather than tuned away:
+//  1. the reference tool passes the projector's (height, width) as OpenCV's image size, so its
+//     principal point starts at (767.5, 1023.5) instead of (1023.5, 767.5), and OpenCV's
+//     default 30 iterations stop before the minimum: the answer depends on where it started;
+//  2. iterated to convergence, both starts meet; but the minimum lies in a flat valley: with
+//     the principal point held at the reference's, the same 3 poses give the reference's focal
+//     lengths, T_cp and tilt, at an RMS only ~0.1 px higher.
+TEST(ProcamGrayCode, ThreePosesLeaveThePrincipalPointInAValleyWithTheTilt) {
+    GrayCodeReal g;
+    std::string why;
+    if (!loadGrayCodeReal(&g, &why))
+        GTEST_SKIP() << why;
+    std::vector<ProcamView> views;
+    std::vector<std::vector<cv::Point3f>> obj;
+    std::vector<std::vector<cv::Point2f>> proj, cam;
+    for (const GrayCodeCapture &capture : g.captures) {
+        ProcamView v;
+        ASSERT_TRUE(grayCodeView(capture, g.params, &v, &why)) << why;
+        obj.push_back(v.projObject);
+        proj.push_back(v.projImage);
+        cam.push_back(v.projCamera);
+        views.push_back(std::move(v));
+    }
+    auto solve = [&](cv::Size start, cv::TermCriteria until, double *rms) {
+        cv::Mat k, d;
+        std::vector<cv::Mat> r, t;
+        *rms = cv::calibrateCamera(obj, proj, start, k, d, r, t, 0, until);
+        return cv::Point2d(k.at<double>(0, 2), k.at<double>(1, 2));
+    };
+    const cv::TermCriteria opencvDefault(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 30,
+                                         DBL_EPSILON);
+    const cv::TermCriteria converged(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 1000,
+                                     1e-12);
+    double rmsOurs30 = 0, rmsRef30 = 0, rmsOurs = 0, rmsRef = 0;
+    const cv::Point2d ours30 = solve({2048, 1536}, opencvDefault, &rmsOurs30);
+    const cv::Point2d ref30 = solve({1536, 2048}, opencvDefault, &rmsRef30);
+    const cv::Point2d oursC = solve({2048, 1536}, converged, &rmsOurs);
+    const cv::Point2d refC = solve({1536, 2048}, converged, &rmsRef);
+    EXPECT_GT(ours30.x - ref30.x, 50) << "30 iterations: the start decides cx";
+    EXPECT_LT(cv::norm(oursC - refC), 1.0) << "converged: both starts meet";
+    EXPECT_LT(rmsOurs, std::min(rmsOurs30, rmsRef30) - 0.05);
+
+    // The valley: principal point held at the reference's, everything else solved.
+    cv::Mat k = g.refProj.clone(), d = cv::Mat::zeros(1, 5, CV_64F);
+    std::vector<cv::Mat> r, t;
+    const double rmsAtRef = cv::calibrateCamera(
+        obj, proj, {2048, 1536}, k, d, r, t,
+        cv::CALIB_USE_INTRINSIC_GUESS | cv::CALIB_FIX_PRINCIPAL_POINT, converged);
+    ProcamCalibration c;
+    ASSERT_TRUE(calibrateViews(views, g.captures.front().images.front().size(), {2048, 1536},
+                               &c, &why))
+        << why;
+    cv::Mat kc(c.camera.K), dc(1, 5, CV_64F, c.camera.D.val), rcp, tcp, e, f;
+    const double stereoAtRef = cv::stereoCalibrate(obj, cam, proj, kc, dc, k, d, {1280, 1024},
+                                                   rcp, tcp, e, f, cv::CALIB_FIX_INTRINSIC,
+                                                   converged);
+    EXPECT_LT(rel(k.at<double>(0, 0), g.refProj.at<double>(0, 0)), 0.02);
+    EXPECT_LT(rel(k.at<double>(1, 1), g.refProj.at<double>(1, 1)), 0.02);
+    EXPECT_LT(cv::norm(tcp, g.refT), 0.05 * cv::norm(g.refT)) << tcp;
+    EXPECT_LT(std::abs(tiltDeg(rcp) - tiltDeg(g.refR)), 0.5);
+    EXPECT_LT(rmsAtRef - rmsOurs, 0.15) << "the valley is flat to a tenth of a pixel";
+    std::printf("[ graycode valley ] 30 iterations: c (%.1f %.1f) rms %.3f from (1023.5 767.5), "
+                "(%.1f %.1f) rms %.3f from the reference's (767.5 1023.5); converged (%.1f "
+                "%.1f) rms %.3f; c held at the reference's: f %.1f %.1f rms %.3f, stereo %.3f, "
+                "T_cp %.1f %.1f %.1f, tilt %.2f deg (reference %.2f)\n",
+                ours30.x, ours30.y, rmsOurs30, ref30.x, ref30.y, rmsRef30, oursC.x, oursC.y,
+                rmsOurs, k.at<double>(0, 0), k.at<double>(1, 1), rmsAtRef, stereoAtRef,
+                tcp.at<double>(0), tcp.at<double>(1), tcp.at<double>(2), tiltDeg(rcp),
+                tiltDeg(g.refR));
 }

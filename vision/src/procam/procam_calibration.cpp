@@ -54,6 +54,22 @@ double pooledRms(const std::vector<double> &perView, const std::vector<size_t> &
     return n ? std::sqrt(sum / static_cast<double>(n)) : 0;
 }
 
+// Levenberg-Marquardt stopping rule for every solve. OpenCV's default (30 iterations) stops
+// before the minimum when the principal point is weakly determined: on the 3 real Gray-code
+// poses the projector's c moved from (922, 1341) to (932, 1661) px, RMS 0.566 -> 0.471 px, by
+// iterating on, and the 30-iteration answer depended on the starting point (docs/procam.md).
+// 1000 iterations: the real poses converge in < 200; 1e-12: relative parameter change at which
+// nothing visible moves (1e-12 of a 4000 px focal length).
+const cv::TermCriteria kSolveCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 1000,
+                                      1e-12);
+
+cv::Vec4d focalAndCentre(const cv::Mat &stdIntrinsics) {
+    cv::Vec4d s = cv::Vec4d::all(0);
+    for (int i = 0; i < 4 && i < static_cast<int>(stdIntrinsics.total()); ++i)
+        s[i] = stdIntrinsics.at<double>(i);
+    return s;
+}
+
 } // namespace
 
 std::vector<cv::Point2f> PinholeModel::project(const std::vector<cv::Point3f> &points) const {
@@ -67,6 +83,14 @@ std::vector<cv::Point2f> PinholeModel::project(const std::vector<cv::Point3f> &p
 cv::Point3d ProcamCalibration::toProjector(const cv::Point3d &p) const {
     const cv::Vec3d v = R_cp * cv::Vec3d(p.x, p.y, p.z) + T_cp;
     return {v[0], v[1], v[2]};
+}
+
+bool principalPointUncertain(const PinholeModel &model, const cv::Vec4d &sigma) {
+    // 2 %: well-spread views give far less (9 synthetic views: 0.14 % camera, 0.07 %
+    // projector); the 3 real Gray-code poses give 1.6 % / 2.4 % and a principal point that
+    // follows the solver's start by ~100 px. The line sits between the two.
+    constexpr double kShare = 0.02;
+    return sigma[2] > kShare * model.size.width || sigma[3] > kShare * model.size.height;
 }
 
 // ---- file ----
@@ -88,6 +112,8 @@ bool saveCalibration(const std::string &path, const ProcamCalibration &c, std::s
            << "stereo_rms_px" << c.stereoRms;
         fs << "camera_view_rms_px" << c.cameraViewErrors << "projector_view_rms_px"
            << c.projectorViewErrors;
+        fs << "camera_intrinsics_std_px" << c.cameraStd << "projector_intrinsics_std_px"
+           << c.projectorStd;
         fs.release();
     } catch (const cv::Exception &e) {
         setError(error, path + ": " + e.what());
@@ -148,6 +174,11 @@ bool loadCalibration(const std::string &path, ProcamCalibration *c, std::string 
         fs["stereo_rms_px"] >> out.stereoRms;
         fs["camera_view_rms_px"] >> out.cameraViewErrors;
         fs["projector_view_rms_px"] >> out.projectorViewErrors;
+        // Optional (files of the first version lack them): zeros = not known.
+        if (!fs["camera_intrinsics_std_px"].empty())
+            fs["camera_intrinsics_std_px"] >> out.cameraStd;
+        if (!fs["projector_intrinsics_std_px"].empty())
+            fs["projector_intrinsics_std_px"] >> out.projectorStd;
         *c = out;
     } catch (const cv::Exception &e) {
         setError(error, path + ": " + e.what());
@@ -183,9 +214,13 @@ bool calibrateViews(const std::vector<ProcamView> &views, cv::Size cameraSize,
         cv::Mat kc, dc, kp, dp, stdIn, stdEx, camErr, projErr;
         std::vector<cv::Mat> camR, camT, rv, tv;
         // Zhang 2000 (thesis step 3): 5 distortion terms as eq. 4.4.
-        cv::calibrateCamera(camObj, camImg, cameraSize, kc, dc, camR, camT, stdIn, stdEx, camErr);
+        cv::calibrateCamera(camObj, camImg, cameraSize, kc, dc, camR, camT, stdIn, stdEx, camErr,
+                            0, kSolveCriteria);
+        c.cameraStd = focalAndCentre(stdIn);
         // The projector as an inverse camera (thesis 4.1.1): same model, its pixels as "image".
-        cv::calibrateCamera(projObj, projImg, projectorSize, kp, dp, rv, tv, stdIn, stdEx, projErr);
+        cv::calibrateCamera(projObj, projImg, projectorSize, kp, dp, rv, tv, stdIn, stdEx, projErr,
+                            0, kSolveCriteria);
+        c.projectorStd = focalAndCentre(stdIn);
         c.projectorViewErrors.assign(projErr.begin<double>(), projErr.end<double>());
         c.projectorRms = pooledRms(c.projectorViewErrors, projCounts);
         if (projectorFromCameraPoses) {
@@ -214,7 +249,8 @@ bool calibrateViews(const std::vector<ProcamView> &views, cv::Size cameraSize,
             cv::calibrateCamera(std::vector<std::vector<cv::Point3f>>{rig},
                                 std::vector<std::vector<cv::Point2f>>{rigPixels}, projectorSize,
                                 kp, dp, rr, rt, stdIn, stdEx, rigErr,
-                                cv::CALIB_USE_INTRINSIC_GUESS);
+                                cv::CALIB_USE_INTRINSIC_GUESS, kSolveCriteria);
+            c.projectorStd = focalAndCentre(stdIn);
             // Per view errors of the refined projector, from the rig's residuals.
             std::vector<cv::Point2f> back;
             cv::projectPoints(rig, rr[0], rt[0], kp, dp, back);
@@ -235,7 +271,7 @@ bool calibrateViews(const std::vector<ProcamView> &views, cv::Size cameraSize,
         // Intrinsics fixed: each device's own views determine them better than the joint
         // solve over the projector's (fewer) points; as in Moreno & Taubin's reference code.
         c.stereoRms = cv::stereoCalibrate(projObj, projCam, projImg, kc, dc, kp, dp, cameraSize,
-                                          r, t, e, f, cv::CALIB_FIX_INTRINSIC);
+                                          r, t, e, f, cv::CALIB_FIX_INTRINSIC, kSolveCriteria);
         c.camera = {cameraSize, cv::Matx33d(kc), toVec5(dc)};
         c.projector = {projectorSize, cv::Matx33d(kp), toVec5(dp)};
         c.R_cp = cv::Matx33d(r);

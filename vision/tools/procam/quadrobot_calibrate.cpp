@@ -66,6 +66,14 @@ void printResult(const ProcamCalibration &c) {
     std::printf("T_cp (mm)  [%.3f %.3f %.3f]\n", c.T_cp[0], c.T_cp[1], c.T_cp[2]);
     std::printf("RMS camera %.4f px, projector %.4f px, stereo %.4f px\n", c.cameraRms,
                 c.projectorRms, c.stereoRms);
+    auto spread = [](const char *name, const PinholeModel &m, const cv::Vec4d &sd) {
+        std::printf("%s 1-sigma: f %.1f %.1f, c %.1f %.1f px\n", name, sd[0], sd[1], sd[2], sd[3]);
+        if (principalPointUncertain(m, sd))
+            std::printf("warning: the %s principal point is poorly determined by these views; "
+                        "add poses that tilt the board and fill the image corners\n", name);
+    };
+    spread("camera", c.camera, c.cameraStd);
+    spread("projector", c.projector, c.projectorStd);
     for (size_t i = 0; i < c.cameraViewErrors.size(); ++i)
         std::printf("  view %zu: camera %.4f px, projector %.4f px\n", i, c.cameraViewErrors[i],
                     i < c.projectorViewErrors.size() ? c.projectorViewErrors[i] : 0.0);

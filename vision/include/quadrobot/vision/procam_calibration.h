@@ -39,12 +39,22 @@ struct ProcamCalibration {
     double stereoRms = 0;                  ///< stereoCalibrate RMS (both devices), px
     std::vector<double> cameraViewErrors;    ///< per view RMS, camera, px
     std::vector<double> projectorViewErrors; ///< per view RMS, projector, px
+    /// Standard deviations of (fx, fy, cx, cy), px, from the solve's covariance (OpenCV
+    /// stdDeviationsIntrinsics: residual variance x (J^T J)^-1). A large principal-point value
+    /// says the views do not pin it down (too few poses, or poses that do not tilt enough).
+    cv::Vec4d cameraStd = cv::Vec4d::all(0);
+    cv::Vec4d projectorStd = cv::Vec4d::all(0);
     std::string method;                      ///< "graycode" or "dots"
     int views = 0;                           ///< views used
 
     /// A camera-frame point (mm) into the projector's frame (mm).
     cv::Point3d toProjector(const cv::Point3d &cameraPoint) const;
 };
+
+/// True when the principal point's 1-sigma (\a sigma: fx, fy, cx, cy in px) exceeds 2 % of the
+/// image side: then it moves with the solver's start and the distortion terms, and more poses
+/// that tilt the board and fill the image corners are needed (docs/procam.md "Gray code").
+bool principalPointUncertain(const PinholeModel &model, const cv::Vec4d &sigma);
 
 /// Writes \a calibration as OpenCV FileStorage (.yml/.yaml/.xml by extension). Returns false
 /// and sets \a error when the file cannot be written.
