@@ -3,6 +3,10 @@
 quadrobot_add_gtest(vision_procam_test
     SOURCES procam_calibration_test.cpp
     LIBS Quadrobot::vision)
+# Yang et al. 2016 random-dot boards: files, LGC matching, simulated end to end
+quadrobot_add_gtest(vision_randomdots_test
+    SOURCES random_dots_test.cpp
+    LIBS Quadrobot::vision)
 # renders offscreen on a private Xvfb (Mesa) when there is no DISPLAY
 quadrobot_add_gtest(vision_projector_test
     SOURCES projector_renderer_test.cpp xvfb_display.h

@@ -1,8 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # vision area "procam": camera-projector calibration (thesis 4.1.1) and the simulated
-# camera-projector pair. OpenCV calib3d/structured_light only in procam_calibration.cpp.
+# camera-projector pair. OpenCV calib3d/structured_light only in procam_calibration.cpp and
+# procam_random_dots.cpp (Yang et al. 2016 random-dot boards).
 target_sources(quadrobot_vision PRIVATE
     procam_calibration.cpp
+    procam_random_dots.cpp
     procam_simulator.cpp)
 
 # The projector window (thesis 4.1.3): its own static library so that only what shows

@@ -17,12 +17,12 @@
 namespace quadrobot::vision {
 
 namespace {
-constexpr double kBoardAlbedo = 0.85;   // white paper
-constexpr double kPrintAlbedo = 0.08;   // black toner
-constexpr double kBackground = 0.15;    // a dark wall behind the board
+constexpr double kBoardAlbedo = 0.85;        // white paper
+constexpr double kPrintAlbedo = 0.08;        // black toner
+constexpr double kBackground = 0.15;         // a dark wall behind the board
 constexpr double kPrintedRadius = 1.0 / 3.0; // printed circle radius, in grid spacings
-constexpr double kMarginMm = 30;        // printed grid starts 30 mm in from the board corner
-constexpr int kSuper = 2;               // 2x2 supersampling: anti-aliased circle edges
+constexpr double kMarginMm = 30;             // printed grid starts 30 mm in from the board corner
+constexpr int kSuper = 2;                    // 2x2 supersampling: anti-aliased circle edges
 
 cv::Rect2d boundsOf(const std::vector<cv::Point2f> &pts) {
     double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
@@ -57,14 +57,18 @@ ProcamSimulator::Params ProcamSimulator::defaultParams() {
     return p;
 }
 
-ProcamSimulator::ProcamSimulator(Params params) : m_params(std::move(params)) {}
+ProcamSimulator::ProcamSimulator(Params params)
+    : m_params(std::move(params)) {}
 
-cv::Point2d ProcamSimulator::printedOffsetMm() const { return {kMarginMm, kMarginMm}; }
+cv::Point2d ProcamSimulator::printedOffsetMm() const {
+    return {kMarginMm, kMarginMm};
+}
 
 cv::Mat ProcamSimulator::render(const cv::Vec3d &rvec, const cv::Vec3d &tvec,
                                 const cv::Mat &projectorImage) const {
     const ProcamCalibration &t = m_params.truth;
-    const cv::Mat proj = projectorImage.empty() ? projectedDotImage(m_params.pattern) : projectorImage;
+    const cv::Mat proj =
+        projectorImage.empty() ? projectedDotImage(m_params.pattern) : projectorImage;
     const cv::Size big(t.camera.size.width * kSuper, t.camera.size.height * kSuper);
 
     // Rays of every (supersampled) pixel through the distorted camera model: the same for
@@ -92,7 +96,9 @@ cv::Mat ProcamSimulator::render(const cv::Vec3d &rvec, const cv::Vec3d &tvec,
     std::vector<cv::Point3f> hits(rays.size());
     std::vector<cv::Point2f> boardXY(rays.size());
     std::vector<uchar> onBoard(rays.size(), 0);
-    const double x0 = -kMarginMm, y0 = -kMarginMm;
+    const bool randomDots = !m_params.printedDotsMm.empty();
+    // Random-dot boards have their origin at the corner; the circle grid starts inside.
+    const double x0 = randomDots ? 0.0 : -kMarginMm, y0 = randomDots ? 0.0 : -kMarginMm;
     const double x1 = x0 + m_params.boardMm.width, y1 = y0 + m_params.boardMm.height;
     for (size_t i = 0; i < rays.size(); ++i) {
         const cv::Vec3d d(rays[i].x, rays[i].y, 1.0);
@@ -122,6 +128,21 @@ cv::Mat ProcamSimulator::render(const cv::Vec3d &rvec, const cv::Vec3d &tvec,
     const std::vector<cv::Point3f> printed = printedDotCentres(m_params.pattern);
     const double pr = kPrintedRadius * m_params.pattern.spacingMm;
     const double s = m_params.pattern.spacingMm;
+    // Random dots: buckets of 10 mm cells, each listing the dots that reach into it.
+    constexpr double kCell = 10;
+    const int cols = static_cast<int>(std::ceil(m_params.boardMm.width / kCell)) + 1;
+    const int rows = static_cast<int>(std::ceil(m_params.boardMm.height / kCell)) + 1;
+    std::vector<std::vector<cv::Point2d>> buckets(randomDots ? size_t(cols * rows) : 0);
+    const double rr2 = m_params.printedDotRadiusMm * m_params.printedDotRadiusMm;
+    for (const cv::Point2f &df : m_params.printedDotsMm) {
+        const cv::Point2d d(df);
+        const double r = m_params.printedDotRadiusMm;
+        for (int cy = std::max(0, int((d.y - r) / kCell));
+             cy <= std::min(rows - 1, int((d.y + r) / kCell)); ++cy)
+            for (int cx = std::max(0, int((d.x - r) / kCell));
+                 cx <= std::min(cols - 1, int((d.x + r) / kCell)); ++cx)
+                buckets[size_t(cy * cols + cx)].push_back(d);
+    }
     cv::Mat big32(big, CV_32F);
     for (size_t i = 0; i < rays.size(); ++i) {
         float &out = big32.at<float>(static_cast<int>(i / static_cast<size_t>(big.width)),
@@ -131,10 +152,20 @@ cv::Mat ProcamSimulator::render(const cv::Vec3d &rvec, const cv::Vec3d &tvec,
             continue;
         }
         double albedo = kBoardAlbedo;
-        // Nearest printed circle: the grid is regular, so look only at the cell around it.
         const double bx = boardXY[i].x, by = boardXY[i].y;
+        if (randomDots) {
+            const int cx = std::clamp(int(bx / kCell), 0, cols - 1);
+            const int cy = std::clamp(int(by / kCell), 0, rows - 1);
+            for (const cv::Point2d &d : buckets[size_t(cy * cols + cx)]) {
+                if ((bx - d.x) * (bx - d.x) + (by - d.y) * (by - d.y) <= rr2) {
+                    albedo = kPrintAlbedo;
+                    break;
+                }
+            }
+        }
+        // Nearest printed circle: the grid is regular, so look only at the cell around it.
         const int row = cvRound(by / s);
-        for (int rr = row - 1; rr <= row + 1 && albedo == kBoardAlbedo; ++rr) {
+        for (int rr = row - 1; rr <= row + 1 && albedo == kBoardAlbedo && !randomDots; ++rr) {
             if (rr < 0 || rr >= m_params.pattern.grid.height)
                 continue;
             for (int j = 0; j < m_params.pattern.grid.width; ++j) {
@@ -224,8 +255,8 @@ std::vector<ProcamSimulator::View> ProcamSimulator::views(int count) const {
     std::mt19937 rng(m_params.seed);
     std::uniform_real_distribution<double> tilt(-0.45, 0.45); // up to ~26 deg about x and y
     std::uniform_real_distribution<double> spin(-0.15, 0.15);
-    std::uniform_real_distribution<double> dist(750, 1150);   // mm
-    std::uniform_real_distribution<double> shift(-60, 60);    // mm
+    std::uniform_real_distribution<double> dist(750, 1150); // mm
+    std::uniform_real_distribution<double> shift(-60, 60);  // mm
     std::bernoulli_distribution flip(0.5); // the board turned round: printed half on the right
     const ProcamCalibration &t = m_params.truth;
     const cv::Vec3d projCentreCam = -(t.R_cp.t() * t.T_cp);

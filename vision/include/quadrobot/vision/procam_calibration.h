@@ -221,6 +221,10 @@ public:
         double ambient = 0.5;        ///< ambient light (1 = full projector white)
         double noiseSigma = 1.5;     ///< camera noise, grey levels
         unsigned seed = 1;
+        /// Random printed dots instead of the circle grid (Yang et al. 2016 boards): centres
+        /// in board mm from the board's top-left corner, which is then the board origin.
+        std::vector<cv::Point2f> printedDotsMm;
+        double printedDotRadiusMm = 2; ///< Yang's B4 board: 4 mm dots
     };
     /// A plausible set-up: 960x720 camera f 1050 px, 1024x768 projector f 1800 px offset
     /// 120 mm sideways and turned to look where the camera looks, mild distortion on both.
