@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "quadrobot/vision/procam_calibration.h"
 
+#include "calibrate_cli.h"
+
 #include <gtest/gtest.h>
 
 #include <opencv2/calib3d.hpp>
@@ -20,7 +22,9 @@ namespace {
 
 const fs::path kGrayCode = fs::path(QUADROBOT_SHARED_DATA_DIR) / "procam" / "graycode";
 
-double rel(double value, double truth) { return std::abs(value - truth) / std::abs(truth); }
+double rel(double value, double truth) {
+    return std::abs(value - truth) / std::abs(truth);
+}
 
 // Intrinsics "within 1 %": focal lengths and principal point, each relative to its true value.
 void expectIntrinsicsWithin(const PinholeModel &got, const PinholeModel &truth, double tol,
@@ -32,8 +36,8 @@ void expectIntrinsicsWithin(const PinholeModel &got, const PinholeModel &truth, 
 }
 
 fs::path tempDir(const std::string &name) {
-    const fs::path dir = fs::temp_directory_path() / ("quadrobot_procam_" + name + "_" +
-                                                      std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("quadrobot_procam_" + name + "_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     return dir;
 }
@@ -96,10 +100,9 @@ TEST(ProcamCalibration, DotsMethodRecoversSimulatedCameraAndProjector) {
                 "proj %.3f stereo %.3f px, T %.1f %.1f %.1f mm, sigma c camera %.2f %.2f "
                 "projector %.2f %.2f px\n",
                 c.camera.K(0, 0), c.camera.K(1, 1), c.camera.K(0, 2), c.camera.K(1, 2),
-                c.projector.K(0, 0), c.projector.K(1, 1), c.projector.K(0, 2),
-                c.projector.K(1, 2), c.cameraRms, c.projectorRms, c.stereoRms, c.T_cp[0],
-                c.T_cp[1], c.T_cp[2], c.cameraStd[2], c.cameraStd[3], c.projectorStd[2],
-                c.projectorStd[3]);
+                c.projector.K(0, 0), c.projector.K(1, 1), c.projector.K(0, 2), c.projector.K(1, 2),
+                c.cameraRms, c.projectorRms, c.stereoRms, c.T_cp[0], c.T_cp[1], c.T_cp[2],
+                c.cameraStd[2], c.cameraStd[3], c.projectorStd[2], c.projectorStd[3]);
 }
 
 TEST(ProcamCalibration, TooFewViewsSaysHowMany) {
@@ -179,8 +182,9 @@ TEST(ProcamCalibrationFile, MissingAndBrokenFilesNameTheProblem) {
     EXPECT_FALSE(loadCalibration("/nonexistent/procam.yml", &c, &error));
     EXPECT_EQ(error, "/nonexistent/procam.yml: no such file");
     const fs::path file = tempDir("broken") / "broken.yml";
-    std::ofstream(file) << "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n"
-                           "   cols: 3\n   dt: d\n   data: [ 1., 0., 0., 0., 1., 0., 0., 0., 1. ]\n";
+    std::ofstream(file)
+        << "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n"
+           "   cols: 3\n   dt: d\n   data: [ 1., 0., 0., 0., 1., 0., 0., 0., 1. ]\n";
     EXPECT_FALSE(loadCalibration(file.string(), &c, &error));
     EXPECT_NE(error.find("missing node 'camera_distortion'"), std::string::npos) << error;
     fs::remove_all(file.parent_path());
@@ -228,7 +232,9 @@ bool loadGrayCodeReal(GrayCodeReal *g, std::string *why) {
 }
 
 // Tilt about the x axis of R_cp, degrees (where the projector's principal-point row trades).
-double tiltDeg(const cv::Mat &r) { return std::asin(r.at<double>(1, 2)) * 180.0 / CV_PI; }
+double tiltDeg(const cv::Mat &r) {
+    return std::asin(r.at<double>(1, 2)) * 180.0 / CV_PI;
+}
 
 } // namespace
 
@@ -257,14 +263,13 @@ TEST(ProcamGrayCode, RealCapturesMatchTheReferenceProjector) {
                 "reference %.1f %.1f %.1f %.1f); camera f %.1f %.1f c %.1f %.1f (reference "
                 "%.1f %.1f %.1f %.1f); T_cp %.1f %.1f %.1f mm (reference %.1f %.1f %.1f); rms "
                 "camera %.3f projector %.3f stereo %.3f px (reference stereo %.3f)\n",
-                c.projector.K(0, 0), c.projector.K(1, 1), c.projector.K(0, 2),
-                c.projector.K(1, 2), c.projectorStd[2], c.projectorStd[3],
-                g.refProj.at<double>(0, 0), g.refProj.at<double>(1, 1),
-                g.refProj.at<double>(0, 2), g.refProj.at<double>(1, 2), c.camera.K(0, 0),
-                c.camera.K(1, 1), c.camera.K(0, 2), c.camera.K(1, 2), g.refCam.at<double>(0, 0),
-                g.refCam.at<double>(1, 1), g.refCam.at<double>(0, 2), g.refCam.at<double>(1, 2),
-                c.T_cp[0], c.T_cp[1], c.T_cp[2], tRef[0], tRef[1], tRef[2], c.cameraRms,
-                c.projectorRms, c.stereoRms, g.refRms);
+                c.projector.K(0, 0), c.projector.K(1, 1), c.projector.K(0, 2), c.projector.K(1, 2),
+                c.projectorStd[2], c.projectorStd[3], g.refProj.at<double>(0, 0),
+                g.refProj.at<double>(1, 1), g.refProj.at<double>(0, 2), g.refProj.at<double>(1, 2),
+                c.camera.K(0, 0), c.camera.K(1, 1), c.camera.K(0, 2), c.camera.K(1, 2),
+                g.refCam.at<double>(0, 0), g.refCam.at<double>(1, 1), g.refCam.at<double>(0, 2),
+                g.refCam.at<double>(1, 2), c.T_cp[0], c.T_cp[1], c.T_cp[2], tRef[0], tRef[1],
+                tRef[2], c.cameraRms, c.projectorRms, c.stereoRms, g.refRms);
 }
 
 // Why cx (and cy) differ from the reference, shown on the data rather than tuned away:
@@ -298,8 +303,7 @@ TEST(ProcamGrayCode, ThreePosesLeaveThePrincipalPointInAValleyWithTheTilt) {
     };
     const cv::TermCriteria opencvDefault(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 30,
                                          DBL_EPSILON);
-    const cv::TermCriteria converged(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 1000,
-                                     1e-12);
+    const cv::TermCriteria converged(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 1000, 1e-12);
     double rmsOurs30 = 0, rmsRef30 = 0, rmsOurs = 0, rmsRef = 0;
     const cv::Point2d ours30 = solve({2048, 1536}, opencvDefault, &rmsOurs30);
     const cv::Point2d ref30 = solve({1536, 2048}, opencvDefault, &rmsRef30);
@@ -316,13 +320,12 @@ TEST(ProcamGrayCode, ThreePosesLeaveThePrincipalPointInAValleyWithTheTilt) {
         obj, proj, {2048, 1536}, k, d, r, t,
         cv::CALIB_USE_INTRINSIC_GUESS | cv::CALIB_FIX_PRINCIPAL_POINT, converged);
     ProcamCalibration c;
-    ASSERT_TRUE(calibrateViews(views, g.captures.front().images.front().size(), {2048, 1536},
-                               &c, &why))
+    ASSERT_TRUE(
+        calibrateViews(views, g.captures.front().images.front().size(), {2048, 1536}, &c, &why))
         << why;
     cv::Mat kc(c.camera.K), dc(1, 5, CV_64F, c.camera.D.val), rcp, tcp, e, f;
-    const double stereoAtRef = cv::stereoCalibrate(obj, cam, proj, kc, dc, k, d, {1280, 1024},
-                                                   rcp, tcp, e, f, cv::CALIB_FIX_INTRINSIC,
-                                                   converged);
+    const double stereoAtRef = cv::stereoCalibrate(obj, cam, proj, kc, dc, k, d, {1280, 1024}, rcp,
+                                                   tcp, e, f, cv::CALIB_FIX_INTRINSIC, converged);
     EXPECT_LT(rel(k.at<double>(0, 0), g.refProj.at<double>(0, 0)), 0.02);
     EXPECT_LT(rel(k.at<double>(1, 1), g.refProj.at<double>(1, 1)), 0.02);
     EXPECT_LT(cv::norm(tcp, g.refT), 0.05 * cv::norm(g.refT)) << tcp;
@@ -336,4 +339,72 @@ TEST(ProcamGrayCode, ThreePosesLeaveThePrincipalPointInAValleyWithTheTilt) {
                 rmsOurs, k.at<double>(0, 0), k.at<double>(1, 1), rmsAtRef, stereoAtRef,
                 tcp.at<double>(0), tcp.at<double>(1), tcp.at<double>(2), tiltDeg(rcp),
                 tiltDeg(g.refR));
+}
+
+// The command line on recorded folders (issue 11: non-interactive use): each folder is a
+// board held still (2 fps, 3 frames = 1 s), the projected grid placed by projected_origin.txt.
+TEST(QuadrobotCalibrate, DotsFromStillRecordingsRecoverTheSimulatedPair) {
+    ProcamSimulator sim(ProcamSimulator::defaultParams());
+    const auto views = sim.views(9);
+    ASSERT_EQ(views.size(), 9u);
+    const fs::path dir = tempDir("cli_dots");
+    std::string captures;
+    for (size_t i = 0; i < views.size(); ++i) {
+        const fs::path d = dir / ("view_" + std::to_string(i));
+        char origin[96];
+        std::snprintf(origin, sizeof origin, "%.4f %.4f %.4f", views[i].pattern.projectedOrigin.x,
+                      views[i].pattern.projectedOrigin.y, views[i].pattern.projectedSpacingPx);
+        quadrobot::vision::test::writeStillRecording(d, sim.render(views[i]), 3, origin);
+        captures += " " + d.string();
+    }
+    const fs::path out = dir / "procam.yml";
+    const auto r = quadrobot::vision::test::runCalibrate(
+        "--method dots --captures" + captures +
+        " --board 4x11 --square-mm 20 --projector 1024x768 --fps 2 --out " + out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    // One view per still second and folder, no more.
+    EXPECT_EQ(quadrobot::vision::test::countLines(r.output, "view "), 9) << r.output;
+    EXPECT_NE(r.output.find("RMS camera"), std::string::npos);
+    EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+    ProcamCalibration c;
+    std::string error;
+    ASSERT_TRUE(loadCalibration(out.string(), &c, &error)) << error;
+    EXPECT_EQ(c.method, "dots");
+    EXPECT_EQ(c.views, 9);
+    expectIntrinsicsWithin(c.camera, sim.params().truth.camera, 0.01, "camera");
+    expectIntrinsicsWithin(c.projector, sim.params().truth.projector, 0.01, "projector");
+
+    // A moving board (every frame different) gives no view and says why.
+    const fs::path moving = dir / "moving";
+    fs::create_directories(moving);
+    for (int i = 0; i < 3; ++i)
+        cv::imwrite((moving / ("frame_" + std::to_string(i) + ".png")).string(),
+                    sim.render(views[static_cast<size_t>(i)]));
+    const auto none = quadrobot::vision::test::runCalibrate(
+        "--method dots --captures " + moving.string() +
+        " --board 4x11 --square-mm 20 --projector 1024x768 --fps 2 --out " + out.string());
+    EXPECT_EQ(none.exitCode, 1);
+    EXPECT_NE(none.output.find("never still for 1 s"), std::string::npos) << none.output;
+    fs::remove_all(dir);
+}
+
+TEST(QuadrobotCalibrate, BadArgumentsAndFilesSayWhat) {
+    const auto missing =
+        quadrobot::vision::test::runCalibrate("--method dots --captures /tmp --out /tmp/x.yml");
+    EXPECT_EQ(missing.exitCode, 2);
+    EXPECT_NE(missing.output.find("missing or invalid: --board COLSxROWS --square-mm N "
+                                  "--projector WxH"),
+              std::string::npos)
+        << missing.output;
+    const fs::path dir = tempDir("cli_bad");
+    std::ofstream(dir / "projected_origin.txt") << "left top\n";
+    const auto bad = quadrobot::vision::test::runCalibrate(
+        "--method dots --captures " + dir.string() +
+        " --board 4x11 --square-mm 20 --projector 1024x768 --out " + (dir / "o.yml").string());
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.output.find((dir / "projected_origin.txt").string() + ":1:1: expected"),
+              std::string::npos)
+        << bad.output;
+    EXPECT_FALSE(fs::exists(dir / "o.yml"));
+    fs::remove_all(dir);
 }

@@ -123,7 +123,8 @@ protected:
         box.id = 7;
         box.shape = ObjectShape::Box;
         box.position = atProjectorPixel(m_calibration, 620, 330, 1050);
-        box.orientation = Eigen::Quaternionf(Eigen::AngleAxisf(0.6f, Eigen::Vector3f(0.1f, -0.9f, -0.4f).normalized()));
+        box.orientation = Eigen::Quaternionf(
+            Eigen::AngleAxisf(0.6f, Eigen::Vector3f(0.1f, -0.9f, -0.4f).normalized()));
         box.size = {0.10f, 0.06f, 0.15f};
         DetectedObject ball;
         ball.id = 9;
@@ -158,8 +159,8 @@ TEST_F(ProjectorWindowTest, HighlightsLandWithinThreePixelsOfTheTrueProjection) 
     cv::imwrite(std::string(QUADROBOT_BINARY_DIR) + "/procam_highlights.png", frame);
 
     for (const DetectedObject &o : s.objects) {
-        const auto &colour = o.id == s.currentId ? options.style.currentColour
-                                                 : options.style.otherColour;
+        const auto &colour =
+            o.id == s.currentId ? options.style.currentColour : options.style.otherColour;
         cv::Mat rendered = colourMask(frame, colour);
         // Only this object's pixels: the others have the other colour or lie elsewhere.
         const cv::Mat truth = analyticMask(o, m_calibration);
@@ -202,7 +203,8 @@ TEST_F(ProjectorWindowTest, CurrentObjectFollowsTheSceneAndPulses) {
     window.setScene(s);
     // setScene hands over and returns: the caller (GUI thread) never waits for GL.
     const double handOverMs =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - before).count();
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - before)
+            .count();
     EXPECT_LT(handOverMs, 5.0);
     ASSERT_TRUE(window.waitForFrame(5000));
     const cv::Mat ballMask = analyticMask(s.objects[2], m_calibration);

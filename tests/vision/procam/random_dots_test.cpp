@@ -3,6 +3,8 @@
 // whole calibration on the simulated camera-projector pair rendering those very patterns.
 #include "quadrobot/vision/procam_random_dots.h"
 
+#include "calibrate_cli.h"
+
 #include <gtest/gtest.h>
 
 #include <opencv2/calib3d.hpp>
@@ -268,4 +270,54 @@ TEST(RandomDotCalibration, SimulatedB4BoardRecoversCameraAndProjector) {
                 c.projector.K(0, 0), c.projector.K(1, 1), c.projector.K(0, 2), c.projector.K(1, 2),
                 c.cameraRms, c.projectorRms, c.stereoRms, c.T_cp[0], c.T_cp[1], c.T_cp[2],
                 d.printed.size(), d.projected.size());
+}
+
+// The command line with Yang's own files (--board-dots / --projected-dots as procamcalib's
+// -b / -p): 9 folders, each a board held still for 1 s at 2 fps.
+TEST(QuadrobotCalibrate, RandomDotsFromStillRecordingsWithYangsFiles) {
+    RandomDotParams files;
+    std::string why;
+    if (!loadB4(&files, &why))
+        GTEST_SKIP() << why;
+    const ProcamSimulator sim = b4Simulator(files);
+    const RandomDotParams base = b4Params(sim.params(), files);
+    const std::vector<Pose> ps = poses(sim, base, 9);
+    ASSERT_EQ(ps.size(), 9u);
+    const fs::path dir =
+        fs::temp_directory_path() / ("quadrobot_cli_randomdots_" + std::to_string(::getpid()));
+    std::string captures;
+    for (size_t i = 0; i < ps.size(); ++i) {
+        const fs::path d = dir / ("view_" + std::to_string(i));
+        char origin[96];
+        std::snprintf(origin, sizeof origin, "%.4f %.4f %.4f", ps[i].params.projectedOrigin.x,
+                      ps[i].params.projectedOrigin.y, ps[i].params.projectedScalePx);
+        quadrobot::vision::test::writeStillRecording(
+            d, sim.render(ps[i].rvec, ps[i].tvec, randomDotProjectorImage(ps[i].params)), 3,
+            origin);
+        captures += " " + d.string();
+    }
+    const fs::path out = dir / "procam.xml";
+    const auto r = quadrobot::vision::test::runCalibrate(
+        "--method randomdots --captures" + captures + " --board-dots " +
+        (kYang / "B4" / "B4Pattern.txt").string() + " --projected-dots " +
+        (kYang / "B4" / "B4PatternProjected.txt").string() +
+        " --projector 1024x768 --fps 2 --out " + out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(quadrobot::vision::test::countLines(r.output, "view "), 9) << r.output;
+    ProcamCalibration c;
+    ASSERT_TRUE(loadCalibration(out.string(), &c, &why)) << why;
+    EXPECT_EQ(c.method, "randomdots");
+    const ProcamCalibration &t = sim.params().truth;
+    EXPECT_LT(rel(c.projector.K(0, 0), t.projector.K(0, 0)), 0.01);
+    EXPECT_LT(rel(c.projector.K(1, 2), t.projector.K(1, 2)), 0.01);
+    EXPECT_LT(rel(c.camera.K(0, 2), t.camera.K(0, 2)), 0.01);
+    EXPECT_LE(c.projectorRms, 1.0);
+
+    const auto missing =
+        quadrobot::vision::test::runCalibrate("--method randomdots --captures" + captures +
+                                              " --projector 1024x768 --out " + out.string());
+    EXPECT_EQ(missing.exitCode, 2);
+    EXPECT_NE(missing.output.find("--board-dots FILE --projected-dots FILE"), std::string::npos)
+        << missing.output;
+    fs::remove_all(dir);
 }

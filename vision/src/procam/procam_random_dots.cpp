@@ -277,7 +277,11 @@ std::vector<int> matchRandomDots(const std::vector<cv::Point2f> &detected,
             if (det[i].positive != mod[j].positive)
                 continue; // a board seen from its front keeps the orientation
             int score = 0;
-            for (const cv::Point2d &c : det[i].coords) {
+            const std::vector<cv::Point2d> &coords = det[i].coords;
+            for (size_t ci = 0; ci < coords.size(); ++ci) {
+                if (score + static_cast<int>(coords.size() - ci) < kMinSupport)
+                    break; // cannot reach the support any more: most pairs stop here
+                const cv::Point2d &c = coords[ci];
                 // Frame coordinates drift with distance from the frame under perspective:
                 // 0.15 + 10 % of the coordinate.
                 const double t = 0.15 + 0.1 * std::hypot(c.x, c.y);

@@ -3,8 +3,12 @@
 // thesis 4.1.1). Thin: parses arguments, runs the library, prints and saves the result.
 //   quadrobot-calibrate --method graycode|dots --captures DIR... --board COLSxROWS
 //                       --square-mm N --projector WxH --out FILE
+//   quadrobot-calibrate --method randomdots --captures DIR... --board-dots FILE
+//                       --projected-dots FILE --projector WxH --out FILE
 #include "quadrobot/vision/procam_calibration.h"
+#include "quadrobot/vision/procam_random_dots.h"
 
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
@@ -23,19 +27,28 @@ namespace fs = std::filesystem;
 namespace {
 
 void usage(std::FILE *to) {
-    std::fprintf(to,
-                 "usage: quadrobot-calibrate --method graycode|dots --captures DIR... "
-                 "--board COLSxROWS --square-mm N --projector WxH --out FILE\n"
-                 "  graycode: each DIR is one board pose: the Gray-code images (OpenCV order),\n"
-                 "            then white and black; --board is the chessboard's inner corners.\n"
-                 "  dots:     each DIR holds camera frames in name order; --board is the\n"
-                 "            asymmetric circle grid (e.g. 4x11), --square-mm its spacing.\n"
-                 "            Frames are a continuous recording at --fps (default 30): a view\n"
-                 "            is taken when the board has been still for 1 s; --stills: every\n"
-                 "            frame is a view. DIR/projected_origin.txt (\"x y [spacing]\",\n"
-                 "            projector px) says where that folder's grid was projected.\n"
-                 "options: --black-threshold N (40) --white-threshold N (5) --graycode-step N (1)\n"
-                 "         --fps N (30) --stills --write-pattern FILE (dots: the projector image)\n");
+    std::fprintf(
+        to, "usage: quadrobot-calibrate --method graycode|dots --captures DIR... "
+            "--board COLSxROWS --square-mm N --projector WxH --out FILE\n"
+            "       quadrobot-calibrate --method randomdots --captures DIR... "
+            "--board-dots FILE --projected-dots FILE --projector WxH --out FILE\n"
+            "  graycode: each DIR is one board pose: the Gray-code images (OpenCV order),\n"
+            "            then white and black; --board is the chessboard's inner corners.\n"
+            "  dots:     each DIR holds camera frames in name order; --board is the\n"
+            "            asymmetric circle grid (e.g. 4x11), --square-mm its spacing.\n"
+            "            Frames are a continuous recording at --fps (default 30): a view\n"
+            "            is taken when the board has been still for 1 s; --stills: every\n"
+            "            frame is a view. DIR/projected_origin.txt (\"x y [spacing]\",\n"
+            "            projector px) says where that folder's grid was projected.\n"
+            "  randomdots: Yang et al. 2016 boards: --board-dots / --projected-dots are\n"
+            "            their coordinate files (e.g. B4Pattern.txt, B4PatternProjected.txt),\n"
+            "            --dot-unit-mm the board file's unit (0.1); frames as for dots;\n"
+            "            DIR/projected_origin.txt \"x y [scale]\": projector px of the\n"
+            "            projected extent's corner and px per pattern unit.\n"
+            "options: --black-threshold N (40) --white-threshold N (5) --graycode-step N (1)\n"
+            "         --fps N (30) --stills --write-pattern FILE (dots, randomdots: the\n"
+            "         projector image) --projected-scale PX (randomdots, 0: 60 %% of the\n"
+            "         projector)\n");
 }
 
 bool parseSize(const std::string &text, cv::Size *size) {
@@ -57,8 +70,8 @@ void printMatrix(const char *name, const cv::Matx33d &m) {
 void printResult(const ProcamCalibration &c) {
     std::printf("method %s, %d views\n", c.method.c_str(), c.views);
     printMatrix("camera matrix K_c (px)", c.camera.K);
-    std::printf("camera distortion D_c  [%.5f %.5f %.5f %.5f %.5f]\n", c.camera.D[0],
-                c.camera.D[1], c.camera.D[2], c.camera.D[3], c.camera.D[4]);
+    std::printf("camera distortion D_c  [%.5f %.5f %.5f %.5f %.5f]\n", c.camera.D[0], c.camera.D[1],
+                c.camera.D[2], c.camera.D[3], c.camera.D[4]);
     printMatrix("projector matrix K_p (px)", c.projector.K);
     std::printf("projector distortion D_p  [%.5f %.5f %.5f %.5f %.5f]\n", c.projector.D[0],
                 c.projector.D[1], c.projector.D[2], c.projector.D[3], c.projector.D[4]);
@@ -70,7 +83,8 @@ void printResult(const ProcamCalibration &c) {
         std::printf("%s 1-sigma: f %.1f %.1f, c %.1f %.1f px\n", name, sd[0], sd[1], sd[2], sd[3]);
         if (principalPointUncertain(m, sd))
             std::printf("warning: the %s principal point is poorly determined by these views; "
-                        "add poses that tilt the board and fill the image corners\n", name);
+                        "add poses that tilt the board and fill the image corners\n",
+                        name);
     };
     spread("camera", c.camera, c.cameraStd);
     spread("projector", c.projector, c.projectorStd);
@@ -94,7 +108,8 @@ std::vector<fs::path> imagesOf(const std::string &dir) {
 } // namespace
 
 int main(int argc, char **argv) {
-    std::string method, out, writePattern;
+    std::string method, out, writePattern, boardDots, projectedDots;
+    double unitMm = 0.1, projectedScale = 0;
     std::vector<std::string> captures;
     cv::Size board, projector;
     double squareMm = 0, fps = 30;
@@ -137,6 +152,14 @@ int main(int argc, char **argv) {
             stills = true;
         } else if (a == "--write-pattern") {
             writePattern = value();
+        } else if (a == "--board-dots") {
+            boardDots = value();
+        } else if (a == "--projected-dots") {
+            projectedDots = value();
+        } else if (a == "--dot-unit-mm") {
+            unitMm = std::atof(value().c_str());
+        } else if (a == "--projected-scale") {
+            projectedScale = std::atof(value().c_str());
         } else {
             std::fprintf(stderr, "quadrobot-calibrate: unknown argument '%s'\n", a.c_str());
             usage(stderr);
@@ -144,14 +167,19 @@ int main(int argc, char **argv) {
         }
     }
     std::string missing;
-    if (method != "graycode" && method != "dots")
-        missing += " --method graycode|dots";
+    const bool random = method == "randomdots";
+    if (method != "graycode" && method != "dots" && !random)
+        missing += " --method graycode|dots|randomdots";
     if (captures.empty())
         missing += " --captures DIR...";
-    if (!haveBoard)
+    if (!haveBoard && !random)
         missing += " --board COLSxROWS";
-    if (squareMm <= 0)
+    if (squareMm <= 0 && !random)
         missing += " --square-mm N";
+    if (random && (boardDots.empty() || projectedDots.empty()))
+        missing += " --board-dots FILE --projected-dots FILE";
+    if (random && (unitMm <= 0 || projectedScale < 0))
+        missing += " (--dot-unit-mm > 0, --projected-scale >= 0)";
     if (!haveProjector)
         missing += " --projector WxH";
     if (out.empty())
@@ -192,6 +220,91 @@ int main(int argc, char **argv) {
         }
         for (const std::string &s : skipped)
             std::printf("skipped: %s\n", s.c_str());
+    } else if (random) {
+        RandomDotParams p;
+        if (!loadRandomDotPattern(boardDots, &p.printed, &error) ||
+            !loadRandomDotPattern(projectedDots, &p.projected, &error)) {
+            std::fprintf(stderr, "quadrobot-calibrate: %s\n", error.c_str());
+            return 1;
+        }
+        p.unitMm = unitMm;
+        p.projector = projector;
+        p.projectedScalePx = projectedScale;
+        if (!writePattern.empty() && !cv::imwrite(writePattern, randomDotProjectorImage(p))) {
+            std::fprintf(stderr, "quadrobot-calibrate: %s: cannot be written\n",
+                         writePattern.c_str());
+            return 1;
+        }
+        std::vector<cv::Mat> views;
+        std::vector<RandomDotParams> placed;
+        for (const std::string &dir : captures) {
+            if (!fs::is_directory(dir)) {
+                std::fprintf(stderr, "quadrobot-calibrate: %s: not a folder\n", dir.c_str());
+                return 1;
+            }
+            RandomDotParams here = p;
+            const fs::path originFile = fs::path(dir) / "projected_origin.txt";
+            if (fs::exists(originFile)) {
+                std::ifstream in(originFile);
+                double x = -1, y = -1, scale = 0;
+                if (!(in >> x >> y) || x < 0 || y < 0) {
+                    std::fprintf(stderr,
+                                 "quadrobot-calibrate: %s:1:1: expected \"x y [scale]\" "
+                                 "(projector pixels, pixels per pattern unit)\n",
+                                 originFile.string().c_str());
+                    return 1;
+                }
+                if (in >> scale && scale > 0)
+                    here.projectedScalePx = scale;
+                here.projectedOrigin = {x, y};
+            }
+            StillBoardGate gate;
+            int frame = 0;
+            for (const fs::path &f : imagesOf(dir)) {
+                cv::Mat im = cv::imread(f.string(), cv::IMREAD_GRAYSCALE);
+                if (im.empty()) {
+                    std::fprintf(stderr, "quadrobot-calibrate: %s: not a readable image\n",
+                                 f.string().c_str());
+                    return 1;
+                }
+                if (stills) {
+                    views.push_back(im);
+                    placed.push_back(here);
+                    continue;
+                }
+                // Thesis 4.1.1: a view once the board (its printed dots, by identity) has
+                // been still for a second.
+                const RandomDotDetection d = detectRandomDots(im, here);
+                std::vector<cv::Point2f> pts;
+                if (d.complete()) {
+                    // The gate compares point lists in order, and single dots come and go
+                    // with noise: compare the board's corners, mapped by the homography of
+                    // the dots that matched.
+                    const std::vector<cv::Point3f> dotsMm = randomDotBoardPoints(here);
+                    std::vector<cv::Point2f> src;
+                    for (int id : d.printedIds)
+                        src.emplace_back(dotsMm[size_t(id)].x, dotsMm[size_t(id)].y);
+                    const cv::Mat h = cv::findHomography(src, d.printed, 0);
+                    const float w = static_cast<float>(here.printed.extent.width * unitMm);
+                    const float hh = static_cast<float>(here.printed.extent.height * unitMm);
+                    if (!h.empty())
+                        cv::perspectiveTransform(
+                            std::vector<cv::Point2f>{{0, 0}, {w, 0}, {w, hh}, {0, hh}}, pts, h);
+                }
+                if (gate.accept(frame++ / fps, pts)) {
+                    std::printf("view %zu: %s\n", views.size(), f.string().c_str());
+                    views.push_back(im);
+                    placed.push_back(here);
+                }
+            }
+        }
+        std::vector<int> used;
+        if (views.empty() || !calibrateRandomDots(views, placed, &result, &error, &used)) {
+            if (views.empty())
+                error = "no view: the board was never still for 1 s with its dots matched";
+            std::fprintf(stderr, "quadrobot-calibrate: %s\n", error.c_str());
+            return 1;
+        }
     } else {
         DotPatternParams p;
         p.grid = board;
@@ -217,8 +330,10 @@ int main(int argc, char **argv) {
                 std::ifstream in(originFile);
                 double x = -1, y = -1, spacing = 0;
                 if (!(in >> x >> y) || x < 0 || y < 0) {
-                    std::fprintf(stderr, "quadrobot-calibrate: %s:1:1: expected \"x y [spacing]\" "
-                                 "(projector pixels)\n", originFile.string().c_str());
+                    std::fprintf(stderr,
+                                 "quadrobot-calibrate: %s:1:1: expected \"x y [spacing]\" "
+                                 "(projector pixels)\n",
+                                 originFile.string().c_str());
                     return 1;
                 }
                 if (in >> spacing && spacing > 0)
