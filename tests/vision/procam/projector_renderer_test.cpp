@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <chrono>
+#include <filesystem>
 #include <random>
 #include <thread>
 
@@ -225,6 +226,137 @@ TEST_F(ProjectorWindowTest, CurrentObjectFollowsTheSceneAndPulses) {
     EXPECT_LT(canMax - canMin, 3) << "other objects must stay steady";
     EXPECT_GT(canMin, 150) << "the can is lit in the other-objects colour";
     EXPECT_GT(window.framesDrawn(), 5);
+}
+
+namespace {
+
+// Every triangle of \a mesh at pose (R, t) (model -> camera, m) through the true projector
+// model, filled: where the projector lights the real object (its CAD surface).
+cv::Mat meshMask(const ObjectMesh &mesh, const Eigen::Matrix3f &r, const Eigen::Vector3f &t,
+                 const ProcamCalibration &c) {
+    std::vector<cv::Point3f> pts;
+    for (const Eigen::Vector3f &v : mesh.vertices) {
+        const Eigen::Vector3f x = r * v + t;
+        pts.emplace_back(
+            c.toProjector({double(x.x()) * 1000, double(x.y()) * 1000, double(x.z()) * 1000}));
+    }
+    const std::vector<cv::Point2f> px = c.projector.project(pts);
+    cv::Mat mask(c.projector.size, CV_8UC1, cv::Scalar(0));
+    for (const auto &tri : mesh.triangles) {
+        std::vector<cv::Point> poly;
+        for (int k : tri)
+            poly.emplace_back(cvRound(px[size_t(k)].x * 16), cvRound(px[size_t(k)].y * 16));
+        cv::fillConvexPoly(mask, poly, cv::Scalar(255), cv::LINE_8, 4);
+    }
+    return mask;
+}
+
+cv::Mat trianglesMask(const std::vector<ProjectedTriangle> &tris, cv::Size size) {
+    cv::Mat mask(size, CV_8UC1, cv::Scalar(0));
+    for (const ProjectedTriangle &t : tris) {
+        std::vector<cv::Point> poly;
+        for (const cv::Point3f &v : t.vertex)
+            poly.emplace_back(cvRound(v.x * 16), cvRound(v.y * 16));
+        cv::fillConvexPoly(mask, poly, cv::Scalar(255), cv::LINE_8, 4);
+    }
+    return mask;
+}
+
+} // namespace
+
+// Classified objects (thesis 4.1.3): drawn as their CAD mesh, posed as the SHOT classifier
+// reports them (orientation + centre of the model cloud's box), not as their box.
+TEST_F(ProjectorWindowTest, ClassifiedObjectsAreDrawnAsTheirMeshWithinThreePixels) {
+    namespace fs = std::filesystem;
+    const fs::path data = fs::path(QUADROBOT_SHARED_DATA_DIR) / "object-models";
+    const fs::path models = fs::path(QUADROBOT_SOURCE_DIR) / "config" / "models";
+    const fs::path mugObj = data / "mujoco_mug" / "mug.obj";
+    const fs::path soupObj =
+        data / "ycb_pybullet" / "YcbTomatoSoupCan" / "textured_simple_reoriented.obj";
+    if (!fs::exists(mugObj) || !fs::exists(soupObj))
+        GTEST_SKIP() << "no object meshes in " << data;
+    auto mug = std::make_shared<ObjectMesh>();
+    auto soup = std::make_shared<ObjectMesh>();
+    std::string error;
+    ASSERT_TRUE(
+        loadObjectMesh(mugObj.string(), 0.01, (models / "mug.pcd").string(), mug.get(), &error))
+        << error;
+    ASSERT_TRUE(loadObjectMesh(soupObj.string(), 1.0, (models / "soup_can.pcd").string(),
+                               soup.get(), &error))
+        << error;
+
+    // True poses (model -> camera) and the objects as the pipeline builds them from a match:
+    // position = the pose applied to the model cloud's box centre.
+    struct Placed {
+        DetectedObject object;
+        Eigen::Matrix3f r;
+        Eigen::Vector3f t;
+        const ObjectMesh *mesh;
+    };
+    std::vector<Placed> placed;
+    auto place = [&](int id, const char *name, const ObjectMesh &mesh, double u, double v,
+                     double zMm, const Eigen::AngleAxisf &turn) {
+        Placed p;
+        p.r = turn.toRotationMatrix();
+        p.t = atProjectorPixel(m_calibration, u, v, zMm) - p.r * mesh.boxCentre;
+        p.mesh = &mesh;
+        p.object.id = id;
+        p.object.shape = ObjectShape::Model;
+        p.object.className = name;
+        p.object.orientation = Eigen::Quaternionf(p.r);
+        p.object.position = p.r * mesh.boxCentre + p.t;
+        Eigen::Vector3f lo = mesh.vertices.front(), hi = lo;
+        for (const Eigen::Vector3f &x : mesh.vertices) {
+            lo = lo.cwiseMin(x);
+            hi = hi.cwiseMax(x);
+        }
+        p.object.size = hi - lo;
+        placed.push_back(p);
+    };
+    // Upright as the camera sees it (model z up -> camera -y), turned so the handle shows.
+    place(3, "mug", *mug, 360, 400, 900,
+          Eigen::AngleAxisf(
+              Eigen::Matrix3f(Eigen::AngleAxisf(0.5f, Eigen::Vector3f::UnitY()) *
+                              Eigen::AngleAxisf(float(CV_PI / 2), Eigen::Vector3f::UnitX()))));
+    place(5, "soup_can", *soup, 700, 380, 1000,
+          Eigen::AngleAxisf(1.2f, Eigen::Vector3f(1.0f, 0.3f, 0.0f).normalized()));
+
+    ProjectorWindow::Options options;
+    options.visible = false;
+    options.keepLastFrame = true;
+    options.style.animate = false;
+    options.meshes = {{"mug", mug}, {"soup_can", soup}};
+    ProjectorWindow window(m_calibration, options);
+    ASSERT_TRUE(window.start(&error)) << error;
+    ProjectorScene s;
+    for (const Placed &p : placed)
+        s.objects.push_back(p.object);
+    s.currentId = 3;
+    window.setScene(s);
+    ASSERT_TRUE(window.waitForFrame(5000));
+    const cv::Mat frame = window.lastFrame();
+    cv::imwrite(std::string(QUADROBOT_BINARY_DIR) + "/procam_mesh_highlights.png", frame);
+    for (const Placed &p : placed) {
+        const auto &colour =
+            p.object.id == s.currentId ? options.style.currentColour : options.style.otherColour;
+        const cv::Mat truth = meshMask(*p.mesh, p.r, p.t, m_calibration);
+        cv::Mat near, rendered = colourMask(frame, colour);
+        cv::dilate(truth, near, cv::Mat(), {-1, -1}, 20);
+        rendered &= near;
+        ASSERT_GT(cv::countNonZero(rendered), 500) << p.object.className << " not drawn";
+        const double out = farthestOutside(rendered, truth);
+        const double missed = farthestOutside(truth, rendered);
+        EXPECT_LE(out, 3.0) << p.object.className << " drawn " << out << " px outside";
+        EXPECT_LE(missed, 3.0) << p.object.className << " misses " << missed << " px";
+        // Its box would light the table around it: the mesh is what is drawn.
+        const double boxOut = farthestOutside(
+            trianglesMask(projectObject(p.object, m_calibration), m_calibration.projector.size),
+            truth);
+        EXPECT_GT(boxOut, 3.0 + out) << p.object.className;
+        std::printf("[ mesh highlight ] %s: %d px, drawn outside by %.2f px, missed by %.2f px "
+                    "(its box: %.1f px outside)\n",
+                    p.object.className.c_str(), cv::countNonZero(rendered), out, missed, boxOut);
+    }
 }
 
 TEST(ProjectorWindow, MissingMonitorIsReportedNotFatal) {

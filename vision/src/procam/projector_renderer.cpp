@@ -11,12 +11,16 @@
 #include <opencv2/calib3d.hpp>
 
 #define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GLFW/glfw3.h>
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <optional>
+#include <sstream>
 
 namespace quadrobot::vision {
 
@@ -53,9 +57,25 @@ void addFace(std::vector<Tri> &tris, const Vec3 &o, const Vec3 &u, const Vec3 &v
     }
 }
 
-std::vector<Tri> meshOf(const DetectedObject &o) {
+std::vector<Tri> meshOf(const DetectedObject &o, const MeshLibrary *meshes) {
     std::vector<Tri> tris;
     const Eigen::Matrix3f r = o.orientation.normalized().toRotationMatrix();
+    if (o.shape == ObjectShape::Model && meshes) {
+        const auto it = meshes->find(o.className);
+        if (it != meshes->end() && it->second) {
+            // The classifier's pose: model frame -> camera frame, anchored at the centre of
+            // the model's box (DetectedObject::position).
+            const ObjectMesh &m = *it->second;
+            std::vector<Vec3> placed;
+            placed.reserve(m.vertices.size());
+            for (const Vec3 &v : m.vertices)
+                placed.push_back(r * (v - m.boxCentre) + o.position);
+            tris.reserve(m.triangles.size());
+            for (const auto &t : m.triangles)
+                tris.push_back({placed[size_t(t[0])], placed[size_t(t[1])], placed[size_t(t[2])]});
+            return tris;
+        }
+    }
     const Vec3 ex = r.col(0), ey = r.col(1), ez = r.col(2);
     const Vec3 &c = o.position;
     switch (o.shape) {
@@ -87,8 +107,9 @@ std::vector<Tri> meshOf(const DetectedObject &o) {
         }
         break;
     }
-    default: { // Box and Model (a model's box until meshes are rendered)
-        const Vec3 hx = ex * (o.size.x() / 2), hy = ey * (o.size.y() / 2), hz = ez * (o.size.z() / 2);
+    default: { // Box, and Model without a mesh: its box
+        const Vec3 hx = ex * (o.size.x() / 2), hy = ey * (o.size.y() / 2),
+                   hz = ez * (o.size.z() / 2);
         const Vec3 o0 = c - hx - hy - hz;
         const Vec3 X = 2 * hx, Y = 2 * hy, Z = 2 * hz;
         addFace(tris, o0, X, Y);
@@ -126,7 +147,8 @@ struct FboApi {
             (PFNGLFRAMEBUFFERRENDERBUFFERPROC)glfwGetProcAddress("glFramebufferRenderbuffer");
         checkFramebufferStatus =
             (PFNGLCHECKFRAMEBUFFERSTATUSPROC)glfwGetProcAddress("glCheckFramebufferStatus");
-        deleteFramebuffers = (PFNGLDELETEFRAMEBUFFERSPROC)glfwGetProcAddress("glDeleteFramebuffers");
+        deleteFramebuffers =
+            (PFNGLDELETEFRAMEBUFFERSPROC)glfwGetProcAddress("glDeleteFramebuffers");
         deleteRenderbuffers =
             (PFNGLDELETERENDERBUFFERSPROC)glfwGetProcAddress("glDeleteRenderbuffers");
         return genFramebuffers && bindFramebuffer && genRenderbuffers && bindRenderbuffer &&
@@ -140,9 +162,77 @@ std::mutex g_glfwMutex;
 
 } // namespace
 
+bool loadObjectMesh(const std::string &objPath, double scale, const std::string &modelCloud,
+                    ObjectMesh *mesh, std::string *error) {
+    auto fail = [&](const std::string &what) {
+        if (error)
+            *error = what;
+        return false;
+    };
+    std::ifstream in(objPath);
+    if (!in)
+        return fail(objPath + ": no such file");
+    ObjectMesh m;
+    std::string line;
+    int lineNo = 0;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        if (line.rfind("v ", 0) == 0) {
+            std::istringstream s(line.substr(2));
+            double x = 0, y = 0, z = 0;
+            if (!(s >> x >> y >> z))
+                return fail(objPath + ":" + std::to_string(lineNo) + ":1: bad vertex");
+            m.vertices.emplace_back(float(x * scale), float(y * scale), float(z * scale));
+        } else if (line.rfind("f ", 0) == 0) {
+            std::istringstream s(line.substr(2));
+            std::vector<int> idx;
+            std::string tok;
+            while (s >> tok) {
+                // "v", "v/vt", "v//vn" or "v/vt/vn"; negative indices count from the end.
+                const int v = std::atoi(tok.c_str());
+                const int n = static_cast<int>(m.vertices.size());
+                const int i = v > 0 ? v - 1 : n + v;
+                if (v == 0 || i < 0 || i >= n)
+                    return fail(objPath + ":" + std::to_string(lineNo) + ":" +
+                                std::to_string(line.find(tok) + 1) + ": vertex index '" + tok +
+                                "' out of range");
+                idx.push_back(i);
+            }
+            if (idx.size() < 3)
+                return fail(objPath + ":" + std::to_string(lineNo) +
+                            ":1: face with fewer than 3 "
+                            "vertices");
+            for (size_t k = 1; k + 1 < idx.size(); ++k)
+                m.triangles.push_back({idx[0], idx[k], idx[k + 1]});
+        }
+    }
+    if (m.triangles.empty())
+        return fail(objPath + ": no faces");
+    auto boxCentre = [](const std::vector<Vec3> &pts) {
+        Vec3 lo = pts.front(), hi = pts.front();
+        for (const Vec3 &p : pts) {
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+        }
+        return Vec3(0.5F * (lo + hi));
+    };
+    m.boxCentre = boxCentre(m.vertices);
+    if (!modelCloud.empty()) {
+        // The classifier reports the centre of its model cloud's box: anchor the mesh there.
+        std::string why;
+        const std::optional<ObjectModel> model = loadObjectModel(modelCloud, &why);
+        if (!model)
+            return fail(why);
+        m.boxCentre = boxCentre(model->points);
+    }
+    *mesh = std::move(m);
+    return true;
+}
+
 std::vector<ProjectedTriangle> projectObject(const DetectedObject &object,
-                                             const ProcamCalibration &calibration) {
-    const std::vector<Tri> tris = meshOf(object);
+                                             const ProcamCalibration &calibration,
+                                             const MeshLibrary *meshes) {
+    const std::vector<Tri> tris = meshOf(object, meshes);
     std::vector<cv::Point3f> pts;
     pts.reserve(tris.size() * 3);
     for (const Tri &t : tris)
@@ -163,8 +253,11 @@ std::vector<ProjectedTriangle> projectObject(const DetectedObject &object,
     return out;
 }
 
-ProjectorRenderer::ProjectorRenderer(ProcamCalibration calibration, HighlightStyle style)
-    : m_calibration(std::move(calibration)), m_style(style) {}
+ProjectorRenderer::ProjectorRenderer(ProcamCalibration calibration, HighlightStyle style,
+                                     MeshLibrary meshes)
+    : m_calibration(std::move(calibration))
+    , m_style(style)
+    , m_meshes(std::move(meshes)) {}
 
 void ProjectorRenderer::render(const ProjectorScene &scene, double seconds,
                                cv::Size viewport) const {
@@ -194,7 +287,7 @@ void ProjectorRenderer::render(const ProjectorScene &scene, double seconds,
             gain = m_style.pulseFloor + (1.0 - m_style.pulseFloor) * s;
         }
         glColor3d(rgb[0] / 255.0 * gain, rgb[1] / 255.0 * gain, rgb[2] / 255.0 * gain);
-        const std::vector<ProjectedTriangle> tris = projectObject(o, m_calibration);
+        const std::vector<ProjectedTriangle> tris = projectObject(o, m_calibration, &m_meshes);
         std::vector<float> xyz;
         xyz.reserve(tris.size() * 9);
         for (const ProjectedTriangle &t : tris)
@@ -212,9 +305,12 @@ void ProjectorRenderer::render(const ProjectorScene &scene, double seconds,
 }
 
 ProjectorWindow::ProjectorWindow(ProcamCalibration calibration, Options options)
-    : m_calibration(std::move(calibration)), m_options(options) {}
+    : m_calibration(std::move(calibration))
+    , m_options(options) {}
 
-ProjectorWindow::~ProjectorWindow() { stop(); }
+ProjectorWindow::~ProjectorWindow() {
+    stop();
+}
 
 bool ProjectorWindow::start(std::string *error) {
     if (m_thread.joinable())
@@ -297,9 +393,8 @@ void ProjectorWindow::run() {
         monitor = monitors[m_options.monitor];
         const GLFWvidmode *mode = glfwGetVideoMode(monitor);
         const char *name = glfwGetMonitorName(monitor);
-        where = "monitor " + std::to_string(m_options.monitor) + " '" + (name ? name : "?") +
-                "' " + std::to_string(mode->width) + "x" + std::to_string(mode->height) +
-                " fullscreen";
+        where = "monitor " + std::to_string(m_options.monitor) + " '" + (name ? name : "?") + "' " +
+                std::to_string(mode->width) + "x" + std::to_string(mode->height) + " fullscreen";
         glfwWindowHint(GLFW_RED_BITS, mode->redBits);
         glfwWindowHint(GLFW_GREEN_BITS, mode->greenBits);
         glfwWindowHint(GLFW_BLUE_BITS, mode->blueBits);
@@ -312,10 +407,9 @@ void ProjectorWindow::run() {
     }
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
-    GLFWwindow *window =
-        glfwCreateWindow(monitor ? glfwGetVideoMode(monitor)->width : proj.width,
-                         monitor ? glfwGetVideoMode(monitor)->height : proj.height,
-                         "Quadrobot projector", monitor, nullptr);
+    GLFWwindow *window = glfwCreateWindow(monitor ? glfwGetVideoMode(monitor)->width : proj.width,
+                                          monitor ? glfwGetVideoMode(monitor)->height : proj.height,
+                                          "Quadrobot projector", monitor, nullptr);
     if (!window) {
         const char *text = nullptr;
         glfwGetError(&text);
@@ -359,7 +453,7 @@ void ProjectorWindow::run() {
     }
     m_started.notify_all();
 
-    const ProjectorRenderer renderer(m_calibration, m_options.style);
+    const ProjectorRenderer renderer(m_calibration, m_options.style, m_options.meshes);
     const auto t0 = std::chrono::steady_clock::now();
     for (;;) {
         ProjectorScene scene;

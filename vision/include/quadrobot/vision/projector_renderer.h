@@ -16,6 +16,7 @@
 #include <array>
 #include <atomic>
 #include <condition_variable>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -48,18 +49,43 @@ struct ProjectedTriangle {
     std::array<cv::Point3f, 3> vertex; ///< x = u px, y = v px, z = depth mm
 };
 
+/// A classified object's CAD mesh (thesis 4.1.3 draws "the detected objects' meshes"), in the
+/// frame of the model cloud the classifier matched (config/models/*.pcd are sampled from these
+/// meshes in their own coordinates), metres.
+struct ObjectMesh {
+    std::vector<Eigen::Vector3f> vertices;
+    std::vector<std::array<int, 3>> triangles;
+    /// Model-frame centre of the box that DetectedObject::position reports: the box of the
+    /// model cloud's points (what the classifier measures), else the mesh's own box.
+    Eigen::Vector3f boxCentre{0, 0, 0};
+};
+
+/// Reads a Wavefront OBJ (v and f lines, polygons fan-triangulated) scaled by \a scale to
+/// metres (MuJoCo's mug is in cm: 0.01). \a modelCloud: the classifier's model (.pcd or
+/// .obj) whose box centre anchors the pose; empty: the mesh's box. Errors name file:line:column.
+bool loadObjectMesh(const std::string &objPath, double scale, const std::string &modelCloud,
+                    ObjectMesh *mesh, std::string *error);
+
+/// Meshes by model name (DetectedObject::className of ObjectShape::Model objects).
+using MeshLibrary = std::map<std::string, std::shared_ptr<const ObjectMesh>>;
+
 /// Tessellates \a object's fitted shape (box, cylinder with caps, sphere) in the camera frame
 /// and projects every vertex through \a calibration's projector model (eq. 4.5 with the
 /// projector's K and D after X_p = R_cp X_c + T_cp). Triangles behind the projector are
 /// dropped. Fine enough that chords stay within 0.2 px of the true outline at 1 m.
+/// A classified object (ObjectShape::Model) with a mesh in \a meshes is drawn as that mesh,
+/// posed by its orientation and position (vertex -> R (v - boxCentre) + position); without a
+/// mesh, as its box.
 std::vector<ProjectedTriangle> projectObject(const DetectedObject &object,
-                                             const ProcamCalibration &calibration);
+                                             const ProcamCalibration &calibration,
+                                             const MeshLibrary *meshes = nullptr);
 
 /// Draws a scene with the current OpenGL context (legacy 2.1 pipeline: Mesa and any GPU).
 /// Stateless apart from the GL objects it owns; must be used on the context's thread.
 class ProjectorRenderer {
 public:
-    explicit ProjectorRenderer(ProcamCalibration calibration, HighlightStyle style = {});
+    explicit ProjectorRenderer(ProcamCalibration calibration, HighlightStyle style = {},
+                               MeshLibrary meshes = {});
     /// Clears to black and draws \a scene at time \a seconds (animation phase) into the bound
     /// framebuffer of \a viewport pixels (projector pixels are stretched onto it).
     void render(const ProjectorScene &scene, double seconds, cv::Size viewport) const;
@@ -68,6 +94,7 @@ public:
 private:
     ProcamCalibration m_calibration;
     HighlightStyle m_style;
+    MeshLibrary m_meshes;
 };
 
 /// The projector window: a GLFW window, fullscreen on monitor `monitor` when it exists, on
@@ -82,6 +109,7 @@ public:
         bool visible = true;
         bool keepLastFrame = false; ///< read every frame back for lastFrame() (tests)
         HighlightStyle style;
+        MeshLibrary meshes; ///< CAD meshes of the classifier's models, by name
     };
 
     ProjectorWindow(ProcamCalibration calibration, Options options);
