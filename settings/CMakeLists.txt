@@ -41,6 +41,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/mainwindow.cpp)
         src/screenspage.cpp
         src/tryitpanel.cpp)
 endif()
+# Issue 11: the Devices page starts the projector calibration (quadrobot-calibrate).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/calibrationpanel.cpp)
+    list(APPEND _settings_headers include/quadrobot/settings/calibrationpanel.h)
+    list(APPEND _settings_sources src/calibrationpanel.cpp)
+endif()
 add_library(quadrobot_settings STATIC ${_settings_headers} ${_settings_sources})
 add_library(Quadrobot::settings ALIAS quadrobot_settings)
 set_target_properties(quadrobot_settings PROPERTIES AUTOMOC ON)

@@ -33,6 +33,8 @@ public:
         p.projector.calibration = params.value(QStringLiteral("calibration")).toString();
         p.projector.monitor = params.value(QStringLiteral("projectorMonitor"), 1).toInt();
         p.projector.animate = params.value(QStringLiteral("animate"), true).toBool();
+        p.projector.meshes = params.value(QStringLiteral("meshes")).toString();
+        p.projector.modelFolder = p.modelFolder;
         return new ObjectHandler(p);
     }
 };

@@ -8,13 +8,18 @@
 namespace quadrobot::plugins {
 
 namespace {
-auto logger() { return log::get("plugins.objecthandler.projector"); }
+auto logger() {
+    return log::get("plugins.objecthandler.projector");
+}
 } // namespace
 
 ProjectorLink::ProjectorLink(Params params, QObject *parent)
-    : QObject(parent), m_params(std::move(params)) {}
+    : QObject(parent)
+    , m_params(std::move(params)) {}
 
-ProjectorLink::~ProjectorLink() { stop(); }
+ProjectorLink::~ProjectorLink() {
+    stop();
+}
 
 bool ProjectorLink::start() {
     if (m_window)
@@ -22,8 +27,8 @@ bool ProjectorLink::start() {
     auto off = [this](const QString &status, const QString &reason) {
         m_status = status;
         logger()->warn("{}", status.toStdString());
-        EventLog::record(QStringLiteral("projector_off"), {{QStringLiteral("reason"), reason},
-                                                           {QStringLiteral("message"), status}});
+        EventLog::record(QStringLiteral("projector_off"),
+                         {{QStringLiteral("reason"), reason}, {QStringLiteral("message"), status}});
         emit statusChanged(m_status);
         return false;
     };
@@ -44,6 +49,17 @@ bool ProjectorLink::start() {
     vision::ProjectorWindow::Options options;
     options.monitor = m_params.monitor;
     options.style.animate = m_params.animate;
+    if (!m_params.meshes.isEmpty()) {
+        // Meshes are a nicety: a bad list or mesh leaves those objects drawn as boxes.
+        std::vector<std::string> warnings;
+        std::string why;
+        if (!vision::loadMeshList(m_params.meshes.toStdString(), m_params.modelFolder.toStdString(),
+                                  &options.meshes, &warnings, &why))
+            logger()->warn("projector meshes off: {}", why);
+        for (const std::string &w : warnings)
+            logger()->warn("projector meshes: {}", w);
+        logger()->info("projector: {} object meshes", options.meshes.size());
+    }
     auto window = std::make_unique<vision::ProjectorWindow>(calibration, options);
     if (!window->start(&error))
         return off(QStringLiteral("Projector window not opened (%1): the objects are listed on "
@@ -59,7 +75,9 @@ bool ProjectorLink::start() {
     return true;
 }
 
-void ProjectorLink::stop() { m_window.reset(); }
+void ProjectorLink::stop() {
+    m_window.reset();
+}
 
 void ProjectorLink::showObjects(const std::vector<ObjectEntry> &objects) {
     m_objects.clear();

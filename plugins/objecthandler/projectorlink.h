@@ -25,6 +25,9 @@ public:
         QString calibration;  ///< calibration file (quadrobot-calibrate --out); empty: off
         int monitor = 1;      ///< projector's monitor (0 = primary display)
         bool animate = true;  ///< pulse the current object's highlight (thesis 5.3.2)
+        /// Mesh list (config/models/meshes.txt) for classified objects; empty: their boxes.
+        QString meshes;
+        QString modelFolder; ///< the classifier's model clouds, anchoring the meshes
     };
 
     explicit ProjectorLink(Params params, QObject *parent = nullptr);

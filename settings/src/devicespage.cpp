@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "quadrobot/settings/devicespage.h"
 
+#include "quadrobot/settings/calibrationpanel.h"
+
 #include "quadrobot/core/plugincatalog.h"
 #include "quadrobot/settings/fieldeditors.h"
 
@@ -213,6 +215,7 @@ void DevicesPage::rebuildEditor() {
     form->addRow(m_idMessage);
 
     QStringList shown;
+    ParameterEditor *calibrationEditor = nullptr; // the projector's (issue 11)
     if (info) {
         for (const ParameterSpec &spec : info->parameters.specs()) {
             QString configured;
@@ -221,6 +224,8 @@ void DevicesPage::rebuildEditor() {
                     configured = p.second;
             }
             auto *editor = new ParameterEditor(spec, configured, m_editor);
+            if (spec.name == QStringLiteral("calibration") && spec.type == ParameterSpec::Type::File)
+                calibrationEditor = editor;
             connect(editor, &ParameterEditor::valueEdited, this,
                     [this, index, name = spec.name](const QString &value) {
                         if (value.isEmpty())
@@ -244,6 +249,16 @@ void DevicesPage::rebuildEditor() {
             m_paramMessages.append({spec.name, message});
             shown.append(spec.name);
         }
+    }
+    if (calibrationEditor) {
+        // Issue 11: run quadrobot-calibrate here; its file becomes the calibration parameter.
+        auto *panel = new CalibrationPanel(m_editor);
+        connect(panel, &CalibrationPanel::calibrated, this,
+                [this, index, calibrationEditor](const QString &file) {
+                    m_model->setHandlerParam(index, QStringLiteral("calibration"), file);
+                    calibrationEditor->setValue(file);
+                });
+        form->addRow(panel);
     }
     // Parameters the metadata does not list (a newer plugin, a typo): editable as text.
     for (const auto &p : h.params) {

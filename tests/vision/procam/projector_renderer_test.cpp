@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <thread>
 
@@ -369,4 +370,54 @@ TEST(ProjectorWindow, MissingMonitorIsReportedNotFatal) {
     std::string error;
     EXPECT_FALSE(window.start(&error));
     EXPECT_NE(error.find("projector monitor 5 not connected"), std::string::npos) << error;
+}
+
+// The shipped mesh list: every model of config/models gets its mesh, anchored at its cloud.
+TEST(ObjectMeshList, ShippedListGivesEveryModelItsMesh) {
+    namespace fs = std::filesystem;
+    const fs::path models = fs::path(QUADROBOT_SOURCE_DIR) / "config" / "models";
+    if (!fs::exists(fs::path(QUADROBOT_SHARED_DATA_DIR) / "object-models"))
+        GTEST_SKIP() << "no object meshes in " << QUADROBOT_SHARED_DATA_DIR;
+    MeshLibrary meshes;
+    std::vector<std::string> warnings;
+    std::string error;
+    // The shipped list points at ../shared next to the checkout; this build's shared data
+    // may be elsewhere, so the test reads a copy with this build's path.
+    const fs::path list =
+        fs::temp_directory_path() / ("quadrobot_meshes_" + std::to_string(::getpid()) + ".txt");
+    {
+        std::ifstream in(models / "meshes.txt");
+        std::ofstream out(list);
+        std::string line;
+        const std::string shipped = "../../../shared/data/";
+        while (std::getline(in, line)) {
+            const size_t at = line.find(shipped);
+            if (at != std::string::npos)
+                line.replace(at, shipped.size(), std::string(QUADROBOT_SHARED_DATA_DIR) + "/");
+            out << line << "\n";
+        }
+    }
+    ASSERT_TRUE(loadMeshList(list.string(), models.string(), &meshes, &warnings, &error)) << error;
+    EXPECT_TRUE(warnings.empty()) << warnings.front();
+    for (const char *name : {"soup_can", "coffee_can", "mustard_bottle", "cracker_box", "mug"}) {
+        ASSERT_EQ(meshes.count(name), 1u) << name;
+        EXPECT_GT(meshes.at(name)->triangles.size(), 1000u) << name;
+    }
+    // The mug (cm mesh scaled by 0.01) is mug-sized: 12.3 cm across with its handle.
+    Eigen::Vector3f lo = meshes.at("mug")->vertices.front(), hi = lo;
+    for (const Eigen::Vector3f &v : meshes.at("mug")->vertices) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+    }
+    EXPECT_NEAR((hi - lo).maxCoeff(), 0.123, 0.005);
+
+    // A missing mesh costs its model only; a malformed line names file:line:column.
+    std::ofstream(list) << "# comment\nmug " << (models / "no_such_mesh.obj").string() << "\n";
+    ASSERT_TRUE(loadMeshList(list.string(), models.string(), &meshes, &warnings, &error));
+    EXPECT_TRUE(meshes.empty());
+    EXPECT_NE(warnings.back().find("no_such_mesh.obj: no such file"), std::string::npos);
+    std::ofstream(list) << "\n  mug\n";
+    EXPECT_FALSE(loadMeshList(list.string(), models.string(), &meshes, &warnings, &error));
+    EXPECT_EQ(error, list.string() + ":2:3: expected \"name mesh.obj [scale]\"");
+    fs::remove(list);
 }

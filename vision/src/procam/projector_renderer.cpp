@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -226,6 +227,66 @@ bool loadObjectMesh(const std::string &objPath, double scale, const std::string 
         m.boxCentre = boxCentre(model->points);
     }
     *mesh = std::move(m);
+    return true;
+}
+
+bool loadMeshList(const std::string &listPath, const std::string &modelFolder, MeshLibrary *meshes,
+                  std::vector<std::string> *warnings, std::string *error) {
+    namespace fs = std::filesystem;
+    std::ifstream in(listPath);
+    if (!in) {
+        if (error)
+            *error = listPath + ": no such file";
+        return false;
+    }
+    MeshLibrary out;
+    const fs::path base = fs::path(listPath).parent_path();
+    std::string line;
+    int lineNo = 0;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        const size_t start = line.find_first_not_of(" \t");
+        if (start == std::string::npos || line[start] == '#')
+            continue;
+        std::istringstream s(line);
+        std::string name, file;
+        double scale = 1.0;
+        if (!(s >> name >> file)) {
+            if (error)
+                *error = listPath + ":" + std::to_string(lineNo) + ":" + std::to_string(start + 1) +
+                         ": expected \"name mesh.obj [scale]\"";
+            return false;
+        }
+        if (!(s >> scale)) {
+            scale = 1.0;
+        } else if (scale <= 0) {
+            if (error)
+                *error = listPath + ":" + std::to_string(lineNo) + ":" +
+                         std::to_string(line.rfind(' ') + 2) + ": scale must be > 0";
+            return false;
+        }
+        const fs::path mesh = fs::path(file).is_absolute() ? fs::path(file) : base / file;
+        std::string cloud;
+        for (const char *ext : {".pcd", ".obj"}) {
+            const fs::path c = fs::path(modelFolder) / (name + ext);
+            if (!modelFolder.empty() && fs::exists(c)) {
+                cloud = c.string();
+                break;
+            }
+        }
+        auto m = std::make_shared<ObjectMesh>();
+        std::string why;
+        if (!loadObjectMesh(mesh.string(), scale, cloud, m.get(), &why)) {
+            if (warnings)
+                warnings->push_back(why + " (model '" + name + "' drawn as its box)");
+            continue;
+        }
+        if (cloud.empty() && warnings)
+            warnings->push_back("no model cloud for '" + name + "' in '" + modelFolder +
+                                "': mesh anchored at its own box");
+        out[name] = std::move(m);
+    }
+    *meshes = std::move(out);
     return true;
 }
 

@@ -69,6 +69,14 @@ bool loadObjectMesh(const std::string &objPath, double scale, const std::string 
 /// Meshes by model name (DetectedObject::className of ObjectShape::Model objects).
 using MeshLibrary = std::map<std::string, std::shared_ptr<const ObjectMesh>>;
 
+/// Reads a mesh list (config/models/meshes.txt): one "name mesh.obj [scale]" per line, '#'
+/// comments, paths relative to the list's folder. Each mesh is anchored at the box of
+/// \a modelFolder/name.pcd (the classifier's model) when that file exists. A mesh file that is
+/// missing or broken costs that model only (drawn as its box; reason in \a warnings); a
+/// malformed line refuses the list with file:line:column in \a error.
+bool loadMeshList(const std::string &listPath, const std::string &modelFolder,
+                  MeshLibrary *meshes, std::vector<std::string> *warnings, std::string *error);
+
 /// Tessellates \a object's fitted shape (box, cylinder with caps, sphere) in the camera frame
 /// and projects every vertex through \a calibration's projector model (eq. 4.5 with the
 /// projector's K and D after X_p = R_cp X_c + T_cp). Triangles behind the projector are
