@@ -73,6 +73,8 @@ CalibrationPanel::CalibrationPanel(QWidget *parent)
     layout->addLayout(buttons);
     m_status = new QLabel(tr("Not run yet."), this);
     m_status->setWordWrap(true);
+    // Two lines always: inside the page's form a wrapped label was squeezed to one.
+    m_status->setMinimumHeight(2 * m_status->fontMetrics().lineSpacing() + 4);
     layout->addWidget(m_status);
     m_log = new QPlainTextEdit(this);
     m_log->setReadOnly(true);
@@ -173,7 +175,10 @@ void CalibrationPanel::onFinished(int exitCode, QProcess::ExitStatus exitStatus)
     m_run->setFocus();
     const QString file = m_out->text().trimmed();
     if (exitStatus == QProcess::NormalExit && exitCode == 0 && QFileInfo::exists(file)) {
-        setStatus(tr("Calibrated: %1 is now this device's calibration file.").arg(file), false);
+        // The file name only: the full path is the output's last line.
+        setStatus(tr("Calibrated: %1 is now this device's calibration file.")
+                      .arg(QFileInfo(file).fileName()),
+                  false);
         emit calibrated(file);
         emit finished(true);
         return;
