@@ -12,6 +12,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <thread>
 
@@ -123,7 +125,8 @@ protected:
         box.id = 7;
         box.shape = ObjectShape::Box;
         box.position = atProjectorPixel(m_calibration, 620, 330, 1050);
-        box.orientation = Eigen::Quaternionf(Eigen::AngleAxisf(0.6f, Eigen::Vector3f(0.1f, -0.9f, -0.4f).normalized()));
+        box.orientation = Eigen::Quaternionf(
+            Eigen::AngleAxisf(0.6f, Eigen::Vector3f(0.1f, -0.9f, -0.4f).normalized()));
         box.size = {0.10f, 0.06f, 0.15f};
         DetectedObject ball;
         ball.id = 9;
@@ -158,8 +161,8 @@ TEST_F(ProjectorWindowTest, HighlightsLandWithinThreePixelsOfTheTrueProjection) 
     cv::imwrite(std::string(QUADROBOT_BINARY_DIR) + "/procam_highlights.png", frame);
 
     for (const DetectedObject &o : s.objects) {
-        const auto &colour = o.id == s.currentId ? options.style.currentColour
-                                                 : options.style.otherColour;
+        const auto &colour =
+            o.id == s.currentId ? options.style.currentColour : options.style.otherColour;
         cv::Mat rendered = colourMask(frame, colour);
         // Only this object's pixels: the others have the other colour or lie elsewhere.
         const cv::Mat truth = analyticMask(o, m_calibration);
@@ -202,7 +205,8 @@ TEST_F(ProjectorWindowTest, CurrentObjectFollowsTheSceneAndPulses) {
     window.setScene(s);
     // setScene hands over and returns: the caller (GUI thread) never waits for GL.
     const double handOverMs =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - before).count();
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - before)
+            .count();
     EXPECT_LT(handOverMs, 5.0);
     ASSERT_TRUE(window.waitForFrame(5000));
     const cv::Mat ballMask = analyticMask(s.objects[2], m_calibration);
@@ -225,6 +229,137 @@ TEST_F(ProjectorWindowTest, CurrentObjectFollowsTheSceneAndPulses) {
     EXPECT_GT(window.framesDrawn(), 5);
 }
 
+namespace {
+
+// Every triangle of \a mesh at pose (R, t) (model -> camera, m) through the true projector
+// model, filled: where the projector lights the real object (its CAD surface).
+cv::Mat meshMask(const ObjectMesh &mesh, const Eigen::Matrix3f &r, const Eigen::Vector3f &t,
+                 const ProcamCalibration &c) {
+    std::vector<cv::Point3f> pts;
+    for (const Eigen::Vector3f &v : mesh.vertices) {
+        const Eigen::Vector3f x = r * v + t;
+        pts.emplace_back(
+            c.toProjector({double(x.x()) * 1000, double(x.y()) * 1000, double(x.z()) * 1000}));
+    }
+    const std::vector<cv::Point2f> px = c.projector.project(pts);
+    cv::Mat mask(c.projector.size, CV_8UC1, cv::Scalar(0));
+    for (const auto &tri : mesh.triangles) {
+        std::vector<cv::Point> poly;
+        for (int k : tri)
+            poly.emplace_back(cvRound(px[size_t(k)].x * 16), cvRound(px[size_t(k)].y * 16));
+        cv::fillConvexPoly(mask, poly, cv::Scalar(255), cv::LINE_8, 4);
+    }
+    return mask;
+}
+
+cv::Mat trianglesMask(const std::vector<ProjectedTriangle> &tris, cv::Size size) {
+    cv::Mat mask(size, CV_8UC1, cv::Scalar(0));
+    for (const ProjectedTriangle &t : tris) {
+        std::vector<cv::Point> poly;
+        for (const cv::Point3f &v : t.vertex)
+            poly.emplace_back(cvRound(v.x * 16), cvRound(v.y * 16));
+        cv::fillConvexPoly(mask, poly, cv::Scalar(255), cv::LINE_8, 4);
+    }
+    return mask;
+}
+
+} // namespace
+
+// Classified objects (thesis 4.1.3): drawn as their CAD mesh, posed as the SHOT classifier
+// reports them (orientation + centre of the model cloud's box), not as their box.
+TEST_F(ProjectorWindowTest, ClassifiedObjectsAreDrawnAsTheirMeshWithinThreePixels) {
+    namespace fs = std::filesystem;
+    const fs::path data = fs::path(QUADROBOT_SHARED_DATA_DIR) / "object-models";
+    const fs::path models = fs::path(QUADROBOT_SOURCE_DIR) / "config" / "models";
+    const fs::path mugObj = data / "mujoco_mug" / "mug.obj";
+    const fs::path soupObj =
+        data / "ycb_pybullet" / "YcbTomatoSoupCan" / "textured_simple_reoriented.obj";
+    if (!fs::exists(mugObj) || !fs::exists(soupObj))
+        GTEST_SKIP() << "no object meshes in " << data;
+    auto mug = std::make_shared<ObjectMesh>();
+    auto soup = std::make_shared<ObjectMesh>();
+    std::string error;
+    ASSERT_TRUE(
+        loadObjectMesh(mugObj.string(), 0.01, (models / "mug.pcd").string(), mug.get(), &error))
+        << error;
+    ASSERT_TRUE(loadObjectMesh(soupObj.string(), 1.0, (models / "soup_can.pcd").string(),
+                               soup.get(), &error))
+        << error;
+
+    // True poses (model -> camera) and the objects as the pipeline builds them from a match:
+    // position = the pose applied to the model cloud's box centre.
+    struct Placed {
+        DetectedObject object;
+        Eigen::Matrix3f r;
+        Eigen::Vector3f t;
+        const ObjectMesh *mesh;
+    };
+    std::vector<Placed> placed;
+    auto place = [&](int id, const char *name, const ObjectMesh &mesh, double u, double v,
+                     double zMm, const Eigen::AngleAxisf &turn) {
+        Placed p;
+        p.r = turn.toRotationMatrix();
+        p.t = atProjectorPixel(m_calibration, u, v, zMm) - p.r * mesh.boxCentre;
+        p.mesh = &mesh;
+        p.object.id = id;
+        p.object.shape = ObjectShape::Model;
+        p.object.className = name;
+        p.object.orientation = Eigen::Quaternionf(p.r);
+        p.object.position = p.r * mesh.boxCentre + p.t;
+        Eigen::Vector3f lo = mesh.vertices.front(), hi = lo;
+        for (const Eigen::Vector3f &x : mesh.vertices) {
+            lo = lo.cwiseMin(x);
+            hi = hi.cwiseMax(x);
+        }
+        p.object.size = hi - lo;
+        placed.push_back(p);
+    };
+    // Upright as the camera sees it (model z up -> camera -y), turned so the handle shows.
+    place(3, "mug", *mug, 360, 400, 900,
+          Eigen::AngleAxisf(
+              Eigen::Matrix3f(Eigen::AngleAxisf(0.5f, Eigen::Vector3f::UnitY()) *
+                              Eigen::AngleAxisf(float(CV_PI / 2), Eigen::Vector3f::UnitX()))));
+    place(5, "soup_can", *soup, 700, 380, 1000,
+          Eigen::AngleAxisf(1.2f, Eigen::Vector3f(1.0f, 0.3f, 0.0f).normalized()));
+
+    ProjectorWindow::Options options;
+    options.visible = false;
+    options.keepLastFrame = true;
+    options.style.animate = false;
+    options.meshes = {{"mug", mug}, {"soup_can", soup}};
+    ProjectorWindow window(m_calibration, options);
+    ASSERT_TRUE(window.start(&error)) << error;
+    ProjectorScene s;
+    for (const Placed &p : placed)
+        s.objects.push_back(p.object);
+    s.currentId = 3;
+    window.setScene(s);
+    ASSERT_TRUE(window.waitForFrame(5000));
+    const cv::Mat frame = window.lastFrame();
+    cv::imwrite(std::string(QUADROBOT_BINARY_DIR) + "/procam_mesh_highlights.png", frame);
+    for (const Placed &p : placed) {
+        const auto &colour =
+            p.object.id == s.currentId ? options.style.currentColour : options.style.otherColour;
+        const cv::Mat truth = meshMask(*p.mesh, p.r, p.t, m_calibration);
+        cv::Mat near, rendered = colourMask(frame, colour);
+        cv::dilate(truth, near, cv::Mat(), {-1, -1}, 20);
+        rendered &= near;
+        ASSERT_GT(cv::countNonZero(rendered), 500) << p.object.className << " not drawn";
+        const double out = farthestOutside(rendered, truth);
+        const double missed = farthestOutside(truth, rendered);
+        EXPECT_LE(out, 3.0) << p.object.className << " drawn " << out << " px outside";
+        EXPECT_LE(missed, 3.0) << p.object.className << " misses " << missed << " px";
+        // Its box would light the table around it: the mesh is what is drawn.
+        const double boxOut = farthestOutside(
+            trianglesMask(projectObject(p.object, m_calibration), m_calibration.projector.size),
+            truth);
+        EXPECT_GT(boxOut, 3.0 + out) << p.object.className;
+        std::printf("[ mesh highlight ] %s: %d px, drawn outside by %.2f px, missed by %.2f px "
+                    "(its box: %.1f px outside)\n",
+                    p.object.className.c_str(), cv::countNonZero(rendered), out, missed, boxOut);
+    }
+}
+
 TEST(ProjectorWindow, MissingMonitorIsReportedNotFatal) {
     quadrobot::testing::XvfbDisplay display;
     if (display.name().empty())
@@ -235,4 +370,54 @@ TEST(ProjectorWindow, MissingMonitorIsReportedNotFatal) {
     std::string error;
     EXPECT_FALSE(window.start(&error));
     EXPECT_NE(error.find("projector monitor 5 not connected"), std::string::npos) << error;
+}
+
+// The shipped mesh list: every model of config/models gets its mesh, anchored at its cloud.
+TEST(ObjectMeshList, ShippedListGivesEveryModelItsMesh) {
+    namespace fs = std::filesystem;
+    const fs::path models = fs::path(QUADROBOT_SOURCE_DIR) / "config" / "models";
+    if (!fs::exists(fs::path(QUADROBOT_SHARED_DATA_DIR) / "object-models"))
+        GTEST_SKIP() << "no object meshes in " << QUADROBOT_SHARED_DATA_DIR;
+    MeshLibrary meshes;
+    std::vector<std::string> warnings;
+    std::string error;
+    // The shipped list points at ../shared next to the checkout; this build's shared data
+    // may be elsewhere, so the test reads a copy with this build's path.
+    const fs::path list =
+        fs::temp_directory_path() / ("quadrobot_meshes_" + std::to_string(::getpid()) + ".txt");
+    {
+        std::ifstream in(models / "meshes.txt");
+        std::ofstream out(list);
+        std::string line;
+        const std::string shipped = "../../../shared/data/";
+        while (std::getline(in, line)) {
+            const size_t at = line.find(shipped);
+            if (at != std::string::npos)
+                line.replace(at, shipped.size(), std::string(QUADROBOT_SHARED_DATA_DIR) + "/");
+            out << line << "\n";
+        }
+    }
+    ASSERT_TRUE(loadMeshList(list.string(), models.string(), &meshes, &warnings, &error)) << error;
+    EXPECT_TRUE(warnings.empty()) << warnings.front();
+    for (const char *name : {"soup_can", "coffee_can", "mustard_bottle", "cracker_box", "mug"}) {
+        ASSERT_EQ(meshes.count(name), 1u) << name;
+        EXPECT_GT(meshes.at(name)->triangles.size(), 1000u) << name;
+    }
+    // The mug (cm mesh scaled by 0.01) is mug-sized: 12.3 cm across with its handle.
+    Eigen::Vector3f lo = meshes.at("mug")->vertices.front(), hi = lo;
+    for (const Eigen::Vector3f &v : meshes.at("mug")->vertices) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+    }
+    EXPECT_NEAR((hi - lo).maxCoeff(), 0.123, 0.005);
+
+    // A missing mesh costs its model only; a malformed line names file:line:column.
+    std::ofstream(list) << "# comment\nmug " << (models / "no_such_mesh.obj").string() << "\n";
+    ASSERT_TRUE(loadMeshList(list.string(), models.string(), &meshes, &warnings, &error));
+    EXPECT_TRUE(meshes.empty());
+    EXPECT_NE(warnings.back().find("no_such_mesh.obj: no such file"), std::string::npos);
+    std::ofstream(list) << "\n  mug\n";
+    EXPECT_FALSE(loadMeshList(list.string(), models.string(), &meshes, &warnings, &error));
+    EXPECT_EQ(error, list.string() + ":2:3: expected \"name mesh.obj [scale]\"");
+    fs::remove(list);
 }
