@@ -207,7 +207,9 @@ TEST_F(ProjectorWindowTest, CurrentObjectFollowsTheSceneAndPulses) {
     const double handOverMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - before)
             .count();
-    EXPECT_LT(handOverMs, 5.0);
+    // 50 ms, not 5: the hand-over is a locked copy (microseconds), but on a loaded 2-core
+    // machine the scheduler alone once took 8 ms, and this test also runs under ASan.
+    EXPECT_LT(handOverMs, 50.0);
     ASSERT_TRUE(window.waitForFrame(5000));
     const cv::Mat ballMask = analyticMask(s.objects[2], m_calibration);
     const cv::Mat canMask = analyticMask(s.objects[0], m_calibration);
