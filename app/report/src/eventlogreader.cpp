@@ -6,6 +6,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QHash>
+#include <QRegularExpression>
 
 #include <simdjson.h>
 
@@ -132,29 +133,32 @@ LineResult parseLine(simdjson::ondemand::parser &parser, const char *data, std::
 
 } // namespace
 
-Session readSession(const QString &path, const ReadOptions &options) {
-    Session s;
-    s.file = path;
-    s.profile = QFileInfo(path).dir().dirName();
-    if (s.profile == QLatin1String("logs"))
-        s.profile = QFileInfo(QFileInfo(path).dir().absolutePath()).dir().dirName();
+namespace {
+
+/// A rotated part: "<stem>.<n>.<suffix>" with n >= 1 (EventLog's rotation).
+const QRegularExpression &partPattern() {
+    static const QRegularExpression re(QStringLiteral("^(.*)\\.([1-9][0-9]{0,5})\\.(jsonl)$"));
+    return re;
+}
+
+/// Appends the events of one file of a stream to \a s. Returns false (with s->rejected set)
+/// if the stream must not be used at all.
+bool readFile(const QString &path, const ReadOptions &options, simdjson::ondemand::parser &parser,
+              Interner &interner, Session *s, int *good) {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
-        s.rejected = QStringLiteral("cannot read: %1").arg(file.errorString());
-        return s;
+        s->rejected = QStringLiteral("cannot read %1: %2").arg(path, file.errorString());
+        return false;
     }
     // simdjson reads up to SIMDJSON_PADDING bytes past a document: the whole file is loaded
     // once with that much slack, and each line is parsed in place.
     const qint64 size = file.size();
     std::string buffer(static_cast<std::size_t>(size) + simdjson::SIMDJSON_PADDING, '\0');
     if (file.read(buffer.data(), size) != size) {
-        s.rejected = QStringLiteral("cannot read: %1").arg(file.errorString());
-        return s;
+        s->rejected = QStringLiteral("cannot read %1: %2").arg(path, file.errorString());
+        return false;
     }
-    simdjson::ondemand::parser parser;
-    Interner interner;
     const bool filter = options.from.isValid() || options.to.isValid();
-    int good = 0;
     std::size_t pos = 0;
     const auto end = static_cast<std::size_t>(size);
     while (pos < end) {
@@ -170,17 +174,16 @@ Session readSession(const QString &path, const ReadOptions &options) {
             const auto r = parseLine(parser, buffer.data() + pos, len, buffer.size() - pos,
                                      interner, &e, &version);
             if (r == LineResult::NewerVersion) {
-                s.rejected = QStringLiteral("written by a newer Quadrobot (event format %1; this "
-                                            "report reads up to %2)")
-                                 .arg(version)
-                                 .arg(kFormatVersion);
-                s.events.clear();
-                return s;
+                s->rejected = QStringLiteral("written by a newer Quadrobot (event format %1; "
+                                             "this report reads up to %2)")
+                                  .arg(version)
+                                  .arg(kFormatVersion);
+                return false;
             }
             if (r == LineResult::Corrupt) {
-                ++s.corruptLines;
+                ++s->corruptLines;
             } else {
-                ++good;
+                ++*good;
                 bool keep = true;
                 if (filter) {
                     const QDateTime t = e.time();
@@ -188,10 +191,59 @@ Session readSession(const QString &path, const ReadOptions &options) {
                                             (!options.to.isValid() || t <= options.to));
                 }
                 if (keep)
-                    s.events.append(std::move(e));
+                    s->events.append(std::move(e));
             }
         }
         pos = nl + 1;
+    }
+    return true;
+}
+
+} // namespace
+
+QString streamPath(const QString &path) {
+    const QRegularExpressionMatch m = partPattern().match(path);
+    return m.hasMatch() ? m.captured(1) + QLatin1Char('.') + m.captured(3) : path;
+}
+
+QStringList streamFiles(const QString &path) {
+    const QString base = streamPath(path);
+    const QFileInfo info(base);
+    const QString stem = info.completeBaseName();
+    const QString suffix = info.suffix();
+    std::vector<std::pair<int, QString>> parts;
+    const QStringList candidates = info.dir().entryList(
+        {QStringLiteral("%1.*.%2").arg(stem, suffix)}, QDir::Files);
+    for (const QString &name : candidates) {
+        const QRegularExpressionMatch m = partPattern().match(name);
+        if (m.hasMatch() && m.captured(1) == stem)
+            parts.emplace_back(m.captured(2).toInt(), info.dir().filePath(name));
+    }
+    // Higher numbers are older (the newest rotated part is .1).
+    std::sort(parts.begin(), parts.end(), [](const auto &a, const auto &b) { return a.first > b.first; });
+    QStringList files;
+    for (const auto &[n, file] : parts)
+        files.append(file);
+    if (info.exists() || files.isEmpty())
+        files.append(base);
+    return files;
+}
+
+Session readSession(const QString &path, const ReadOptions &options) {
+    Session s;
+    s.file = streamPath(path);
+    s.profile = QFileInfo(s.file).dir().dirName();
+    if (s.profile == QLatin1String("logs"))
+        s.profile = QFileInfo(QFileInfo(s.file).dir().absolutePath()).dir().dirName();
+    simdjson::ondemand::parser parser;
+    Interner interner;
+    int good = 0;
+    for (const QString &file : streamFiles(s.file)) {
+        ++s.parts;
+        if (!readFile(file, options, parser, interner, &s, &good)) {
+            s.events.clear();
+            return s;
+        }
     }
     if (good == 0 && s.corruptLines > 0)
         s.rejected = QStringLiteral("not a Quadrobot event stream (%1 unreadable lines)").arg(s.corruptLines);
@@ -214,6 +266,8 @@ QList<Session> readLogs(const QStringList &folders, const ReadOptions &options) 
         while (it.hasNext())
             files.append(it.next());
     }
+    for (QString &f : files)
+        f = streamPath(f);
     files.removeDuplicates();
     QList<Session> sessions;
     for (const QString &f : files)

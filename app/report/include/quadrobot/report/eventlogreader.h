@@ -45,9 +45,11 @@ struct Event {
     }
 };
 
-/// One session = one events-*.jsonl file.
+/// One session = one event stream: events-<time>.jsonl and, if it was rotated, its older parts
+/// events-<time>.<n>.jsonl (n = 1 is the newest of them; docs/events.md).
 struct Session {
-    QString file;
+    QString file;         ///< the stream's current file, events-<time>.jsonl
+    int parts = 0;        ///< files read: the rotated parts (oldest first) and the current one
     QString profile;      ///< the folder the file is in (one folder per patient profile)
     QDateTime start;
     qint64 durationMs = 0;
@@ -61,12 +63,22 @@ struct ReadOptions {
     QDateTime to;   ///< invalid: no upper bound
 };
 
-/// Reads one event stream. A crash mid-write leaves a partial last line: it is counted in
+/// Reads one event stream, \a path and its rotated parts beside it, oldest first (a part
+/// path is read as the stream it belongs to). A crash mid-write leaves a partial last line: it is counted in
 /// corruptLines and skipped, never aborts the read. A file written by a newer format version
 /// is rejected with a message (rejected), as is a file that is not an event stream.
 Session readSession(const QString &path, const ReadOptions &options = {});
 
-/// Every events-*.jsonl under the folders (recursively), oldest first.
+/// Every event stream under the folders (recursively; rotated parts joined to their
+/// stream), oldest first.
 QList<Session> readLogs(const QStringList &folders, const ReadOptions &options = {});
+
+/// The stream \a path belongs to: "events-X.3.jsonl" -> "events-X.jsonl"; other paths as
+/// they are.
+QString streamPath(const QString &path);
+
+/// The files of the stream at \a path that exist, oldest first: the rotated parts
+/// (events-X.<n>.jsonl, highest n first), then events-X.jsonl.
+QStringList streamFiles(const QString &path);
 
 } // namespace quadrobot::report
