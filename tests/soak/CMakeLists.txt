@@ -10,7 +10,8 @@ target_compile_definitions(quadrobot-soak PRIVATE
     QUADROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     QUADROBOT_SHARED_DATA_DIR="${QUADROBOT_SHARED_DATA_DIR}"
     QUADROBOT_BINARY_DIR="${PROJECT_BINARY_DIR}")
-target_link_libraries(quadrobot-soak PRIVATE device_test_support Qt6::Network Quadrobot::warnings)
+target_link_libraries(quadrobot-soak PRIVATE device_test_support quadrobot_report Qt6::Network
+    Quadrobot::warnings)
 add_dependencies(quadrobot-soak quadrobot naivefuser autoscroll scriptedinput mindwave eyetribe
     texthandler)
 

@@ -10,11 +10,16 @@
 //  - every command in the event log: each deliberate MindWave attention rise and each
 //    EyeTribe blink the simulators produce is one selectCurrent command_received, and every
 //    command_received is followed by a command_forwarded or command_suppressed;
-//  - logs rotated and intact: with a small rotation size the session log rotates, every line
-//    of every file is a whole timestamped line, every event line is valid JSON in seq order.
+//  - logs rotated and intact: with small rotation sizes the session log and the event stream
+//    rotate; every line of every session log file is a whole timestamped line; the event
+//    stream's files are at most the kept count, each ends on a whole line, every line is
+//    valid JSON and seq runs without a gap across the files, and the analyst's reader
+//    (quadrobot-report) reads them as one session.
 //   quadrobot-soak [--minutes N] [--warmup MIN] [--max-growth-mb-per-hour MB] [--keep DIR]
+//                  [--wrapper "heaptrack -o FILE"]
 #include "faketrackerserver.h"
 #include "ptypair.h"
+#include "quadrobot/report/eventlogreader.h"
 #include "thinkgearbytes.h"
 
 #include <QCommandLineParser>
@@ -30,6 +35,8 @@
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTimer>
+
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cmath>
@@ -54,6 +61,22 @@ constexpr int kAttentionThreshold = 70;
 constexpr int kRotateBytes = 4096;
 /// Runs shorter than this are not expected to fill one rotation.
 constexpr double kRotationExpectedMinutes = 5.0;
+/// Event stream rotation for the soak: the eye tracker's 30 Hz cursor commands write ~12 KB
+/// a second, so 256 KiB rotates about every 20 s: ~30 times in the CI run, never twice
+/// between two 500 ms polls. Keeping 4 parts makes the oldest ones go within the first two
+/// minutes, so the bound on the file count is exercised too.
+constexpr int kEventRotateBytes = 256 * 1024;
+constexpr int kEventRotateFiles = 4;
+/// Runs shorter than this are not expected to rotate the event stream more than the kept
+/// count (4 x 256 KiB at ~12 KB/s).
+constexpr double kEventRotationExpectedMinutes = 2.0;
+
+/// The inode of \a path (0 if it does not exist): tells the live reader that the event
+/// stream was rotated under its name.
+ino_t inodeOf(const QString &path) {
+    struct stat st {};
+    return ::stat(QFile::encodeName(path).constData(), &st) == 0 ? st.st_ino : 0;
+}
 
 struct Sample {
     double minutes;
@@ -143,9 +166,9 @@ bool copyTree(const QString &from, const QString &to) {
 
 class Soak : public QObject {
 public:
-    Soak(double minutes, double warmupMinutes, double maxGrowth, QString keep)
+    Soak(double minutes, double warmupMinutes, double maxGrowth, QString keep, QString wrapper)
         : m_minutes(minutes), m_warmup(warmupMinutes), m_maxGrowth(maxGrowth),
-          m_keep(std::move(keep)) {}
+          m_keep(std::move(keep)), m_wrapper(QProcess::splitCommand(wrapper)) {}
 
     int run() {
         const QString root = m_keep.isEmpty() ? m_tmp.path() : m_keep;
@@ -166,13 +189,20 @@ public:
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
         env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
         env.insert(QStringLiteral("QUADROBOT_LOG_ROTATE_BYTES"), QString::number(kRotateBytes));
+        env.insert(QStringLiteral("QUADROBOT_EVENT_ROTATE_BYTES"), QString::number(kEventRotateBytes));
+        env.insert(QStringLiteral("QUADROBOT_EVENT_ROTATE_FILES"), QString::number(kEventRotateFiles));
         m_app.setProcessEnvironment(env);
         m_app.setProcessChannelMode(QProcess::MergedChannels);
         m_app.setStandardOutputFile(QDir(root).filePath(QStringLiteral("app-output.txt")));
         const double seconds = m_minutes * 60.0;
-        m_app.start(QStringLiteral(QUADROBOT_BINARY_DIR "/bin/quadrobot"),
-                    {QStringLiteral("--config"), config, QStringLiteral("--log-dir"), m_logDir,
-                     QStringLiteral("--duration"), QString::number(seconds, 'f', 1)});
+        QStringList command{QStringLiteral(QUADROBOT_BINARY_DIR "/bin/quadrobot"),
+                            QStringLiteral("--config"), config, QStringLiteral("--log-dir"),
+                            m_logDir, QStringLiteral("--duration"),
+                            QString::number(seconds, 'f', 1)};
+        // A profiler (heaptrack, valgrind) may run the app; its memory is then sampled from
+        // the quadrobot process below the wrapper.
+        command = m_wrapper + command;
+        m_app.start(command.takeFirst(), command);
         if (!m_app.waitForStarted(20000))
             return fail("the app did not start");
         m_pid = m_app.processId();
@@ -273,33 +303,79 @@ private:
     /// Deliberate input stops 15 s before the app quits so every command sent is recorded.
     qint64 endOfInputMs() const { return static_cast<qint64>(m_minutes * 60000.0) - 15000; }
 
+    /// The quadrobot process: the started one, or (with a wrapper) its descendant of that name.
+    qint64 appPid() {
+        if (m_wrapper.isEmpty() || m_appPidFound)
+            return m_pid;
+        std::vector<qint64> todo{m_pid};
+        while (!todo.empty()) {
+            const qint64 pid = todo.back();
+            todo.pop_back();
+            QFile comm(QStringLiteral("/proc/%1/comm").arg(pid));
+            if (comm.open(QIODevice::ReadOnly) && comm.readAll().trimmed() == "quadrobot") {
+                m_pid = pid;
+                m_appPidFound = true;
+                return pid;
+            }
+            QFile children(QStringLiteral("/proc/%1/task/%1/children").arg(pid));
+            if (children.open(QIODevice::ReadOnly)) {
+                for (const QByteArray &c : children.readAll().split(' ')) {
+                    if (!c.trimmed().isEmpty())
+                        todo.push_back(c.trimmed().toLongLong());
+                }
+            }
+        }
+        return m_pid;
+    }
+
     void sampleMemory() {
         // The last seconds are the app shutting down (freeing everything): not a sample of
         // the running app.
         if (nowMs() > static_cast<qint64>(m_minutes * 60000.0) - 5000)
             return;
-        const double mb = rssMb(m_pid);
+        const double mb = rssMb(appPid());
         if (mb > 0)
             m_samples.push_back({nowMs() / 60000.0, mb});
     }
 
+    /// Follows the event stream like `tail -F`: the open handle keeps reading the file it
+    /// opened after EventLog renamed it to .1, and when the name points at a new file the
+    /// rest of the old one is read first, so no line is missed at a rotation.
     void readEvents() {
         if (m_eventsPath.isEmpty()) {
             const QStringList files =
                 QDir(m_logDir).entryList({QStringLiteral("events-*.jsonl")}, QDir::Files);
             if (files.isEmpty())
                 return;
-            m_eventsPath = QDir(m_logDir).filePath(files.first());
+            m_eventsPath = QDir(m_logDir).filePath(quadrobot::report::streamPath(files.first()));
         }
-        QFile f(m_eventsPath);
-        if (!f.open(QIODevice::ReadOnly) || !f.seek(m_eventsOffset))
-            return;
-        const QByteArray chunk = f.readAll();
-        const qsizetype lastNl = chunk.lastIndexOf('\n');
+        if (!m_eventsFile.isOpen()) {
+            m_eventsFile.setFileName(m_eventsPath);
+            if (!m_eventsFile.open(QIODevice::ReadOnly))
+                return;
+            m_eventsInode = inodeOf(m_eventsPath);
+        }
+        const ino_t current = inodeOf(m_eventsPath);
+        consumeEvents(m_eventsFile.readAll());
+        if (current != 0 && current != m_eventsInode) {
+            ++m_rotationsSeen;
+            m_eventsFile.close();
+            if (!m_eventsTail.isEmpty()) {
+                ++m_badEventLines; // a rotated file must end on a whole line
+                m_eventsTail.clear();
+            }
+            readEvents();
+        }
+    }
+
+    void consumeEvents(const QByteArray &chunk) {
+        m_eventsTail += chunk;
+        const qsizetype lastNl = m_eventsTail.lastIndexOf('\n');
         if (lastNl < 0)
             return;
-        m_eventsOffset += lastNl + 1;
-        for (const QByteArray &line : chunk.left(lastNl).split('\n')) {
+        const QByteArray whole = m_eventsTail.left(lastNl);
+        m_eventsTail.remove(0, lastNl + 1);
+        for (const QByteArray &line : whole.split('\n')) {
             if (line.isEmpty())
                 continue;
             QJsonParseError error;
@@ -310,6 +386,63 @@ private:
             }
             onEvent(e);
         }
+    }
+
+    /// After the run: the event stream's files on disk, checked as the analyst gets them.
+    struct EventFiles {
+        int files = 0;
+        qint64 bytes = 0;
+        qint64 lines = 0;
+        qint64 largest = 0;
+        int broken = 0;       ///< unparsable lines or a file not ending on a whole line
+        int seqGaps = 0;
+        qint64 lastSeq = -1;
+        qsizetype reportEvents = 0;
+        int reportSessions = 0;
+        int reportParts = 0;
+        int reportCorrupt = 0;
+    };
+
+    EventFiles checkEventFiles() const {
+        EventFiles r;
+        if (m_eventsPath.isEmpty())
+            return r;
+        for (const QString &path : quadrobot::report::streamFiles(m_eventsPath)) {
+            QFile f(path);
+            if (!f.open(QIODevice::ReadOnly)) {
+                ++r.broken;
+                continue;
+            }
+            const QByteArray all = f.readAll();
+            ++r.files;
+            r.bytes += all.size();
+            r.largest = std::max<qint64>(r.largest, all.size());
+            if (!all.isEmpty() && !all.endsWith('\n'))
+                ++r.broken;
+            for (const QByteArray &line : all.split('\n')) {
+                if (line.isEmpty())
+                    continue;
+                ++r.lines;
+                QJsonParseError error;
+                const QJsonObject e = QJsonDocument::fromJson(line, &error).object();
+                if (error.error != QJsonParseError::NoError) {
+                    ++r.broken;
+                    continue;
+                }
+                const qint64 seq = e.value(QStringLiteral("seq")).toInteger(-1);
+                if (r.lastSeq >= 0 && seq != r.lastSeq + 1)
+                    ++r.seqGaps;
+                r.lastSeq = seq;
+            }
+        }
+        const auto sessions = quadrobot::report::readLogs({m_logDir});
+        r.reportSessions = static_cast<int>(sessions.size());
+        for (const auto &session : sessions) {
+            r.reportEvents += session.events.size();
+            r.reportParts += session.parts;
+            r.reportCorrupt += session.corruptLines;
+        }
+        return r;
     }
 
     void onEvent(const QJsonObject &e) {
@@ -432,6 +565,34 @@ private:
                   .arg(files)
                   .arg(lines)
                   .arg(kRotateBytes / 1024));
+        const EventFiles ev = checkEventFiles();
+        const bool rotationExpected = m_minutes >= kEventRotationExpectedMinutes;
+        check(ev.files >= 1 && ev.files <= kEventRotateFiles + 1 && ev.broken == 0 &&
+                  ev.seqGaps == 0 && ev.lastSeq == m_lastSeq &&
+                  ev.largest <= kEventRotateBytes &&
+                  (!rotationExpected || (ev.files == kEventRotateFiles + 1 &&
+                                         m_rotationsSeen > kEventRotateFiles)),
+              QStringLiteral("event stream rotated and intact: %1 rotations seen, %2 files kept "
+                             "(limit %3), %4 KiB, largest %5 KiB (rotation at %6 KiB), %7 lines, "
+                             "%8 broken, %9 seq gaps, ends at seq %10 as read live")
+                  .arg(m_rotationsSeen)
+                  .arg(ev.files)
+                  .arg(kEventRotateFiles + 1)
+                  .arg(ev.bytes / 1024)
+                  .arg(ev.largest / 1024)
+                  .arg(kEventRotateBytes / 1024)
+                  .arg(ev.lines)
+                  .arg(ev.broken)
+                  .arg(ev.seqGaps)
+                  .arg(ev.lastSeq));
+        check(ev.reportSessions == 1 && ev.reportParts == ev.files &&
+                  ev.reportEvents == ev.lines && ev.reportCorrupt == 0,
+              QStringLiteral("report reader: %1 session(s) from %2 files, %3 events, %4 corrupt "
+                             "lines")
+                  .arg(ev.reportSessions)
+                  .arg(ev.reportParts)
+                  .arg(ev.reportEvents)
+                  .arg(ev.reportCorrupt));
 
         std::vector<Sample> afterWarmup;
         for (const auto &s : m_samples) {
@@ -462,6 +623,8 @@ private:
     double m_warmup;
     double m_maxGrowth;
     QString m_keep;
+    QStringList m_wrapper;
+    bool m_appPidFound = false;
     QTemporaryDir m_tmp;
     QString m_configDir;
     QString m_logDir;
@@ -483,7 +646,10 @@ private:
     double m_gx = 640, m_gy = 400;
 
     QString m_eventsPath;
-    qint64 m_eventsOffset = 0;
+    QFile m_eventsFile;
+    ino_t m_eventsInode = 0;
+    QByteArray m_eventsTail;
+    int m_rotationsSeen = 0;
     qint64 m_events = 0;
     qint64 m_lastSeq = -1;
     qint64 m_lastEventMs = -1;
@@ -521,11 +687,16 @@ int main(int argc, char **argv) {
     const QCommandLineOption keep(QStringLiteral("keep"),
                                   QStringLiteral("Keep config and logs in DIR."),
                                   QStringLiteral("DIR"));
-    parser.addOptions({minutes, warmup, growth, keep});
+    const QCommandLineOption wrapper(QStringLiteral("wrapper"),
+                                     QStringLiteral("Run the app under this command, e.g. "
+                                                    "\"heaptrack -o FILE\" (memory is sampled "
+                                                    "from the quadrobot process under it)."),
+                                     QStringLiteral("COMMAND"));
+    parser.addOptions({minutes, warmup, growth, keep, wrapper});
     parser.process(app);
     const double runMinutes = parser.value(minutes).toDouble();
     Soak soak(runMinutes,
               parser.isSet(warmup) ? parser.value(warmup).toDouble() : runMinutes / 2.0,
-              parser.value(growth).toDouble(), parser.value(keep));
+              parser.value(growth).toDouble(), parser.value(keep), parser.value(wrapper));
     return soak.run();
 }
