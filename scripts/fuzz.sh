@@ -2,11 +2,18 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Builds the libFuzzer targets (fuzz preset: clang 14, ASan + UBSan) and runs each for a
 # bounded time (docs/reliability.md).
-#   scripts/fuzz.sh [SECONDS_PER_TARGET=60] [TARGET...]
-# Findings (crash-*, leak-*, timeout-*) land in build/fuzz/findings/<target>/; copy a finding
-# into tests/fuzz/regressions/<target>/ to keep it as a regression test of the normal suite.
+#   scripts/fuzz.sh [--keep-crashes] [SECONDS_PER_TARGET=60] [TARGET...]
+# Findings (crash-*, leak-*, timeout-*, oom-*) land in build/fuzz/findings/<target>/; copy a
+# finding into tests/fuzz/regressions/<target>/ to keep it as a regression test of the normal
+# suite. --keep-crashes (CI) does that copy itself, so the run's output names the files to
+# commit with the fix.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+keep=0
+if [[ "${1:-}" == "--keep-crashes" ]]; then
+    keep=1
+    shift
+fi
 seconds="${1:-60}"
 shift || true
 "$root/scripts/build.sh" fuzz
@@ -37,6 +44,16 @@ while read -r name seeds; do
         status=1
         summary+=("$(printf '%-18s FAIL (exit %d) runs %s cov %s; see %s' "$name" "$rc" "$runs" "$cov" "$log")")
         grep -m5 -E 'ERROR|SUMMARY|invariant|Test unit written' "$log" || true
+        if ((keep)); then
+            regress="$root/tests/fuzz/regressions/$name"
+            mkdir -p "$regress"
+            for finding in "$findings"/crash-* "$findings"/leak-* "$findings"/timeout-* \
+                "$findings"/oom-*; do
+                [[ -e "$finding" ]] || continue
+                cp "$finding" "$regress/"
+                echo "fuzz: regression input kept: tests/fuzz/regressions/$name/$(basename "$finding")"
+            done
+        fi
     else
         summary+=("$(printf '%-18s ok   %4ss runs %9s  cov %5s  ft %6s  corpus %5s' "$name" "$seconds" "$runs" "$cov" "$ft" "$corpus_n")")
     fi

@@ -1,16 +1,14 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The long reliability suites (docs/reliability.md), on demand: ASan+UBSan over the whole test
-# suite, ThreadSanitizer over the threaded tests (report-only until Qt's shared values are
-# covered), every fuzz target for a bounded time. Each needs its own cold build of most of the
-# tree, which together with the dev build does not fit CI's 90 minutes on 2 cores yet.
+# The sanitizer and fuzzing suites (docs/reliability.md) on their own, without CI's time
+# budget (.ci/run runs the same three after the tests and the soak): ASan+UBSan over the whole
+# test suite, ThreadSanitizer over the threaded tests, every fuzz target for FUZZ_SECONDS.
 #   scripts/reliability.sh [asan] [tsan] [fuzz]     (default: all three)
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 FUZZ_SECONDS="${FUZZ_SECONDS:-45}"
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1"
-export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# The sanitizer options and suppression files come with the asan/tsan test presets
+# (CMakePresets.json) and scripts/tsan.sh.
 suites=("$@")
 ((${#suites[@]})) || suites=(asan tsan fuzz)
 
@@ -30,7 +28,7 @@ step() {
 for suite in "${suites[@]}"; do
     case "$suite" in
     asan) step "asan+ubsan tests" scripts/test.sh asan ;;
-    tsan) step "tsan threaded tests (report only)" bash -c 'scripts/tsan.sh || echo "tsan reports above, see docs/reliability.md"' ;;
+    tsan) step "tsan threaded tests" scripts/tsan.sh ;;
     fuzz) step "fuzz (${FUZZ_SECONDS}s per target)" scripts/fuzz.sh "$FUZZ_SECONDS" ;;
     *)
         echo "usage: scripts/reliability.sh [asan] [tsan] [fuzz]" >&2
