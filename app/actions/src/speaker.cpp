@@ -27,6 +27,11 @@ namespace {
 
 std::mutex g_espeak;
 int g_sampleRate = 0; ///< set by espeak_Initialize, guarded by g_espeak
+/// The voice espeak-ng has loaded, guarded by g_espeak. espeak-ng 1.51 (Debian 12) keeps
+/// ~2.3 KiB of every espeak_SetVoiceByName call until exit (voice list and voice data,
+/// measured with heaptrack in the soak, docs/reliability.md), so the voice is only set when
+/// it changes: otherwise a patient's app grows by that much with every spoken item.
+QByteArray g_voice;
 
 int collectSamples(short *wav, int count, espeak_EVENT *events) {
     if (wav && count > 0 && events && events->user_data) {
@@ -69,9 +74,14 @@ std::optional<Pcm> SpeechSynthesizer::render(const QString &text,
         espeak_SetSynthCallback(collectSamples);
     }
     const QString voice = speech.voice.isEmpty() ? speech.language : speech.voice;
-    if (espeak_SetVoiceByName(voice.toUtf8().constData()) != EE_OK) {
-        *error = QStringLiteral("espeak-ng has no voice \"%1\" (try en, en-us, lt)").arg(voice);
-        return std::nullopt;
+    const QByteArray voiceName = voice.toUtf8();
+    if (voiceName != g_voice || g_voice.isEmpty()) {
+        if (espeak_SetVoiceByName(voiceName.constData()) != EE_OK) {
+            g_voice.clear(); // espeak-ng may have dropped the old voice: set it again next time
+            *error = QStringLiteral("espeak-ng has no voice \"%1\" (try en, en-us, lt)").arg(voice);
+            return std::nullopt;
+        }
+        g_voice = voiceName;
     }
     espeak_SetParameter(espeakRATE, speech.rate, 0);
     espeak_SetParameter(espeakVOLUME, speech.volume, 0);

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <malloc.h>
+
 #include <optional>
 
 using namespace quadrobot::actions;
@@ -65,6 +67,40 @@ TEST(SpeechSynthesizer, UnknownVoiceIsAClearError) {
     QString error;
     EXPECT_FALSE(SpeechSynthesizer::render("hello", voice("xx-klingon"), &error));
     EXPECT_EQ(error, "espeak-ng has no voice \"xx-klingon\" (try en, en-us, lt)");
+}
+
+TEST(SpeechSynthesizer, SwitchingVoicesAndAFailedVoiceLeaveEachLanguageSpoken) {
+    // The synthesizer only loads a voice when it changes (espeak-ng keeps memory of every
+    // load): a change, a change back and a refused voice must still speak the asked language.
+    QString error;
+    const auto en = SpeechSynthesizer::render("Water please", voice("en"), &error);
+    const auto lt = SpeechSynthesizer::render(QStringLiteral("Vandens, prašau"), voice("lt"), &error);
+    EXPECT_FALSE(SpeechSynthesizer::render("hello", voice("xx-klingon"), &error));
+    const auto enAgain = SpeechSynthesizer::render("Water please", voice("en"), &error);
+    ASSERT_TRUE(en && lt && enAgain) << error.toStdString();
+    EXPECT_GT(lt->rms(), 500.0);
+    // The same words in the same voice sound the same again (espeak-ng varies the samples
+    // slightly from run to run): English after Lithuanian is not spoken with its voice.
+    EXPECT_NEAR(enAgain->durationS(), en->durationS(), en->durationS() * 0.05);
+    EXPECT_NEAR(enAgain->rms(), en->rms(), en->rms() * 0.1);
+}
+
+TEST(SpeechSynthesizer, SpeakingManyItemsDoesNotGrowMemory) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+    GTEST_SKIP() << "the sanitizers' allocators do not report mallinfo2; LeakSanitizer covers this";
+#else
+    QString error;
+    for (int i = 0; i < 10; ++i)
+        ASSERT_TRUE(SpeechSynthesizer::render("Yes", voice("en"), &error)) << error.toStdString();
+    const std::size_t before = mallinfo2().uordblks;
+    // 300 spoken items: an hour of a patient answering Yes/No. Before the voice was cached,
+    // espeak-ng 1.51 kept ~2.3 KiB per item (~700 KiB here).
+    for (int i = 0; i < 300; ++i)
+        ASSERT_TRUE(SpeechSynthesizer::render("Yes", voice("en"), &error)) << error.toStdString();
+    const std::size_t after = mallinfo2().uordblks;
+    EXPECT_LT(after > before ? after - before : 0, 64u * 1024u)
+        << "heap in use grew from " << before << " to " << after << " bytes";
+#endif
 }
 
 TEST(SpeechSynthesizer, WavFileHasHeaderAndSamples) {
