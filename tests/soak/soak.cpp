@@ -167,8 +167,11 @@ bool copyTree(const QString &from, const QString &to) {
 class Soak : public QObject {
 public:
     Soak(double minutes, double warmupMinutes, double maxGrowth, QString keep, QString wrapper)
-        : m_minutes(minutes), m_warmup(warmupMinutes), m_maxGrowth(maxGrowth),
-          m_keep(std::move(keep)), m_wrapper(QProcess::splitCommand(wrapper)) {}
+        : m_minutes(minutes)
+        , m_warmup(warmupMinutes)
+        , m_maxGrowth(maxGrowth)
+        , m_keep(std::move(keep))
+        , m_wrapper(QProcess::splitCommand(wrapper)) {}
 
     int run() {
         const QString root = m_keep.isEmpty() ? m_tmp.path() : m_keep;
@@ -189,15 +192,20 @@ public:
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
         env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
         env.insert(QStringLiteral("QUADROBOT_LOG_ROTATE_BYTES"), QString::number(kRotateBytes));
-        env.insert(QStringLiteral("QUADROBOT_EVENT_ROTATE_BYTES"), QString::number(kEventRotateBytes));
-        env.insert(QStringLiteral("QUADROBOT_EVENT_ROTATE_FILES"), QString::number(kEventRotateFiles));
+        env.insert(QStringLiteral("QUADROBOT_EVENT_ROTATE_BYTES"),
+                   QString::number(kEventRotateBytes));
+        env.insert(QStringLiteral("QUADROBOT_EVENT_ROTATE_FILES"),
+                   QString::number(kEventRotateFiles));
         m_app.setProcessEnvironment(env);
         m_app.setProcessChannelMode(QProcess::MergedChannels);
         m_app.setStandardOutputFile(QDir(root).filePath(QStringLiteral("app-output.txt")));
         const double seconds = m_minutes * 60.0;
         QStringList command{QStringLiteral(QUADROBOT_BINARY_DIR "/bin/quadrobot"),
-                            QStringLiteral("--config"), config, QStringLiteral("--log-dir"),
-                            m_logDir, QStringLiteral("--duration"),
+                            QStringLiteral("--config"),
+                            config,
+                            QStringLiteral("--log-dir"),
+                            m_logDir,
+                            QStringLiteral("--duration"),
                             QString::number(seconds, 'f', 1)};
         // A profiler (heaptrack, valgrind) may run the app; its memory is then sampled from
         // the quadrobot process below the wrapper.
@@ -394,7 +402,7 @@ private:
         qint64 bytes = 0;
         qint64 lines = 0;
         qint64 largest = 0;
-        int broken = 0;       ///< unparsable lines or a file not ending on a whole line
+        int broken = 0; ///< unparsable lines or a file not ending on a whole line
         int seqGaps = 0;
         qint64 lastSeq = -1;
         qsizetype reportEvents = 0;
@@ -568,10 +576,9 @@ private:
         const EventFiles ev = checkEventFiles();
         const bool rotationExpected = m_minutes >= kEventRotationExpectedMinutes;
         check(ev.files >= 1 && ev.files <= kEventRotateFiles + 1 && ev.broken == 0 &&
-                  ev.seqGaps == 0 && ev.lastSeq == m_lastSeq &&
-                  ev.largest <= kEventRotateBytes &&
-                  (!rotationExpected || (ev.files == kEventRotateFiles + 1 &&
-                                         m_rotationsSeen > kEventRotateFiles)),
+                  ev.seqGaps == 0 && ev.lastSeq == m_lastSeq && ev.largest <= kEventRotateBytes &&
+                  (!rotationExpected ||
+                   (ev.files == kEventRotateFiles + 1 && m_rotationsSeen > kEventRotateFiles)),
               QStringLiteral("event stream rotated and intact: %1 rotations seen, %2 files kept "
                              "(limit %3), %4 KiB, largest %5 KiB (rotation at %6 KiB), %7 lines, "
                              "%8 broken, %9 seq gaps, ends at seq %10 as read live")
@@ -585,8 +592,8 @@ private:
                   .arg(ev.broken)
                   .arg(ev.seqGaps)
                   .arg(ev.lastSeq));
-        check(ev.reportSessions == 1 && ev.reportParts == ev.files &&
-                  ev.reportEvents == ev.lines && ev.reportCorrupt == 0,
+        check(ev.reportSessions == 1 && ev.reportParts == ev.files && ev.reportEvents == ev.lines &&
+                  ev.reportCorrupt == 0,
               QStringLiteral("report reader: %1 session(s) from %2 files, %3 events, %4 corrupt "
                              "lines")
                   .arg(ev.reportSessions)
@@ -695,8 +702,7 @@ int main(int argc, char **argv) {
     parser.addOptions({minutes, warmup, growth, keep, wrapper});
     parser.process(app);
     const double runMinutes = parser.value(minutes).toDouble();
-    Soak soak(runMinutes,
-              parser.isSet(warmup) ? parser.value(warmup).toDouble() : runMinutes / 2.0,
+    Soak soak(runMinutes, parser.isSet(warmup) ? parser.value(warmup).toDouble() : runMinutes / 2.0,
               parser.value(growth).toDouble(), parser.value(keep), parser.value(wrapper));
     return soak.run();
 }

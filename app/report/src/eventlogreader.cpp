@@ -212,15 +212,16 @@ QStringList streamFiles(const QString &path) {
     const QString stem = info.completeBaseName();
     const QString suffix = info.suffix();
     std::vector<std::pair<int, QString>> parts;
-    const QStringList candidates = info.dir().entryList(
-        {QStringLiteral("%1.*.%2").arg(stem, suffix)}, QDir::Files);
+    const QStringList candidates =
+        info.dir().entryList({QStringLiteral("%1.*.%2").arg(stem, suffix)}, QDir::Files);
     for (const QString &name : candidates) {
         const QRegularExpressionMatch m = partPattern().match(name);
         if (m.hasMatch() && m.captured(1) == stem)
             parts.emplace_back(m.captured(2).toInt(), info.dir().filePath(name));
     }
     // Higher numbers are older (the newest rotated part is .1).
-    std::sort(parts.begin(), parts.end(), [](const auto &a, const auto &b) { return a.first > b.first; });
+    std::sort(parts.begin(), parts.end(),
+              [](const auto &a, const auto &b) { return a.first > b.first; });
     QStringList files;
     for (const auto &[n, file] : parts)
         files.append(file);

@@ -74,7 +74,8 @@ TEST(SpeechSynthesizer, SwitchingVoicesAndAFailedVoiceLeaveEachLanguageSpoken) {
     // load): a change, a change back and a refused voice must still speak the asked language.
     QString error;
     const auto en = SpeechSynthesizer::render("Water please", voice("en"), &error);
-    const auto lt = SpeechSynthesizer::render(QStringLiteral("Vandens, prašau"), voice("lt"), &error);
+    const auto lt =
+        SpeechSynthesizer::render(QStringLiteral("Vandens, prašau"), voice("lt"), &error);
     EXPECT_FALSE(SpeechSynthesizer::render("hello", voice("xx-klingon"), &error));
     const auto enAgain = SpeechSynthesizer::render("Water please", voice("en"), &error);
     ASSERT_TRUE(en && lt && enAgain) << error.toStdString();

@@ -58,7 +58,8 @@ std::vector<qint64> seqsOf(const QString &path) {
             continue;
         QJsonParseError error;
         const QJsonObject e = QJsonDocument::fromJson(line, &error).object();
-        EXPECT_EQ(error.error, QJsonParseError::NoError) << path.toStdString() << ": " << line.toStdString();
+        EXPECT_EQ(error.error, QJsonParseError::NoError)
+            << path.toStdString() << ": " << line.toStdString();
         seqs.push_back(e.value(QStringLiteral("seq")).toInteger());
     }
     return seqs;
@@ -68,7 +69,8 @@ std::vector<qint64> seqsOf(const QString &path) {
 
 TEST(EventRotation, AFullFileMovesToNumberedPartsOfWholeLinesAndTheReportReadsThemAsOneSession) {
     QTemporaryDir dir;
-    const QString path = QDir(dir.path()).filePath(QStringLiteral("events-20261213-101500-000.jsonl"));
+    const QString path =
+        QDir(dir.path()).filePath(QStringLiteral("events-20261213-101500-000.jsonl"));
     qint64 firstSeq = 0;
     {
         RotationSetting rotation(8192, 10);
@@ -114,15 +116,16 @@ TEST(EventRotation, AFullFileMovesToNumberedPartsOfWholeLinesAndTheReportReadsTh
     EXPECT_EQ(s.events.first().type, QStringLiteral("session_started"));
     EXPECT_EQ(s.events.last().type, QStringLiteral("session_ended"));
     EXPECT_EQ(s.events.first().seq, firstSeq);
-    const report::Session fromPart =
-        report::readSession(QDir(dir.path()).filePath(QStringLiteral("events-20261213-101500-000.2.jsonl")));
+    const report::Session fromPart = report::readSession(
+        QDir(dir.path()).filePath(QStringLiteral("events-20261213-101500-000.2.jsonl")));
     EXPECT_EQ(fromPart.file, path);
     EXPECT_EQ(fromPart.events.size(), 152);
 }
 
 TEST(EventRotation, OnlyTheNewestPartsAreKeptSoARunawayDeviceCannotFillTheDisk) {
     QTemporaryDir dir;
-    const QString path = QDir(dir.path()).filePath(QStringLiteral("events-20261213-101600-000.jsonl"));
+    const QString path =
+        QDir(dir.path()).filePath(QStringLiteral("events-20261213-101600-000.jsonl"));
     {
         RotationSetting rotation(4096, 3);
         QString error;
@@ -134,7 +137,8 @@ TEST(EventRotation, OnlyTheNewestPartsAreKeptSoARunawayDeviceCannotFillTheDisk) 
     // ~76 KiB written at 4 KiB a file: the current file and the 3 newest parts remain.
     const QStringList names = streamFileNames(QDir(dir.path()));
     EXPECT_EQ(names.size(), 4) << names.join(' ').toStdString();
-    EXPECT_FALSE(QFile::exists(QDir(dir.path()).filePath(QStringLiteral("events-20261213-101600-000.4.jsonl"))));
+    EXPECT_FALSE(QFile::exists(
+        QDir(dir.path()).filePath(QStringLiteral("events-20261213-101600-000.4.jsonl"))));
     qint64 bytes = 0;
     for (const QString &n : names)
         bytes += QFileInfo(QDir(dir.path()).filePath(n)).size();
@@ -151,7 +155,8 @@ TEST(EventRotation, OnlyTheNewestPartsAreKeptSoARunawayDeviceCannotFillTheDisk) 
 
 TEST(EventRotation, AStreamThatIsNotRotatedIsReadAsBefore) {
     QTemporaryDir dir;
-    const QString path = QDir(dir.path()).filePath(QStringLiteral("events-20261213-101700-000.jsonl"));
+    const QString path =
+        QDir(dir.path()).filePath(QStringLiteral("events-20261213-101700-000.jsonl"));
     {
         RotationSetting rotation(1 << 20, 3);
         QString error;
@@ -159,7 +164,8 @@ TEST(EventRotation, AStreamThatIsNotRotatedIsReadAsBefore) {
         for (int i = 0; i < 20; ++i)
             recordCursor(i);
     }
-    EXPECT_EQ(streamFileNames(QDir(dir.path())), QStringList{QStringLiteral("events-20261213-101700-000.jsonl")});
+    EXPECT_EQ(streamFileNames(QDir(dir.path())),
+              QStringList{QStringLiteral("events-20261213-101700-000.jsonl")});
     const report::Session s = report::readSession(path);
     EXPECT_EQ(s.parts, 1);
     EXPECT_EQ(s.events.size(), 20);

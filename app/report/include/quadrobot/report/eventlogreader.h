@@ -64,9 +64,9 @@ struct ReadOptions {
 };
 
 /// Reads one event stream, \a path and its rotated parts beside it, oldest first (a part
-/// path is read as the stream it belongs to). A crash mid-write leaves a partial last line: it is counted in
-/// corruptLines and skipped, never aborts the read. A file written by a newer format version
-/// is rejected with a message (rejected), as is a file that is not an event stream.
+/// path is read as the stream it belongs to). A crash mid-write leaves a partial last line: it is
+/// counted in corruptLines and skipped, never aborts the read. A file written by a newer format
+/// version is rejected with a message (rejected), as is a file that is not an event stream.
 Session readSession(const QString &path, const ReadOptions &options = {});
 
 /// Every event stream under the folders (recursively; rotated parts joined to their
