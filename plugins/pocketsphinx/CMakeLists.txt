@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 add_library(pocketsphinx_core STATIC
     keywordspotter.h keywordspotter.cpp
+    keywordverifier.h keywordverifier.cpp
     pocketsphinxhandler.h pocketsphinxhandler.cpp
     pocketsphinxparams.h pocketsphinxparams.cpp)
 set_target_properties(pocketsphinx_core PROPERTIES AUTOMOC ON)

@@ -26,13 +26,19 @@ constexpr int kFrameSamples = kSampleRate / 100; // PocketSphinx frames are 10 m
 constexpr std::size_t kHistoryFrames = 500;
 // A frame is speech when it is this far above the tracked noise floor (dB) and above an
 // absolute level (dBFS): the same rule as the utterance segmenter.
-constexpr double kAboveFloorDb = 12.0;
+constexpr double kAboveFloorDb = 8.0;
 constexpr double kMinSpeechDb = -45.0;
-// Audio kept for the verifier: the keyword, the silence before it and the longest utterance
-// it waits for (maxUtteranceMs) fit in 4 s.
+// Frames over which the noise floor is the minimum: longer than the pauses inside a word and
+// short enough to follow noise that starts or changes.
+constexpr std::size_t kFloorFrames = 100;
+// Below this a frame is digital silence (16-bit dither is about -100 dBFS).
+constexpr double kDigitalSilenceDb = -90.0;
+constexpr double kNoFloorDb = 1000.0; ///< marks a digital-silence frame in the floor window
+// Audio kept for the verifier: the longest utterance (maxUtteranceMs), the silence before it
+// and the pause that ends it fit in 4 s.
 constexpr std::size_t kHistorySamples = 4 * kSampleRate;
-// Silence before the keyword given to the verifier: the language model decodes a word best
-// with some silence on both sides, and the first pass's start may be a few frames late.
+// Audio before the energy onset given to the verifier: weak onsets ("n", "k" under noise) stay
+// below the energy threshold for up to ~100 ms, and both decoders need a little silence.
 constexpr std::int64_t kVerifyPrerollSamples = kSampleRate / 5; // 200 ms
 // Audio after the last loud frame given to the verifier: the release of a final stop
 // consonant ("nex-t") is quiet and lasts up to ~80 ms.
@@ -41,9 +47,6 @@ constexpr std::int64_t kVerifyTailSamples = kSampleRate / 10; // 100 ms
 // (measured on the benchmark's clean clips: onset 165, aligned 181..190): more speech
 // than that before it means other words came first.
 constexpr std::int64_t kLeadFrames = 30;
-// Speech this long (frames) after the first pass's keyword end is another word, not the
-// keyword's own fading end (measured: the aligned end is up to ~15 frames early).
-constexpr std::int64_t kTrailFrames = 25;
 
 void silencePocketSphinxLog() {
     // PocketSphinx logs every configuration value and per-utterance statistics to stderr;
@@ -59,8 +62,6 @@ KeywordSpotter::KeywordSpotter() = default;
 KeywordSpotter::~KeywordSpotter() {
     if (m_ps)
         ps_free(m_ps);
-    if (m_lm)
-        ps_free(m_lm);
 }
 
 QString KeywordSpotter::defaultAcousticModel() {
@@ -71,28 +72,12 @@ QString KeywordSpotter::defaultDictionary() {
     return QStringLiteral(QUADROBOT_POCKETSPHINX_MODELDIR "/en-us/cmudict-en-us.dict");
 }
 
-QString KeywordSpotter::defaultLanguageModel() {
-    return QStringLiteral(QUADROBOT_POCKETSPHINX_MODELDIR "/en-us/en-us.lm.bin");
+QString KeywordSpotter::defaultPhoneModel() {
+    return QStringLiteral(QUADROBOT_POCKETSPHINX_MODELDIR "/en-us/en-us-phone.lm.bin");
 }
 
-bool KeywordSpotter::addPronunciations(ps_decoder_s *ps, QString *error) {
-    for (auto it = m_config.pronunciations.cbegin(); it != m_config.pronunciations.cend(); ++it) {
-        const QByteArray word = it.key().toLower().toUtf8();
-        const QByteArray phones = it.value().simplified().toUpper().toUtf8();
-        char *known = ps_lookup_word(ps, word.constData());
-        if (known) {
-            ckd_free(known);
-            continue; // the dictionary already has it
-        }
-        // update = TRUE: the verifier's language model learns the word as well (as a
-        // unigram), otherwise it could never decode an added keyword.
-        if (ps_add_word(ps, word.constData(), phones.constData(), TRUE) < 0) {
-            *error = QStringLiteral("pronunciations: \"%1\": \"%2\" are not phones of this model")
-                         .arg(it.key(), it.value());
-            return false;
-        }
-    }
-    return true;
+double KeywordSpotter::minConfidence(const QString &phrase) const {
+    return m_config.confidence.value(phrase, m_config.defaultConfidence);
 }
 
 bool KeywordSpotter::open(const Config &config, QString *error) {
@@ -101,15 +86,11 @@ bool KeywordSpotter::open(const Config &config, QString *error) {
         ps_free(m_ps);
         m_ps = nullptr;
     }
-    if (m_lm) {
-        ps_free(m_lm);
-        m_lm = nullptr;
-    }
-    m_pending.reset();
+    m_verifier.reset();
     m_config = config;
-    const QString hmm = config.acousticModel.isEmpty() ? defaultAcousticModel() : config.acousticModel;
+    const QString hmm =
+        config.acousticModel.isEmpty() ? defaultAcousticModel() : config.acousticModel;
     const QString dict = config.dictionary.isEmpty() ? defaultDictionary() : config.dictionary;
-    const QString lm = config.languageModel.isEmpty() ? defaultLanguageModel() : config.languageModel;
     if (!QFileInfo::exists(hmm + QStringLiteral("/mdef"))) {
         *error = QStringLiteral("%1: not a PocketSphinx acoustic model (no mdef; install "
                                 "pocketsphinx-en-us)")
@@ -120,13 +101,8 @@ bool KeywordSpotter::open(const Config &config, QString *error) {
         *error = QStringLiteral("%1: no such pronunciation dictionary").arg(dict);
         return false;
     }
-    if (config.verify && !QFileInfo(lm).isFile()) {
-        *error = QStringLiteral("%1: no such language model (install pocketsphinx-en-us)").arg(lm);
-        return false;
-    }
     const QByteArray hmmPath = QFile::encodeName(hmm);
     const QByteArray dictPath = QFile::encodeName(dict);
-    const QByteArray lmPath = QFile::encodeName(lm);
     const QByteArray delay = QByteArray::number(config.reportDelayFrames);
     // -remove_silence no: the keyphrase search sees every frame, so its frame numbers are
     // stream time (needed to fire at the keyword's end) and no word onset is clipped by
@@ -145,7 +121,7 @@ bool KeywordSpotter::open(const Config &config, QString *error) {
         *error = QStringLiteral("%1: PocketSphinx could not load this model").arg(hmm);
         return false;
     }
-    if (!addPronunciations(m_ps, error))
+    if (!addPronunciations(m_ps, m_config.pronunciations, error))
         return false;
     QTemporaryFile kws;
     if (!kws.open()) {
@@ -167,27 +143,21 @@ bool KeywordSpotter::open(const Config &config, QString *error) {
         kws.write(QStringLiteral("%1 /1e%2/\n").arg(k.phrase).arg(k.thresholdExponent).toUtf8());
     }
     kws.flush();
-    if (ps_set_kws(m_ps, "keywords", QFile::encodeName(kws.fileName()).constData()) < 0 ||
-        ps_set_search(m_ps, "keywords") < 0) {
-        *error = QStringLiteral("PocketSphinx refused the keyword list");
-        return false;
-    }
-    if (config.verify) {
-        // The verifier decodes a short utterance from the silence before the keyword to the
-        // silence after it; -remove_silence no keeps its frames aligned with the samples
-        // given to it (keyword_end_ms comes from this alignment).
-        cmd_ln_t *lmCmd = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmmPath.constData(),
-                                      "-dict", dictPath.constData(), "-lm", lmPath.constData(),
-                                      "-remove_silence", "no", "-dither", "yes", "-seed", "1",
-                                      nullptr);
-        m_lm = lmCmd ? ps_init(lmCmd) : nullptr;
-        if (lmCmd)
-            cmd_ln_free_r(lmCmd);
-        if (!m_lm) {
-            *error = QStringLiteral("%1: PocketSphinx could not load this language model").arg(lm);
+    if (config.method == Method::Keyphrase) {
+        if (ps_set_kws(m_ps, "keywords", QFile::encodeName(kws.fileName()).constData()) < 0 ||
+            ps_set_search(m_ps, "keywords") < 0) {
+            *error = QStringLiteral("PocketSphinx refused the keyword list");
             return false;
         }
-        if (!addPronunciations(m_lm, error))
+        ps_start_utt(m_ps);
+    } else {
+        // The keyword check above used this decoder's dictionary; the verifier has its own.
+        ps_free(m_ps);
+        m_ps = nullptr;
+        m_verifier = std::make_unique<KeywordVerifier>();
+        const QString phones =
+            config.phoneModel.isEmpty() ? defaultPhoneModel() : config.phoneModel;
+        if (!m_verifier->open(hmm, dict, phones, m_config.pronunciations, m_config.keywords, error))
             return false;
     }
     m_position = 0;
@@ -196,9 +166,12 @@ bool KeywordSpotter::open(const Config &config, QString *error) {
     m_floorInit = false;
     m_partialFrame.clear();
     m_speechFrames.assign(kHistoryFrames, false);
+    m_recentDb.assign(kFloorFrames, 0.0);
     m_history.clear();
     m_historyStart = 0;
-    ps_start_utt(m_ps);
+    m_segOnset = -1;
+    m_segLast = -1;
+    m_ready.clear();
     return true;
 }
 
@@ -218,16 +191,26 @@ void KeywordSpotter::trackEnergy(const std::int16_t *samples, std::size_t count)
             e += static_cast<double>(v) * v;
         m_partialFrame.clear();
         const double db = 20.0 * std::log10(std::max(std::sqrt(e / kFrameSamples) / 32768.0, 1e-6));
-        // Floor: drops to quiet frames at once, rises 0.05 dB per frame (5 dB/s).
-        if (!m_floorInit || db < m_floorDb) {
+        // Floor: the quietest frame of the last second (minimum statistics). It follows a
+        // fan or television switched on within a second; a floor that only crept up (the
+        // first version, 5 dB/s) took ~10 s to climb from digital silence to room noise and
+        // meanwhile took the noise for speech.
+        // Digital silence (files, a muted input) is no noise floor: a microphone never
+        // delivers it, and a floor at -120 dB would take the first second of room noise
+        // after it for speech.
+        m_recentDb[static_cast<std::size_t>(m_frames) % kFloorFrames] =
+            db > kDigitalSilenceDb ? db : kNoFloorDb;
+        const auto filled =
+            static_cast<std::ptrdiff_t>(std::min<std::int64_t>(m_frames + 1, kFloorFrames));
+        m_floorDb = *std::min_element(m_recentDb.begin(), m_recentDb.begin() + filled);
+        if (m_floorDb >= kNoFloorDb)
             m_floorDb = db;
-            m_floorInit = true;
-        } else {
-            m_floorDb = std::min(db, m_floorDb + 0.05);
-        }
-        m_speechFrames[static_cast<std::size_t>(m_frames) % kHistoryFrames] =
-            db > kMinSpeechDb && db > m_floorDb + kAboveFloorDb;
+        m_floorInit = true;
+        const bool speech = db > kMinSpeechDb && db > m_floorDb + kAboveFloorDb;
+        m_speechFrames[static_cast<std::size_t>(m_frames) % kHistoryFrames] = speech;
         ++m_frames;
+        if (m_verifier)
+            segmentFrame(speech);
     }
 }
 
@@ -243,6 +226,61 @@ bool KeywordSpotter::silentBefore(std::int64_t startFrame) const {
             return false;
     }
     return true;
+}
+
+bool KeywordSpotter::quietBefore(std::int64_t onsetFrame) const {
+    const std::int64_t from =
+        std::max<std::int64_t>({0, onsetFrame - m_config.isolationMs / 10,
+                                m_frames - static_cast<std::int64_t>(kHistoryFrames)});
+    for (std::int64_t f = from; f < onsetFrame; ++f) {
+        if (m_speechFrames[static_cast<std::size_t>(f) % kHistoryFrames])
+            return false;
+    }
+    return true;
+}
+
+void KeywordSpotter::segmentFrame(bool speech) {
+    const std::int64_t f = m_frames - 1;
+    if (speech) {
+        if (m_segOnset < 0) {
+            m_segOnset = f;
+            m_segIsolated = m_config.isolationMs <= 0 || quietBefore(f);
+        }
+        m_segLast = f;
+        return;
+    }
+    if (m_segOnset >= 0 && (f - m_segLast) * 10 >= m_config.endSilenceMs)
+        endSegment();
+}
+
+void KeywordSpotter::endSegment() {
+    const std::int64_t onset = m_segOnset;
+    const std::int64_t last = m_segLast;
+    const bool isolated = m_segIsolated;
+    m_segOnset = -1;
+    m_segLast = -1;
+    const std::int64_t speechFrames = last - onset + 1;
+    // A command is said on its own: after a pause, short, and more than a click.
+    if (!isolated || speechFrames * 10 < m_config.minSpeechMs ||
+        speechFrames * 10 > m_config.maxUtteranceMs)
+        return;
+    const std::int64_t historyEnd = m_historyStart + static_cast<std::int64_t>(m_history.size());
+    const std::int64_t from =
+        std::max(m_historyStart, onset * kFrameSamples - kVerifyPrerollSamples);
+    const std::int64_t to = std::min(historyEnd, (last + 1) * kFrameSamples + kVerifyTailSamples);
+    if (to <= from)
+        return;
+    const auto score =
+        m_verifier->score(m_history.data() + (from - m_historyStart),
+                          static_cast<std::size_t>(to - from), static_cast<int>(speechFrames));
+    if (!score || score->confidence < minConfidence(score->keyword->phrase))
+        return;
+    Detection d;
+    d.keyword = score->keyword;
+    d.keywordEndSample = from + score->keywordEndSample;
+    d.keywordStartSample = onset * kFrameSamples;
+    d.confidence = score->confidence;
+    m_ready.push_back(d);
 }
 
 std::vector<KeywordSpotter::Detection> KeywordSpotter::collect() {
@@ -267,9 +305,10 @@ std::vector<KeywordSpotter::Detection> KeywordSpotter::collect() {
         // keyword_end_ms too late after the first detection and made the isolation check look
         // at frames not yet heard.
         const std::int64_t startFrame = sf;
-        // Without the second pass: the keyword must open an utterance (see beginVerification
-        // for why the energy onset, not the aligned start, is checked).
-        if (!m_config.verify && m_config.isolationMs > 0) {
+        // The keyword must open an utterance. The energy onset, not the aligned start, is
+        // checked: the search's phone loop absorbs the keyword's first phone, so its aligned
+        // start is up to ~25 frames late.
+        if (m_config.isolationMs > 0) {
             const std::int64_t onset = onsetOf(ef);
             if (onset < startFrame - kLeadFrames || !silentBefore(onset + 3))
                 continue; // inside running speech: part of a sentence, not a command
@@ -284,18 +323,10 @@ std::vector<KeywordSpotter::Detection> KeywordSpotter::collect() {
     return out;
 }
 
-std::int64_t KeywordSpotter::lastSpeechFrame() const {
-    for (std::int64_t f = m_frames - 1; f >= 0 && f >= m_frames - static_cast<std::int64_t>(kHistoryFrames);
-         --f) {
-        if (m_speechFrames[static_cast<std::size_t>(f) % kHistoryFrames])
-            return f;
-    }
-    return -1;
-}
-
 std::int64_t KeywordSpotter::onsetOf(std::int64_t frame) const {
     const std::int64_t bridge = m_config.endSilenceMs / 10;
-    const std::int64_t oldest = std::max<std::int64_t>(0, m_frames - static_cast<std::int64_t>(kHistoryFrames));
+    const std::int64_t oldest =
+        std::max<std::int64_t>(0, m_frames - static_cast<std::int64_t>(kHistoryFrames));
     std::int64_t onset = std::min(frame, m_frames - 1);
     std::int64_t gap = 0;
     for (std::int64_t f = onset; f >= oldest; --f) {
@@ -309,128 +340,30 @@ std::int64_t KeywordSpotter::onsetOf(std::int64_t frame) const {
     return onset;
 }
 
-void KeywordSpotter::feedVerifier(std::int64_t upToSample) {
-    upToSample = std::min(upToSample, m_position);
-    if (upToSample <= m_pending->fedUntil)
-        return;
-    const auto from = static_cast<std::size_t>(m_pending->fedUntil - m_historyStart);
-    const auto n = static_cast<std::size_t>(upToSample - m_pending->fedUntil);
-    ps_process_raw(m_lm, m_history.data() + from, n, FALSE, FALSE);
-    m_pending->fedUntil = upToSample;
-}
-
-void KeywordSpotter::beginVerification(const Detection &candidate, std::int64_t startFrame) {
-    Pending p;
-    p.detection = candidate;
-    p.keywordStartFrame = startFrame;
-    p.keywordEndFrame = candidate.keywordEndSample / kFrameSamples;
-    // The utterance starts at the energy onset of the speech the keyword is in (the first
-    // pass aligns the keyword's start late: its phone loop absorbs the first phone). The
-    // keyword must open the utterance: at most kLeadFrames of speech before its aligned start.
-    const std::int64_t onset = onsetOf(p.keywordEndFrame);
-    if (onset < startFrame - kLeadFrames)
-        return; // words before the keyword: part of a sentence
-    if (m_config.isolationMs > 0 && !silentBefore(onset + 3))
-        return;
-    // A little silence before the onset: the language model decodes a word best with
-    // silence on both sides.
-    p.startSample = std::max(m_historyStart, onset * kFrameSamples - kVerifyPrerollSamples);
-    p.fedUntil = p.startSample;
-    ps_start_utt(m_lm);
-    m_pending = p;
-    feedVerifier(m_position);
-}
-
-std::vector<KeywordSpotter::Detection>
-KeywordSpotter::advanceVerification(const std::int16_t *, std::size_t, bool endOfStream) {
-    std::vector<Detection> out;
-    if (!m_pending)
-        return out;
-    const std::int64_t last = lastSpeechFrame();
-    // The verifier hears speech plus a short tail, not the whole pause: in the pause the
-    // language model would invent short words ("you", "if") from breath and noise.
-    feedVerifier((last + 1) * kFrameSamples + kVerifyTailSamples);
-    const std::int64_t silentFrames = m_frames - 1 - last;
-    const bool pastKeyword = m_frames > m_pending->keywordEndFrame;
-    if (endOfStream || (pastKeyword && silentFrames * 10 >= m_config.endSilenceMs)) {
-        // The keyword must close the utterance too: speech going on well after the keyword's
-        // aligned end is a sentence that starts with a keyword-like sound.
-        const bool endsWithKeyword = last <= m_pending->keywordEndFrame + kTrailFrames;
-        if (!endsWithKeyword) {
-            ps_end_utt(m_lm);
-            m_pending.reset();
-            return out;
-        }
-        if (auto d = finishVerification())
-            out.push_back(*d);
-        return out;
-    }
-    if ((m_frames - m_pending->keywordStartFrame) * 10 > m_config.maxUtteranceMs) {
-        // Still speaking long after the keyword began: a sentence, not a command.
-        ps_end_utt(m_lm);
-        m_pending.reset();
-    }
-    return out;
-}
-
-std::optional<KeywordSpotter::Detection> KeywordSpotter::finishVerification() {
-    Pending p = *m_pending;
-    m_pending.reset();
-    ps_end_utt(m_lm);
-    if (!ps_get_hyp(m_lm, nullptr))
-        return std::nullopt;
-    static const QRegularExpression kAlternative(QStringLiteral("\\(\\d+\\)"));
-    const QStringList expected = p.detection.keyword->phrase.split(QLatin1Char(' '));
-    QStringList words;
-    int lastEndFrame = -1;
-    for (ps_seg_t *seg = ps_seg_iter(m_lm); seg; seg = ps_seg_next(seg)) {
-        QString word = QString::fromUtf8(ps_seg_word(seg));
-        // Fillers: <s>, </s>, <sil>, [NOISE], [BREATH]...: not words.
-        if (word.startsWith(QLatin1Char('<')) || word.startsWith(QLatin1Char('[')))
-            continue;
-        word.remove(kAlternative);
-        words << word;
-        int sf = 0;
-        int ef = 0;
-        ps_seg_frames(seg, &sf, &ef);
-        lastEndFrame = ef;
-    }
-    if (words.size() != expected.size())
-        return std::nullopt; // silence only, or extra words: not the keyword on its own
-    for (qsizetype i = 0; i < words.size(); ++i) {
-        if (words[i] == expected[i])
-            continue;
-        // Homophones count ("okay" for the keyword "ok": both OW K EY): the keyword is a
-        // sound, the language model only picks the commoner spelling.
-        char *a = ps_lookup_word(m_lm, words[i].toUtf8().constData());
-        char *b = ps_lookup_word(m_lm, expected[i].toUtf8().constData());
-        const bool same = a && b && qstrcmp(a, b) == 0;
-        ckd_free(a);
-        ckd_free(b);
-        if (!same)
-            return std::nullopt;
-    }
-    Detection d = p.detection;
-    d.keywordEndSample = p.startSample + static_cast<std::int64_t>(lastEndFrame + 1) * kFrameSamples;
-    d.reportedSample = m_position;
-    return d;
-}
-
 std::vector<KeywordSpotter::Detection> KeywordSpotter::process(const std::int16_t *samples,
                                                                std::size_t count) {
-    if (!m_ps || count == 0)
+    if ((!m_ps && !m_verifier) || count == 0)
         return {};
-    trackEnergy(samples, count);
-    ps_process_raw(m_ps, samples, count, FALSE, FALSE);
-    m_position += static_cast<std::int64_t>(count);
-    if (m_lm) {
+    if (m_verifier) {
+        // The audio first: a pause ending inside this block cuts its utterance from it.
         m_history.insert(m_history.end(), samples, samples + count);
         if (m_history.size() > 2 * kHistorySamples) {
             const std::size_t drop = m_history.size() - kHistorySamples;
-            m_history.erase(m_history.begin(), m_history.begin() + static_cast<std::ptrdiff_t>(drop));
+            m_history.erase(m_history.begin(),
+                            m_history.begin() + static_cast<std::ptrdiff_t>(drop));
             m_historyStart += static_cast<std::int64_t>(drop);
         }
+        trackEnergy(samples, count);
+        m_position += static_cast<std::int64_t>(count);
+        std::vector<Detection> out;
+        out.swap(m_ready);
+        for (Detection &d : out)
+            d.reportedSample = m_position;
+        return out;
     }
+    trackEnergy(samples, count);
+    ps_process_raw(m_ps, samples, count, FALSE, FALSE);
+    m_position += static_cast<std::int64_t>(count);
     const char *hyp = ps_get_hyp(m_ps, nullptr);
     const bool anyDetection = hyp && *hyp;
     auto found = collect();
@@ -439,33 +372,26 @@ std::vector<KeywordSpotter::Detection> KeywordSpotter::process(const std::int16_
     // the same).
     if (anyDetection || m_position - m_uttStartSample > kRestartSamples)
         restartUtterance();
-    if (!m_lm)
-        return found;
-    auto out = advanceVerification(samples, count, false);
-    // While one candidate is being verified, later detections belong to the same utterance:
-    // if it holds more than the keyword the verifier rejects it, and none of them is a
-    // command said on its own.
-    for (const Detection &d : found) {
-        if (!m_pending)
-            beginVerification(d, d.keywordStartSample / kFrameSamples);
-    }
-    return out;
+    return found;
 }
 
 std::vector<KeywordSpotter::Detection> KeywordSpotter::finish() {
+    if (m_verifier) {
+        if (m_segOnset >= 0)
+            endSegment();
+        std::vector<Detection> out;
+        out.swap(m_ready);
+        for (Detection &d : out)
+            d.reportedSample = m_position;
+        return out;
+    }
     if (!m_ps)
         return {};
     ps_end_utt(m_ps);
     auto found = collect();
     ps_start_utt(m_ps);
     m_uttStartSample = m_position;
-    if (!m_lm)
-        return found;
-    for (const Detection &d : found) {
-        if (!m_pending)
-            beginVerification(d, d.keywordStartSample / kFrameSamples);
-    }
-    return advanceVerification(nullptr, 0, true);
+    return found;
 }
 
 } // namespace quadrobot::speech

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "keywordtable.h"
+#include "keywordverifier.h"
 
 #include <QMap>
 #include <QString>
@@ -15,19 +16,22 @@ struct ps_decoder_s;
 
 namespace quadrobot::speech {
 
-/// Keyword spotting with PocketSphinx (thesis 3.5.5) over a 16 kHz sample stream, in two
-/// passes:
-///  1. the keyphrase search runs continuously and proposes a keyword as soon as it has been
-///     spoken (a permissive per-keyword threshold: it hears nearly every keyword, and many
-///     keyword-like sounds in conversation);
-///  2. verification: the proposed utterance (from the silence before the keyword to the
-///     silence after it) is decoded with the full en-us language model, fed block by block
-///     while the keyword is still ending; the command fires once `endSilenceMs` of silence
-///     follow the keyword and the utterance decodes to the keyword alone. A keyword inside a
-///     sentence, or a word the language model prefers ("text", "nest"), gives no command.
+/// Keyword recognition with PocketSphinx (thesis 3.5.5) over a 16 kHz sample stream. Two
+/// methods:
+///  - Verify (default): the patient says a command on its own, so the stream is cut into
+///    utterances by frame energy (speech after at least `isolationMs` of silence, ended by
+///    `endSilenceMs` of silence, between `minSpeechMs` and `maxUtteranceMs` long); each
+///    utterance is scored by KeywordVerifier (best keyword of a keywords-only grammar against a
+///    free phone loop, per frame) and fires its keyword when that confidence reaches the
+///    keyword's minimum. Speech inside a conversation is either too long, not preceded by a
+///    pause, or explained much better by other phones than by the keyword.
+///  - Keyphrase: PocketSphinx's continuous keyphrase search with a threshold per keyword
+///    (the first implementation; fires before the speaker pauses, but cannot tell "next"
+///    from conversation with the stock en-us model, docs/speech.md).
 /// Not thread-safe; one instance per stream, fed from one thread.
 class KeywordSpotter {
 public:
+    enum class Method { Verify, Keyphrase };
     struct Config {
         QString acousticModel; ///< folder of the acoustic model; empty: Debian's en-us
         QString dictionary;    ///< pronunciation dictionary; empty: Debian's cmudict-en-us
@@ -35,35 +39,37 @@ public:
         /// Extra words and their phones ("labas" -> "L AA B AH S"), e.g. Lithuanian
         /// keywords or object names missing from the dictionary.
         QMap<QString, QString> pronunciations;
-        /// Frames (10 ms) the decoder waits for a better-scoring end of the keyword before
-        /// reporting it. PocketSphinx's default is 10; shorter fires sooner but may cut a
-        /// keyword that shares its start with a longer word.
+        Method method = Method::Verify;
+        /// Verify: minimum confidence per keyword (KeywordVerifier::Score::confidence, natural
+        /// log per 10 ms frame); keywords missing here get defaultConfidence.
+        QMap<QString, double> confidence;
+        double defaultConfidence = -1.0;
+        /// Keyphrase: frames (10 ms) the decoder waits for a better-scoring end of the keyword
+        /// before reporting it. PocketSphinx's default is 10.
         int reportDelayFrames = 10;
         /// A keyword counts only if the speaker was silent for this long (ms) before it:
         /// commands are said on their own (thesis 3.5.5 splits speech into utterances at
         /// silence), so a keyword-like sound inside a sentence is not a command. 0: off.
         int isolationMs = 250;
-        /// Second pass with the full language model (see the class comment). Off (default):
-        /// every keyphrase detection that opens an utterance is a command, at once. Measured
-        /// on the benchmark, the en-us language model rarely decodes the synthetic "next" /
-        /// "ok" as the keyword alone, so it loses more hits than it saves (docs/speech.md).
-        bool verify = false;
-        /// Silence (ms) after the keyword that ends a command utterance. Short enough to fire
-        /// soon after the keyword, long enough to see that no other word follows: a stop
-        /// consonant ("ne-k-s-t", "o-K-ay") has closures of up to ~100 ms.
+        /// Verify: silence (ms) that ends an utterance. Long enough to bridge the closure of
+        /// a stop consonant inside the word ("ne-k-s-t", "o-K-ay": up to ~100 ms), short
+        /// enough for the command to follow the word quickly (it is most of the latency).
         int endSilenceMs = 150;
-        /// An utterance still going on this long (ms) after the keyword's start is a sentence,
-        /// not a command: "next" is ~0.4 s, a two-word phrase ~0.8 s.
-        int maxUtteranceMs = 1500;
-        QString languageModel; ///< verification language model; empty: Debian's en-us
+        /// Verify: utterances with less speech than this (ms) are clicks or breaths.
+        int minSpeechMs = 120;
+        /// Verify: an utterance longer than this (ms) is a sentence, not a command: "next"
+        /// and "ok" last 0.3..0.7 s even spoken slowly.
+        int maxUtteranceMs = 1200;
+        QString phoneModel; ///< verify: phonetic LM; empty: Debian's en-us-phone.lm.bin
     };
     struct Detection {
         const Keyword *keyword = nullptr; ///< points into Config::keywords
-        /// Stream sample where the keyword's speech ended: the verification pass's alignment
-        /// (first pass only: the keyphrase search's alignment).
+        /// Stream sample where the keyword's speech ended (the decoder's alignment).
         std::int64_t keywordEndSample = 0;
-        std::int64_t reportedSample = 0;   ///< stream position when it was reported
-        std::int64_t keywordStartSample = 0; ///< the first pass's alignment of its start
+        std::int64_t reportedSample = 0;     ///< stream position when it was reported
+        std::int64_t keywordStartSample = 0; ///< start of the utterance / aligned keyword
+        /// Verify: the utterance's confidence (see KeywordVerifier); keyphrase: 0.
+        double confidence = 0;
     };
 
     KeywordSpotter();
@@ -76,57 +82,50 @@ public:
     bool open(const Config &config, QString *error);
     const Config &config() const { return m_config; }
 
-    /// Decodes the next samples of the stream; returns the keywords that ended in them.
+    /// Decodes the next samples of the stream; returns the keywords recognised in them.
     std::vector<Detection> process(const std::int16_t *samples, std::size_t count);
-    /// Ends the stream (end of file): reports a keyword still waiting for its delay.
+    /// Ends the stream (end of file): reports a keyword still waiting for its delay / pause.
     std::vector<Detection> finish();
+
+    /// Minimum confidence of \a phrase (Config::confidence or defaultConfidence).
+    double minConfidence(const QString &phrase) const;
 
     static QString defaultAcousticModel();
     static QString defaultDictionary();
-    static QString defaultLanguageModel();
+    static QString defaultPhoneModel();
 
 private:
     std::vector<Detection> collect();
     void trackEnergy(const std::int16_t *samples, std::size_t count);
     bool silentBefore(std::int64_t startFrame) const;
+    bool quietBefore(std::int64_t onsetFrame) const;
     void restartUtterance();
-    /// Second pass: starts decoding the candidate's utterance with the language model.
-    void beginVerification(const Detection &candidate, std::int64_t startFrame);
-    /// Feeds the newest block to a running verification; returns an accepted command when
-    /// the utterance has ended (or nothing: still running, or rejected).
-    std::vector<Detection> advanceVerification(const std::int16_t *samples, std::size_t count,
-                                               bool endOfStream);
-    std::optional<Detection> finishVerification();
-    bool addPronunciations(ps_decoder_s *ps, QString *error);
-    std::int64_t lastSpeechFrame() const;
-
+    /// Verify: per frame, grows or ends the current utterance.
+    void segmentFrame(bool speech);
+    void endSegment();
     /// Energy onset (10 ms frame) of the speech run that contains \a frame, bridging pauses
     /// shorter than endSilenceMs.
     std::int64_t onsetOf(std::int64_t frame) const;
-    void feedVerifier(std::int64_t upToSample);
-
-    struct Pending {
-        Detection detection;
-        std::int64_t startSample = 0; ///< first sample given to the verifier
-        std::int64_t fedUntil = 0;    ///< stream sample up to which the verifier has audio
-        std::int64_t keywordStartFrame = 0;
-        std::int64_t keywordEndFrame = 0;
-    };
-    ps_decoder_s *m_lm = nullptr; ///< verification decoder (full language model)
-    std::optional<Pending> m_pending;
-    std::vector<std::int16_t> m_history; ///< the last seconds of audio, for the verifier
-    std::int64_t m_historyStart = 0;     ///< stream position of m_history[0]
 
     Config m_config;
-    ps_decoder_s *m_ps = nullptr;
+    ps_decoder_s *m_ps = nullptr; ///< keyphrase search (Method::Keyphrase)
+    std::unique_ptr<KeywordVerifier> m_verifier;
     std::int64_t m_position = 0;       ///< samples fed so far
     std::int64_t m_uttStartSample = 0; ///< stream position of the current utterance start
     // Per-10 ms-frame speech flags of the last seconds, for the isolation check.
     std::vector<std::int16_t> m_partialFrame;
     std::vector<bool> m_speechFrames; ///< ring buffer indexed by frame % size
     std::int64_t m_frames = 0;        ///< complete frames seen
+    std::vector<double> m_recentDb;   ///< frame levels (dBFS) of the last second, ring buffer
     double m_floorDb = 0;
     bool m_floorInit = false;
+    // Verify: the current utterance and the audio it is cut from.
+    std::vector<std::int16_t> m_history; ///< the last seconds of audio
+    std::int64_t m_historyStart = 0;     ///< stream position of m_history[0]
+    std::int64_t m_segOnset = -1;        ///< first speech frame, -1: no utterance
+    std::int64_t m_segLast = -1;         ///< last speech frame
+    bool m_segIsolated = false;
+    std::vector<Detection> m_ready; ///< recognised, reported at the end of the block
 };
 
 } // namespace quadrobot::speech

@@ -28,6 +28,45 @@ std::optional<QMap<QString, QString>> parsePronunciations(const QString &text, Q
     return out;
 }
 
+std::optional<QMap<QString, double>>
+parseConfidence(const QString &text, const speech::KeywordTable &table, QString *error) {
+    QMap<QString, double> out;
+    static const QRegularExpression kSeparators(QStringLiteral("[,;\\n]"));
+    for (const QString &raw : text.split(kSeparators)) {
+        const QString entry = raw.trimmed();
+        if (entry.isEmpty())
+            continue;
+        const qsizetype eq = entry.indexOf(QLatin1Char('='));
+        const QString phrase = speech::normalizeWords(entry.left(eq));
+        bool ok = false;
+        const double value = entry.mid(eq + 1).trimmed().toDouble(&ok);
+        if (eq <= 0 || !ok) {
+            *error = QStringLiteral("confidence: \"%1\" is not KEYWORD=NUMBER (e.g. next=-0.8)")
+                         .arg(entry);
+            return std::nullopt;
+        }
+        // A log-likelihood ratio per frame (nats): measured values lie in -7..+3 (the keyword
+        // model has triphones, the phone loop does not, so a keyword can score above it).
+        if (value > 10 || value < -10) {
+            *error = QStringLiteral("confidence: \"%1\": the value must be in -10..10").arg(entry);
+            return std::nullopt;
+        }
+        if (!table.find(phrase)) {
+            *error = QStringLiteral("confidence: \"%1\" is not one of the keywords").arg(phrase);
+            return std::nullopt;
+        }
+        out.insert(phrase, value);
+    }
+    return out;
+}
+
+QString confidenceText(const QMap<QString, double> &confidence) {
+    QStringList parts;
+    for (auto it = confidence.cbegin(); it != confidence.cend(); ++it)
+        parts << QStringLiteral("%1=%2").arg(it.key()).arg(it.value(), 0, 'g', 3);
+    return parts.join(QStringLiteral(", "));
+}
+
 std::optional<PocketSphinxHandler::Params> pocketSphinxParams(const QVariantMap &params,
                                                               QString *error) {
     PocketSphinxHandler::Params p;
@@ -36,7 +75,8 @@ std::optional<PocketSphinxHandler::Params> pocketSphinxParams(const QVariantMap 
                                              kDefaultThresholdExponent, error);
     if (!table)
         return std::nullopt;
-    auto pron = parsePronunciations(params.value(QStringLiteral("pronunciations")).toString(), error);
+    auto pron =
+        parsePronunciations(params.value(QStringLiteral("pronunciations")).toString(), error);
     if (!pron)
         return std::nullopt;
     p.spotter.keywords = *table;
@@ -46,9 +86,26 @@ std::optional<PocketSphinxHandler::Params> pocketSphinxParams(const QVariantMap 
     // Parameters are in ms for the therapist; the decoder counts 10 ms frames.
     p.spotter.reportDelayFrames = params.value(QStringLiteral("reportDelay"), 100).toInt() / 10;
     p.spotter.isolationMs = params.value(QStringLiteral("isolation"), 250).toInt();
-    p.spotter.verify = params.value(QStringLiteral("verify"), false).toBool();
+    const QString method =
+        params.value(QStringLiteral("method"), QStringLiteral("verify")).toString();
+    if (method == QStringLiteral("verify")) {
+        p.spotter.method = speech::KeywordSpotter::Method::Verify;
+    } else if (method == QStringLiteral("keyphrase")) {
+        p.spotter.method = speech::KeywordSpotter::Method::Keyphrase;
+    } else {
+        *error = QStringLiteral("method: \"%1\" is not verify or keyphrase").arg(method);
+        return std::nullopt;
+    }
+    auto confidence =
+        parseConfidence(params.value(QStringLiteral("confidence")).toString(), *table, error);
+    if (!confidence)
+        return std::nullopt;
+    p.spotter.confidence = *confidence;
+    p.spotter.defaultConfidence = kDefaultConfidence;
     p.spotter.endSilenceMs = params.value(QStringLiteral("endSilence"), 150).toInt();
-    p.spotter.languageModel = params.value(QStringLiteral("languageModel")).toString();
+    p.spotter.maxUtteranceMs = params.value(QStringLiteral("maxUtterance"), 1200).toInt();
+    p.spotter.phoneModel =
+        params.value(QStringLiteral("phoneModel"), QStringLiteral("none")).toString();
     p.audioFile = params.value(QStringLiteral("audioFile")).toString();
     p.realtime = params.value(QStringLiteral("realtime"), true).toBool();
     p.device = params.value(QStringLiteral("device")).toString();

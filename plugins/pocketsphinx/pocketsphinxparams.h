@@ -19,6 +19,17 @@ inline constexpr double kDefaultThresholdExponent = -20.0;
 std::optional<PocketSphinxHandler::Params> pocketSphinxParams(const QVariantMap &params,
                                                               QString *error);
 
+/// The minimum verification confidence for keywords "confidence" does not name (natural log
+/// per frame, KeywordVerifier): between the tuning material's keyword and non-keyword scores
+/// of both "next" and "ok" (docs/speech.md, session 3); the shipped json names both keywords.
+inline constexpr double kDefaultConfidence = -1.0;
+
+/// Parses "next=-2.45, ok=1.16" (keyword=minimum confidence, each keyword of \a table).
+std::optional<QMap<QString, double>>
+parseConfidence(const QString &text, const speech::KeywordTable &table, QString *error);
+/// "next=-0.8, ok=-0.6": the form parseConfidence() reads (the speech-model tool writes it).
+QString confidenceText(const QMap<QString, double> &confidence);
+
 /// Parses "word=PH O NES; word2=..." pronunciations.
 std::optional<QMap<QString, QString>> parsePronunciations(const QString &text, QString *error);
 

@@ -43,20 +43,131 @@ std::optional<Row> measure(const KeywordSpotter::Config &config, const corpus::B
     const SpotterRun bgRun = runSpotter(b, c.background.samples);
     row.bg = scoreRun(c.background, bgRun);
     row.bgMinutes = c.background.minutes();
-    row.cpuShare = (kwRun.cpuSeconds + bgRun.cpuSeconds) / (kwRun.audioSeconds + bgRun.audioSeconds);
+    row.cpuShare =
+        (kwRun.cpuSeconds + bgRun.cpuSeconds) / (kwRun.audioSeconds + bgRun.audioSeconds);
     return row;
+}
+
+/// Verify: both streams decoded once with every utterance accepted; rows for any set of
+/// minimum confidences come from filterRun (the decisions are the same as a decoder run with
+/// those minimums: each utterance is scored alone).
+struct AllScores {
+    SpotterRun kw;
+    SpotterRun bg;
+};
+
+std::optional<AllScores> scoreAll(const KeywordSpotter::Config &config,
+                                  const corpus::BenchCorpus &c, QString *error) {
+    auto all = config;
+    all.defaultConfidence = -10;
+    all.confidence.clear();
+    AllScores out;
+    KeywordSpotter a;
+    if (!a.open(all, error))
+        return std::nullopt;
+    out.kw = runSpotter(a, c.keywords.samples);
+    KeywordSpotter b;
+    if (!b.open(all, error))
+        return std::nullopt;
+    out.bg = runSpotter(b, c.background.samples);
+    return out;
+}
+
+Row rowFor(const AllScores &all, const QMap<QString, double> &minimum, const corpus::BenchCorpus &c,
+           const QString &label) {
+    Row row;
+    row.label = label;
+    row.kw = scoreRun(c.keywords, filterRun(all.kw, minimum));
+    row.bg = scoreRun(c.background, filterRun(all.bg, minimum));
+    row.bgMinutes = c.background.minutes();
+    row.cpuShare =
+        (all.kw.cpuSeconds + all.bg.cpuSeconds) / (all.kw.audioSeconds + all.bg.audioSeconds);
+    return row;
+}
+
+// Thesis 5.2.2 task, closed loop: reach cell 12 of a 4x4 grid by saying "next" 11 times and
+// then "ok", each word spoken once the previous command has moved the highlight.
+// The time from seeing the highlight move to starting the next word: a simple visual reaction
+// (~250 ms) plus the start of speaking (~250 ms).
+constexpr int kReactionMs = 500;
+// A word that gave no command within this time after it ended is said again.
+constexpr int kGiveUpMs = 1500;
+constexpr int kTargetCell = 12;
+constexpr int kCells = 16;
+
+struct TaskRun {
+    double seconds = 0; ///< first word's start -> the "ok" that selected cell 12
+    int words = 0;      ///< words spoken (12 when every one was recognised)
+    int wrong = 0;      ///< commands the user did not mean
+    bool reached = false;
+    std::vector<std::int16_t> audio; ///< what the user said, for replay in the real app
+};
+
+TaskRun runThesisTask(const KeywordSpotter::Config &config, const corpus::Voice &voice,
+                      QString *error) {
+    TaskRun t;
+    KeywordSpotter spotter;
+    auto next = corpus::synthesize(QStringLiteral("next"), voice, error);
+    auto ok = corpus::synthesize(QStringLiteral("ok"), voice, error);
+    if (!next || !ok || !spotter.open(config, error))
+        return t;
+    const std::size_t block = kSampleRate / 50; // 20 ms, as the microphone delivers it
+    std::int64_t pos = 0;
+    QString fired;
+    auto feed = [&](const std::vector<std::int16_t> &samples) {
+        for (std::size_t i = 0; i < samples.size(); i += block) {
+            const std::size_t n = std::min(block, samples.size() - i);
+            t.audio.insert(t.audio.end(), samples.begin() + static_cast<std::ptrdiff_t>(i),
+                           samples.begin() + static_cast<std::ptrdiff_t>(i + n));
+            for (const auto &d : spotter.process(samples.data() + i, n))
+                fired = d.keyword->phrase;
+            pos += static_cast<std::int64_t>(n);
+            if (!fired.isEmpty())
+                return;
+        }
+    };
+    const std::vector<std::int16_t> silenceBlock(block, 0);
+    feed(std::vector<std::int16_t>(kSampleRate, 0)); // the app is up, the user is silent
+    const std::int64_t start = pos;
+    int cell = 1;
+    while (t.words < 40) {
+        const bool wantOk = cell == kTargetCell;
+        ++t.words;
+        fired.clear();
+        feed(wantOk ? *ok : *next);
+        const std::int64_t wordEnd = pos;
+        while (fired.isEmpty() && pos - wordEnd < kGiveUpMs * kSampleRate / 1000)
+            feed(silenceBlock);
+        if (fired == QLatin1String("next")) {
+            cell = cell % kCells + 1;
+            t.wrong += wantOk ? 1 : 0;
+        } else if (fired == QLatin1String("ok")) {
+            if (cell == kTargetCell) {
+                t.reached = true;
+                t.seconds = static_cast<double>(pos - start) / kSampleRate;
+                return t;
+            }
+            ++t.wrong;
+        }
+        fired.clear();
+        feed(std::vector<std::int16_t>(kReactionMs * kSampleRate / 1000, 0));
+    }
+    return t;
 }
 
 void printRow(const Row &r) {
     QStringList perKw;
     for (auto it = r.kw.keywordsPerKeyword.cbegin(); it != r.kw.keywordsPerKeyword.cend(); ++it)
-        perKw << QStringLiteral("%1 %2/%3").arg(it.key()).arg(r.kw.hitsPerKeyword.value(it.key())).arg(it.value());
-    std::printf("| %s | %d/%d = %.1f%% (%s) | %d in %.2f min = %.2f/min | %d | %.0f | %.0f | %.1f%% |\n",
-                qPrintable(r.label), r.kw.hits, r.kw.keywords, 100.0 * r.kw.hitRate(),
-                qPrintable(perKw.join(QStringLiteral(", "))), r.bg.falseCommands, r.bgMinutes,
-                r.bg.falseCommands / r.bgMinutes, r.kw.falseCommands,
-                percentile(r.kw.latenciesMs, 50), percentile(r.kw.latenciesMs, 95),
-                100.0 * r.cpuShare);
+        perKw << QStringLiteral("%1 %2/%3")
+                     .arg(it.key())
+                     .arg(r.kw.hitsPerKeyword.value(it.key()))
+                     .arg(it.value());
+    std::printf(
+        "| %s | %d/%d = %.1f%% (%s) | %d in %.2f min = %.2f/min | %d | %.0f | %.0f | %.1f%% |\n",
+        qPrintable(r.label), r.kw.hits, r.kw.keywords, 100.0 * r.kw.hitRate(),
+        qPrintable(perKw.join(QStringLiteral(", "))), r.bg.falseCommands, r.bgMinutes,
+        r.bg.falseCommands / r.bgMinutes, r.kw.falseCommands, percentile(r.kw.latenciesMs, 50),
+        percentile(r.kw.latenciesMs, 95), 100.0 * r.cpuShare);
     std::fflush(stdout);
 }
 
@@ -67,30 +178,62 @@ int main(int argc, char *argv[]) {
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("PocketSphinx keyword benchmark"));
     parser.addHelpOption();
-    const QCommandLineOption kwOpt(QStringLiteral("keywords"), QStringLiteral("keyword=command list"),
-                                   QStringLiteral("K"), QStringLiteral("next=moveForward, ok=selectCurrent"));
-    const QCommandLineOption thOpt(QStringLiteral("thresholds"), QStringLiteral("keyword=exponent list"),
-                                   QStringLiteral("T"), QString());
-    const QCommandLineOption sweepOpt(QStringLiteral("sweep"),
-                                      QStringLiteral("also run with every keyword at each of these exponents"),
-                                      QStringLiteral("LIST"));
+    const QCommandLineOption kwOpt(QStringLiteral("keywords"),
+                                   QStringLiteral("keyword=command list"), QStringLiteral("K"),
+                                   QStringLiteral("next=moveForward, ok=selectCurrent"));
+    const QCommandLineOption thOpt(QStringLiteral("thresholds"),
+                                   QStringLiteral("keyword=exponent list"), QStringLiteral("T"),
+                                   QString());
+    const QCommandLineOption sweepOpt(
+        QStringLiteral("sweep"),
+        QStringLiteral("also run with every keyword at each of these exponents"),
+        QStringLiteral("LIST"));
     const QCommandLineOption bgOpt(QStringLiteral("background-voices"),
-                                   QStringLiteral("voices speaking the conversation"), QStringLiteral("N"),
-                                   QStringLiteral("3"));
-    const QCommandLineOption delayOpt(QStringLiteral("report-delay"), QStringLiteral("reportDelay in ms"),
-                                      QStringLiteral("MS"), QStringLiteral("100"));
+                                   QStringLiteral("voices speaking the conversation"),
+                                   QStringLiteral("N"), QStringLiteral("3"));
+    const QCommandLineOption delayOpt(QStringLiteral("report-delay"),
+                                      QStringLiteral("reportDelay in ms"), QStringLiteral("MS"),
+                                      QStringLiteral("100"));
     const QCommandLineOption dataOpt(QStringLiteral("data"), QStringLiteral("shared data folder"),
-                                     QStringLiteral("DIR"), QStringLiteral(QUADROBOT_SHARED_DATA_DIR));
+                                     QStringLiteral("DIR"),
+                                     QStringLiteral(QUADROBOT_SHARED_DATA_DIR));
     const QCommandLineOption isoOpt(QStringLiteral("isolation"), QStringLiteral("isolation in ms"),
                                     QStringLiteral("MS"), QStringLiteral("250"));
-    const QCommandLineOption verifyOpt(QStringLiteral("no-verify"),
-                                       QStringLiteral("first pass only (keyphrase search)"));
-    const QCommandLineOption endOpt(QStringLiteral("end-silence"), QStringLiteral("endSilence in ms"),
-                                    QStringLiteral("MS"), QStringLiteral("150"));
+    const QCommandLineOption methodOpt(QStringLiteral("method"),
+                                       QStringLiteral("verify or keyphrase"), QStringLiteral("M"),
+                                       QStringLiteral("verify"));
+    const QCommandLineOption confOpt(QStringLiteral("confidence"),
+                                     QStringLiteral("verify: keyword=minimum confidence list"),
+                                     QStringLiteral("C"), QString());
+    const QCommandLineOption setOpt(QStringLiteral("set"),
+                                    QStringLiteral("material: tuning, heldout or combined"),
+                                    QStringLiteral("SET"), QStringLiteral("heldout"));
+    const QCommandLineOption cacheOpt(
+        QStringLiteral("cache"), QStringLiteral("keep the synthesised corpus in DIR and reuse it"),
+        QStringLiteral("DIR"));
+    const QCommandLineOption taskOpt(
+        QStringLiteral("thesis-task"),
+        QStringLiteral(
+            "time to reach cell 12 of 4x4 with next/ok (thesis 5.2.2), per held-out voice"));
+    const QCommandLineOption taskWavOpt(
+        QStringLiteral("task-wav"),
+        QStringLiteral("with --thesis-task: write the first voice's audio here"),
+        QStringLiteral("FILE"));
+    const QCommandLineOption phoneOpt(
+        QStringLiteral("phone-model"),
+        QStringLiteral("verify: phonetic LM of the phone loop, or none"), QStringLiteral("FILE"),
+        QStringLiteral("none"));
+    const QCommandLineOption scoresOpt(
+        QStringLiteral("scores"),
+        QStringLiteral("verify: print the confidence of every utterance"));
+    const QCommandLineOption endOpt(QStringLiteral("end-silence"),
+                                    QStringLiteral("endSilence in ms"), QStringLiteral("MS"),
+                                    QStringLiteral("150"));
     const QCommandLineOption dumpOpt(QStringLiteral("dump"),
                                      QStringLiteral("print every command of the keyword material"));
-    parser.addOptions({kwOpt, thOpt, sweepOpt, bgOpt, delayOpt, dataOpt, dumpOpt, isoOpt, verifyOpt,
-                       endOpt});
+    parser.addOptions({kwOpt, thOpt, sweepOpt, bgOpt, delayOpt, dataOpt, dumpOpt, isoOpt, methodOpt,
+                       endOpt, confOpt, scoresOpt, setOpt, cacheOpt, taskOpt, taskWavOpt,
+                       phoneOpt});
     parser.process(app);
 
     QString error;
@@ -103,23 +246,59 @@ int main(int argc, char *argv[]) {
                        {QStringLiteral("thresholds"), parser.value(thOpt)},
                        {QStringLiteral("reportDelay"), parser.value(delayOpt).toInt()},
                        {QStringLiteral("isolation"), parser.value(isoOpt).toInt()},
-                       {QStringLiteral("verify"), !parser.isSet(verifyOpt)},
+                       {QStringLiteral("method"), parser.value(methodOpt)},
+                       {QStringLiteral("confidence"), parser.value(confOpt)},
+                       {QStringLiteral("phoneModel"), parser.value(phoneOpt)},
                        {QStringLiteral("endSilence"), parser.value(endOpt).toInt()}};
     auto p = plugins::pocketSphinxParams(params, &error);
     if (!p) {
         std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
         return 2;
     }
+    if (parser.isSet(taskOpt)) {
+        std::printf("| voice | time to select cell 12 | words said | unintended commands "
+                    "|\n|---|---|---|---|\n");
+        std::vector<double> times;
+        bool first = true;
+        for (const auto &v : corpus::heldOutVoices()) {
+            TaskRun t = runThesisTask(p->spotter, v, &error);
+            if (t.audio.empty()) {
+                std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
+                return 1;
+            }
+            if (first && parser.isSet(taskWavOpt) &&
+                !writeWavFile(parser.value(taskWavOpt), t.audio, &error)) {
+                std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
+                return 1;
+            }
+            first = false;
+            if (t.reached)
+                times.push_back(t.seconds);
+            std::printf("| %s %d wpm | %s | %d | %d |\n", qPrintable(v.name), v.wpm,
+                        t.reached ? qPrintable(QStringLiteral("%1 s").arg(t.seconds, 0, 'f', 2))
+                                  : "not reached",
+                        t.words, t.wrong);
+        }
+        std::printf("\nmedian %.2f s over %zu voices (thesis 5.2.2: 34.09 s)\n",
+                    percentile(times, 50), times.size());
+        return 0;
+    }
     QStringList phrases;
     for (const auto &k : p->spotter.keywords.keywords())
         phrases << k.phrase;
     std::fprintf(stderr, "synthesising the corpus with espeak-ng and sox...\n");
-    auto c = corpus::buildBenchCorpus(phrases, parser.value(dataOpt),
-                                      parser.value(bgOpt).toInt(), &error);
+    const QString setName = parser.value(setOpt);
+    const corpus::CorpusSet set = setName == QLatin1String("tuning") ? corpus::CorpusSet::Tuning
+                                  : setName == QLatin1String("combined")
+                                      ? corpus::CorpusSet::Combined
+                                      : corpus::CorpusSet::HeldOut;
+    auto c = corpus::cachedBenchCorpus(phrases, parser.value(dataOpt), parser.value(bgOpt).toInt(),
+                                       set, parser.value(cacheOpt), &error);
     if (!c) {
         std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
         return 1;
     }
+    std::printf("material: %s\n", qPrintable(setName));
     std::printf("keyword material: %.2f min, %zu keywords; non-keyword material: %.2f min\n\n",
                 c->keywords.minutes(), c->keywords.marks.size() - 1, c->background.minutes());
     std::printf("| thresholds | hits | false commands (non-keyword speech) | false (keyword "
@@ -129,20 +308,65 @@ int main(int argc, char *argv[]) {
         KeywordSpotter s;
         if (s.open(p->spotter, &error)) {
             for (const auto &m : c->keywords.marks)
-                std::printf("mark %-5s %8.0f .. %8.0f ms\n", qPrintable(m.phrase), samplesToMs(m.begin),
-                            samplesToMs(m.end));
+                std::printf("mark %-5s %8.0f .. %8.0f ms\n", qPrintable(m.phrase),
+                            samplesToMs(m.begin), samplesToMs(m.end));
             for (const auto &f : runSpotter(s, c->keywords.samples).fired)
-                std::printf("fired %-5s %8.0f ms\n", qPrintable(f.phrase), samplesToMs(f.reportedSample));
+                std::printf("fired %-5s %8.0f ms\n", qPrintable(f.phrase),
+                            samplesToMs(f.reportedSample));
         }
     }
-    auto row = measure(p->spotter, *c, p->spotter.keywords.thresholdsText(), &error);
+    const QString label =
+        p->spotter.method == KeywordSpotter::Method::Verify
+            ? QStringLiteral("verify, confidence %1 (others %2)")
+                  .arg(plugins::confidenceText(p->spotter.confidence))
+                  .arg(p->spotter.defaultConfidence)
+            : QStringLiteral("keyphrase, thresholds %1").arg(p->spotter.keywords.thresholdsText());
+    if (p->spotter.method == KeywordSpotter::Method::Verify) {
+        const auto all = scoreAll(p->spotter, *c, &error);
+        if (!all) {
+            std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
+            return 1;
+        }
+        QMap<QString, double> minimum;
+        for (const QString &ph : phrases)
+            minimum[ph] = p->spotter.confidence.value(ph, p->spotter.defaultConfidence);
+        printRow(rowFor(*all, minimum, *c, label));
+        for (const QString &e :
+             parser.value(sweepOpt).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+            QMap<QString, double> m;
+            for (const QString &ph : phrases)
+                m[ph] = e.toDouble();
+            printRow(
+                rowFor(*all, m, *c,
+                       QStringLiteral("verify, confidence %1").arg(plugins::confidenceText(m))));
+        }
+        if (parser.isSet(scoresOpt)) {
+            for (const auto &[stream, run] :
+                 {std::pair{&c->keywords, &all->kw}, std::pair{&c->background, &all->bg}}) {
+                for (const auto &f : run->fired) {
+                    // The mark this utterance belongs to (clip start .. 1 s after its speech).
+                    QString mark = QStringLiteral("-");
+                    for (const auto &m : stream->marks) {
+                        if (f.reportedSample >= m.begin && f.reportedSample <= m.end + kSampleRate)
+                            mark = m.phrase.isEmpty() ? QStringLiteral("(none)") : m.phrase;
+                    }
+                    std::printf("score %s %-6s heard-as %-5s %7.3f at %8.0f ms\n",
+                                stream == &c->keywords ? "kw" : "bg", qPrintable(mark),
+                                qPrintable(f.phrase), f.confidence, samplesToMs(f.reportedSample));
+                }
+            }
+        }
+        return 0;
+    }
+    auto row = measure(p->spotter, *c, label, &error);
     if (!row) {
         std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
         return 1;
     }
     printRow(*row);
     if (parser.isSet(sweepOpt)) {
-        for (const QString &e : parser.value(sweepOpt).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+        for (const QString &e :
+             parser.value(sweepOpt).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
             auto config = p->spotter;
             for (const QString &ph : phrases)
                 config.keywords.setThreshold(ph, e.toDouble());

@@ -4,8 +4,9 @@
 //     [--dry-run]
 // The speech-model tool (thesis 3.5.5 "training tool"): takes labelled recordings of each
 // keyword by this user and recordings of the user's ordinary speech, picks per keyword the
-// threshold with the most hits and zero false commands, and writes the thresholds into the
-// PocketSphinx handler of the configuration (atomically, keeping FILE.bak).
+// minimum confidence (method verify) or keyphrase threshold (method keyphrase) with the most
+// hits and zero false commands, and writes it into the PocketSphinx handler of the
+// configuration (atomically, keeping FILE.bak).
 #include "benchcorpus.h"
 #include "pocketsphinxparams.h"
 #include "thresholdtuner.h"
@@ -35,8 +36,8 @@ QStringList audioFiles(const QString &path) {
     if (!info.isDir())
         return {path};
     QStringList out;
-    for (const QFileInfo &f : QDir(path).entryInfoList({QStringLiteral("*.wav"), QStringLiteral("*.raw")},
-                                                      QDir::Files, QDir::Name))
+    for (const QFileInfo &f : QDir(path).entryInfoList(
+             {QStringLiteral("*.wav"), QStringLiteral("*.raw")}, QDir::Files, QDir::Name))
         out << f.filePath();
     return out;
 }
@@ -55,23 +56,28 @@ int main(int argc, char *argv[]) {
         "Choose PocketSphinx keyword thresholds from this user's recordings and write them "
         "into the configuration."));
     parser.addHelpOption();
-    const QCommandLineOption configOpt(QStringLiteral("config"), QStringLiteral("configuration file"),
-                                       QStringLiteral("FILE"));
-    const QCommandLineOption handlerOpt(QStringLiteral("handler"),
-                                        QStringLiteral("id of the PocketSphinx handler (default: the first)"),
-                                        QStringLiteral("ID"));
-    const QCommandLineOption sampleOpt(QStringLiteral("sample"),
-                                       QStringLiteral("recordings of one keyword, one utterance per file"),
-                                       QStringLiteral("KEYWORD=PATH"));
+    const QCommandLineOption configOpt(
+        QStringLiteral("config"), QStringLiteral("configuration file"), QStringLiteral("FILE"));
+    const QCommandLineOption handlerOpt(
+        QStringLiteral("handler"),
+        QStringLiteral("id of the PocketSphinx handler (default: the first)"),
+        QStringLiteral("ID"));
+    const QCommandLineOption sampleOpt(
+        QStringLiteral("sample"),
+        QStringLiteral("recordings of one keyword, one utterance per file"),
+        QStringLiteral("KEYWORD=PATH"));
     const QCommandLineOption bgOpt(QStringLiteral("background"),
                                    QStringLiteral("recordings of the user's non-keyword speech"),
                                    QStringLiteral("PATH"));
-    const QCommandLineOption synthOpt(QStringLiteral("synthetic"),
-                                      QStringLiteral("no recordings yet: use espeak-ng voices and the "
-                                                     "shared real recordings"));
-    const QCommandLineOption dataOpt(QStringLiteral("data"), QStringLiteral("shared data folder (--synthetic)"),
-                                     QStringLiteral("DIR"), QStringLiteral(QUADROBOT_SHARED_DATA_DIR));
-    const QCommandLineOption dryOpt(QStringLiteral("dry-run"), QStringLiteral("print, do not write"));
+    const QCommandLineOption synthOpt(
+        QStringLiteral("synthetic"),
+        QStringLiteral("no recordings yet: use espeak-ng voices and the "
+                       "shared real recordings"));
+    const QCommandLineOption dataOpt(
+        QStringLiteral("data"), QStringLiteral("shared data folder (--synthetic)"),
+        QStringLiteral("DIR"), QStringLiteral(QUADROBOT_SHARED_DATA_DIR));
+    const QCommandLineOption dryOpt(QStringLiteral("dry-run"),
+                                    QStringLiteral("print, do not write"));
     parser.addOptions({configOpt, handlerOpt, sampleOpt, bgOpt, synthOpt, dataOpt, dryOpt});
     parser.process(app);
     if (!parser.isSet(configOpt))
@@ -84,21 +90,25 @@ int main(int argc, char *argv[]) {
         return fail(xmlError.toString());
     XmlNode *handlers = doc->root ? doc->root->firstElement(QStringLiteral("handlers")) : nullptr;
     XmlNode *handler = nullptr;
-    for (XmlNode *h : handlers ? handlers->elements(QStringLiteral("handler")) : std::vector<XmlNode *>{}) {
+    for (XmlNode *h :
+         handlers ? handlers->elements(QStringLiteral("handler")) : std::vector<XmlNode *>{}) {
         if (h->attribute(QStringLiteral("plugin")) != QLatin1String("PocketSphinx"))
             continue;
-        if (!parser.isSet(handlerOpt) || h->attribute(QStringLiteral("id")) == parser.value(handlerOpt)) {
+        if (!parser.isSet(handlerOpt) ||
+            h->attribute(QStringLiteral("id")) == parser.value(handlerOpt)) {
             handler = h;
             break;
         }
     }
     if (!handler)
-        return fail(QStringLiteral("%1: no PocketSphinx handler%2")
-                        .arg(path, parser.isSet(handlerOpt)
-                                       ? QStringLiteral(" with id \"%1\"").arg(parser.value(handlerOpt))
-                                       : QString()));
+        return fail(
+            QStringLiteral("%1: no PocketSphinx handler%2")
+                .arg(path, parser.isSet(handlerOpt)
+                               ? QStringLiteral(" with id \"%1\"").arg(parser.value(handlerOpt))
+                               : QString()));
     // The handler's parameters over the plugin defaults, as the app would use them.
-    QVariantMap params{{QStringLiteral("keywords"), QStringLiteral("next=moveForward, ok=selectCurrent")}};
+    QVariantMap params{
+        {QStringLiteral("keywords"), QStringLiteral("next=moveForward, ok=selectCurrent")}};
     for (XmlNode *p : handler->elements(QStringLiteral("param")))
         params.insert(p->attribute(QStringLiteral("name")), p->attribute(QStringLiteral("value")));
     QString error;
@@ -113,7 +123,10 @@ int main(int argc, char *argv[]) {
         for (const auto &k : hp->spotter.keywords.keywords())
             phrases << k.phrase;
         std::fprintf(stderr, "synthesising samples with espeak-ng...\n");
-        auto c = corpus::buildBenchCorpus(phrases, parser.value(dataOpt), 3, &error);
+        // The tuning material only: the held-out voices and the real recordings judge the
+        // result (quadrobot-speech-bench --set heldout).
+        auto c = corpus::buildBenchCorpus(phrases, parser.value(dataOpt), 3, &error,
+                                          corpus::CorpusSet::Tuning);
         if (!c)
             return fail(error);
         keywordStream = c->keywords;
@@ -123,7 +136,8 @@ int main(int argc, char *argv[]) {
         const qsizetype eq = s.indexOf(QLatin1Char('='));
         const QString phrase = normalizeWords(s.left(eq));
         if (eq <= 0 || !hp->spotter.keywords.find(phrase))
-            return fail(QStringLiteral("--sample %1: \"%2\" is not a keyword of the handler").arg(s, phrase));
+            return fail(QStringLiteral("--sample %1: \"%2\" is not a keyword of the handler")
+                            .arg(s, phrase));
         for (const QString &f : audioFiles(s.mid(eq + 1))) {
             auto clip = readAudioFile(f, &error);
             if (!clip)
@@ -146,47 +160,75 @@ int main(int argc, char *argv[]) {
                                    "threshold can be shown to be safe"));
     keywordStream.append(std::vector<std::int16_t>(kSampleRate, 0), {}, 0);
 
-    const auto grid = defaultThresholdGrid();
-    auto choice = chooseThresholds(hp->spotter, keywordStream, background, grid, &error);
-    if (!choice)
-        return fail(error);
     std::printf("%zu keyword samples (%.1f min), %.1f min of non-keyword speech\n\n",
                 keywordStream.marks.size() - 1, keywordStream.minutes(), background.minutes());
-    std::printf("| exponent |");
-    for (const auto &k : hp->spotter.keywords.keywords())
-        std::printf(" %s hits / false |", qPrintable(k.phrase));
-    std::printf("\n|---|");
-    for (qsizetype i = 0; i < hp->spotter.keywords.keywords().size(); ++i)
-        std::printf("---|");
-    std::printf("\n");
-    for (const auto &t : choice->trials) {
-        std::printf("| %g |", t.exponent);
+    QString paramName;
+    QString paramValue;
+    if (hp->spotter.method == KeywordSpotter::Method::Verify) {
+        auto choice = chooseConfidence(hp->spotter, keywordStream, background, &error);
+        if (!choice)
+            return fail(error);
+        std::printf("| keyword | samples | heard as the keyword | best false command | chosen "
+                    "minimum | hits at it |\n|---|---|---|---|---|---|\n");
+        for (auto it = choice->perKeyword.cbegin(); it != choice->perKeyword.cend(); ++it)
+            std::printf("| %s | %d | %d | %.3f | %.3f | %d |\n", qPrintable(it.key()), it->samples,
+                        it->heardAtAll, it->worstFalse, choice->chosen.value(it.key()), it->hits);
+        paramName = QStringLiteral("confidence");
+        paramValue = plugins::confidenceText(choice->chosen);
+        std::printf("\nchosen: %s\nverified: %d/%d keyword hits, %d false commands on the "
+                    "keyword samples, %d on the non-keyword speech\n",
+                    qPrintable(paramValue), choice->verifyKeywords.hits,
+                    choice->verifyKeywords.keywords, choice->verifyKeywords.falseCommands,
+                    choice->verifyBackground.falseCommands);
+        for (auto it = choice->perKeyword.cbegin(); it != choice->perKeyword.cend(); ++it) {
+            if (it->hits == 0)
+                std::printf("warning: \"%s\": no sample scores above the user's other speech; "
+                            "consider a longer keyword\n",
+                            qPrintable(it.key()));
+        }
+    } else {
+        const auto grid = defaultThresholdGrid();
+        auto choice = chooseThresholds(hp->spotter, keywordStream, background, grid, &error);
+        if (!choice)
+            return fail(error);
+        std::printf("| exponent |");
         for (const auto &k : hp->spotter.keywords.keywords())
-            std::printf(" %d / %d |", t.hits.value(k.phrase), t.falseCommands.value(k.phrase));
+            std::printf(" %s hits / false |", qPrintable(k.phrase));
+        std::printf("\n|---|");
+        for (qsizetype i = 0; i < hp->spotter.keywords.keywords().size(); ++i)
+            std::printf("---|");
         std::printf("\n");
+        for (const auto &t : choice->trials) {
+            std::printf("| %g |", t.exponent);
+            for (const auto &k : hp->spotter.keywords.keywords())
+                std::printf(" %d / %d |", t.hits.value(k.phrase), t.falseCommands.value(k.phrase));
+            std::printf("\n");
+        }
+        paramName = QStringLiteral("thresholds");
+        paramValue = choice->chosen.thresholdsText();
+        std::printf("\nchosen: %s\nverified: %d/%d keyword hits, %d false commands on the keyword "
+                    "samples, %d on the non-keyword speech\n",
+                    qPrintable(paramValue), choice->verifyKeywords.hits,
+                    choice->verifyKeywords.keywords, choice->verifyKeywords.falseCommands,
+                    choice->verifyBackground.falseCommands);
+        for (const QString &u : choice->unsafe)
+            std::printf("warning: \"%s\" gave false commands at every threshold; it is set to the "
+                        "strictest one, consider a longer keyword\n",
+                        qPrintable(u));
     }
-    std::printf("\nchosen: %s\nverified: %d/%d keyword hits, %d false commands on the keyword "
-                "samples, %d on the non-keyword speech\n",
-                qPrintable(choice->chosen.thresholdsText()), choice->verifyKeywords.hits,
-                choice->verifyKeywords.keywords, choice->verifyKeywords.falseCommands,
-                choice->verifyBackground.falseCommands);
-    for (const QString &u : choice->unsafe)
-        std::printf("warning: \"%s\" gave false commands at every threshold; it is set to the "
-                    "strictest one, consider a longer keyword\n",
-                    qPrintable(u));
     if (parser.isSet(dryOpt))
         return 0;
 
     XmlNode *param = nullptr;
     for (XmlNode *p : handler->elements(QStringLiteral("param"))) {
-        if (p->attribute(QStringLiteral("name")) == QLatin1String("thresholds"))
+        if (p->attribute(QStringLiteral("name")) == paramName)
             param = p;
     }
     if (!param) {
         param = handler->appendElement(QStringLiteral("param"));
-        param->setAttribute(QStringLiteral("name"), QStringLiteral("thresholds"));
+        param->setAttribute(QStringLiteral("name"), paramName);
     }
-    param->setAttribute(QStringLiteral("value"), choice->chosen.thresholdsText());
+    param->setAttribute(QStringLiteral("value"), paramValue);
     if (!writeFileAtomically(path, doc->serialize(), true, &error))
         return fail(error);
     std::printf("wrote %s (previous version: %s.bak)\n", qPrintable(path), qPrintable(path));

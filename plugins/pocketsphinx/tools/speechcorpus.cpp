@@ -56,9 +56,15 @@ bool toolsAvailable(QString *missing) {
 }
 
 QList<Voice> standardVoices() {
-    return {{QStringLiteral("en-us"), 150},       {QStringLiteral("en-us+f3"), 175},
-            {QStringLiteral("en-gb"), 130},       {QStringLiteral("en-gb-scotland"), 160},
-            {QStringLiteral("en-029"), 190},      {QStringLiteral("en-us+m3"), 120}};
+    return {{QStringLiteral("en-us"), 150},  {QStringLiteral("en-us+f3"), 175},
+            {QStringLiteral("en-gb"), 130},  {QStringLiteral("en-gb-scotland"), 160},
+            {QStringLiteral("en-029"), 190}, {QStringLiteral("en-us+m3"), 120}};
+}
+
+QList<Voice> heldOutVoices() {
+    return {{QStringLiteral("en-gb-x-rp"), 145},     {QStringLiteral("en-us-nyc"), 170},
+            {QStringLiteral("en-gb-x-gbclan"), 140}, {QStringLiteral("en-gb-x-gbcwmd"), 185},
+            {QStringLiteral("en-us+klatt"), 155},    {QStringLiteral("en-gb+klatt3"), 125}};
 }
 
 std::optional<std::vector<std::int16_t>> synthesize(const QString &text, const Voice &voice,
@@ -81,7 +87,8 @@ std::optional<std::vector<std::int16_t>> synthesize(const QString &text, const V
 }
 
 std::optional<std::vector<std::int16_t>> addNoise(const std::vector<std::int16_t> &speech,
-                                                  double snrDb, QString *error) {
+                                                  double snrDb, QString *error,
+                                                  const QString &colour) {
     QTemporaryDir dir;
     const QString in = dir.filePath(QStringLiteral("in.wav"));
     const QString noise = dir.filePath(QStringLiteral("noise.wav"));
@@ -92,16 +99,15 @@ std::optional<std::vector<std::int16_t>> addNoise(const std::vector<std::int16_t
     if (!run(QStringLiteral("sox"),
              {QStringLiteral("-n"), QStringLiteral("-r"), QStringLiteral("16000"),
               QStringLiteral("-c"), QStringLiteral("1"), QStringLiteral("-b"), QStringLiteral("16"),
-              noise, QStringLiteral("synth"), QString::number(seconds, 'f', 4),
-              QStringLiteral("pinknoise")},
+              noise, QStringLiteral("synth"), QString::number(seconds, 'f', 4), colour},
              error))
         return std::nullopt;
     auto n = readAudioFile(noise, error);
     if (!n)
         return std::nullopt;
     const double noiseRms = speechRms(*n);
-    const double gain = noiseRms > 0 ? speechRms(speech) / noiseRms * std::pow(10.0, -snrDb / 20.0)
-                                     : 0.0;
+    const double gain =
+        noiseRms > 0 ? speechRms(speech) / noiseRms * std::pow(10.0, -snrDb / 20.0) : 0.0;
     // sox -m would halve both inputs; -v gives each its own volume.
     if (!run(QStringLiteral("sox"),
              {QStringLiteral("-m"), QStringLiteral("-v"), QStringLiteral("1"), in,
@@ -159,6 +165,23 @@ QStringList conversationSentences() {
         QStringLiteral("We need to buy more bread, milk, apples and some cheese."),
         QStringLiteral("The physiotherapist says your arm is much stronger than last week."),
         QStringLiteral("Please wait a moment while I find your glasses."),
+    };
+}
+
+QStringList heldOutSentences() {
+    return {
+        QStringLiteral("Can you feel your toes when I press here?"),
+        QStringLiteral("I will send your son a text message about the party."),
+        QStringLiteral("Hold your neck still while I fix the collar."),
+        QStringLiteral("The old oak tree in the park lost a big branch."),
+        QStringLiteral("Your grandson plays hockey on Saturday mornings."),
+        QStringLiteral("I will come back next week with the new wheelchair."),
+        QStringLiteral("Is it okay if I turn the radio down a bit?"),
+        QStringLiteral("The next train to the city leaves at ten."),
+        QStringLiteral("Yes, that looks okay to me, thank you."),
+        QStringLiteral("Open your mouth, the medicine tastes of oranges."),
+        QStringLiteral("No, not yet, maybe later tonight."),
+        QStringLiteral("Hello, how are you feeling today?"),
     };
 }
 

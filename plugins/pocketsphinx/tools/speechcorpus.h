@@ -26,6 +26,9 @@ struct Voice {
 /// The speakers the tests and the benchmark use: American, British, Scottish and Caribbean
 /// English, male and female variants, slow to brisk.
 QList<Voice> standardVoices();
+/// Voices that never take part in tuning: Received Pronunciation, New York, Lancashire, West
+/// Midlands, and the Klatt-synthesiser variants (a different kind of synthetic voice).
+QList<Voice> heldOutVoices();
 
 /// Speaks \a text as 16 kHz mono samples (espeak-ng, resampled with sox).
 std::optional<std::vector<std::int16_t>> synthesize(const QString &text, const Voice &voice,
@@ -33,8 +36,9 @@ std::optional<std::vector<std::int16_t>> synthesize(const QString &text, const V
 
 /// Adds pink noise at \a snrDb below the speech level (RMS of the frames above -50 dBFS),
 /// generated and mixed by sox. Same length as the input.
-std::optional<std::vector<std::int16_t>> addNoise(const std::vector<std::int16_t> &speech,
-                                                  double snrDb, QString *error);
+std::optional<std::vector<std::int16_t>>
+addNoise(const std::vector<std::int16_t> &speech, double snrDb, QString *error,
+         const QString &colour = QStringLiteral("pinknoise"));
 
 /// Index one past the last sample louder than -40 dBFS in 10 ms frames: where the spoken
 /// word ends inside a synthesised clip (espeak-ng pads with silence).
@@ -43,7 +47,7 @@ std::int64_t speechEnd(const std::vector<std::int16_t> &clip);
 /// A stream of clips separated by silence, with where each keyword ends.
 struct Stream {
     struct Mark {
-        QString phrase;        ///< keyword, or empty for non-keyword material
+        QString phrase;         ///< keyword, or empty for non-keyword material
         std::int64_t begin = 0; ///< first sample of the clip
         std::int64_t end = 0;   ///< end of its speech (speechEnd)
     };
@@ -59,6 +63,10 @@ struct Stream {
 /// Conversation between a patient and a caregiver that contains none of "next", "ok",
 /// "okay": the material on which no command may fire.
 QStringList conversationSentences();
+/// Other conversation for held-out material: sentences never used in tuning, with near
+/// misses ("text", "neck", "oak", "hockey") and the keywords inside running speech ("next
+/// week", "is it okay if"): a keyword in a sentence is conversation, not a command.
+QStringList heldOutSentences();
 
 /// The real recordings in shared/data/speech that contain no keyword (PocketSphinx's
 /// test audio: "go forward ten meters", digits, the cards and "forever" sentences).

@@ -17,7 +17,8 @@ double threadCpuSeconds() {
 }
 } // namespace
 
-SpotterRun runSpotter(KeywordSpotter &spotter, const std::vector<std::int16_t> &stream, int blockMs) {
+SpotterRun runSpotter(KeywordSpotter &spotter, const std::vector<std::int16_t> &stream,
+                      int blockMs) {
     SpotterRun run;
     const auto block = static_cast<std::size_t>(blockMs) * kSampleRate / 1000;
     const double cpu0 = threadCpuSeconds();
@@ -26,12 +27,15 @@ SpotterRun runSpotter(KeywordSpotter &spotter, const std::vector<std::int16_t> &
         const auto t0 = std::chrono::steady_clock::now();
         const auto found = spotter.process(stream.data() + i, n);
         const double ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
         for (const auto &d : found)
-            run.fired.push_back({d.keyword->phrase, d.reportedSample, d.keywordEndSample, ms});
+            run.fired.push_back(
+                {d.keyword->phrase, d.reportedSample, d.keywordEndSample, ms, d.confidence});
     }
     for (const auto &d : spotter.finish())
-        run.fired.push_back({d.keyword->phrase, d.reportedSample, d.keywordEndSample, 0.0});
+        run.fired.push_back(
+            {d.keyword->phrase, d.reportedSample, d.keywordEndSample, 0.0, d.confidence});
     run.cpuSeconds = threadCpuSeconds() - cpu0;
     run.audioSeconds = static_cast<double>(stream.size()) / kSampleRate;
     return run;
@@ -59,6 +63,7 @@ SpotterScore scoreRun(const corpus::Stream &stream, const SpotterRun &run, doubl
             break;
         }
     }
+    s.matched = used;
     for (std::size_t i = 0; i < run.fired.size(); ++i) {
         if (!used[i]) {
             ++s.falseCommands;
@@ -66,6 +71,16 @@ SpotterScore scoreRun(const corpus::Stream &stream, const SpotterRun &run, doubl
         }
     }
     return s;
+}
+
+SpotterRun filterRun(const SpotterRun &run, const QMap<QString, double> &minimum) {
+    SpotterRun out = run;
+    out.fired.clear();
+    for (const auto &f : run.fired) {
+        if (!minimum.contains(f.phrase) || f.confidence >= minimum.value(f.phrase))
+            out.fired.push_back(f);
+    }
+    return out;
 }
 
 double percentile(std::vector<double> values, double p) {

@@ -18,7 +18,8 @@ struct SpotterRun {
         QString phrase;
         std::int64_t reportedSample = 0;
         std::int64_t keywordEndSample = 0; ///< the spotter's keyword end (keyword_end_ms)
-        double computeMs = 0; ///< decoder time spent on the block that fired it
+        double computeMs = 0;              ///< decoder time spent on the block that fired it
+        double confidence = 0;             ///< verify: the utterance's confidence
     };
     std::vector<Fired> fired;
     double audioSeconds = 0;
@@ -37,12 +38,19 @@ struct SpotterScore {
     QMap<QString, int> hitsPerKeyword;
     QMap<QString, int> keywordsPerKeyword;
     QMap<QString, int> falsePerKeyword; ///< false commands by the keyword that fired
+    std::vector<bool> matched;          ///< per command of the run: it was a hit
     double hitRate() const { return keywords ? double(hits) / keywords : 0.0; }
 };
 
 /// A command matches a keyword mark of the same phrase when it is reported between the
 /// start of the clip and \a toleranceMs after the end of its speech.
-SpotterScore scoreRun(const corpus::Stream &stream, const SpotterRun &run, double toleranceMs = 1000);
+SpotterScore scoreRun(const corpus::Stream &stream, const SpotterRun &run,
+                      double toleranceMs = 1000);
+
+/// \a run without the commands whose confidence is below their keyword's minimum in
+/// \a minimum (keywords missing there keep every command): scores a run made with every
+/// minimum at -10 for any set of minimums without decoding again.
+SpotterRun filterRun(const SpotterRun &run, const QMap<QString, double> &minimum);
 
 double percentile(std::vector<double> values, double p);
 

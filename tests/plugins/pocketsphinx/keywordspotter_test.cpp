@@ -23,10 +23,10 @@ KeywordSpotter::Config shippedConfig() {
     return p ? p->spotter : KeywordSpotter::Config{};
 }
 
-#define NEED_CORPUS(c)                                                                          \
-    QString corpusError;                                                                        \
-    const auto *c = speechtest::sharedCorpus(&corpusError);                                     \
-    if (!c)                                                                                     \
+#define NEED_CORPUS(c)                                                                             \
+    QString corpusError;                                                                           \
+    const auto *c = speechtest::sharedCorpus(&corpusError);                                        \
+    if (!c)                                                                                        \
         GTEST_SKIP() << "no synthetic speech: " << corpusError.toStdString();
 
 } // namespace
@@ -92,17 +92,74 @@ TEST(KeywordSpotter, KeywordEndIsWhereEachKeywordEndedThroughoutARun) {
     EXPECT_GE(checked, 3); // several detections, so restarts are covered
 }
 
-// The targets (>= 95 % hits, 0 false commands) are NOT met by keyword spotting with
-// the stock en-us model on these synthetic voices (docs/speech.md, benchmark table): these
-// two stay disabled until a method that meets them lands; run them with
-// --gtest_also_run_disabled_tests.
+// Verify method: a keyword inside running speech is never a command, however permissive the
+// confidence, because the utterance around it is too long; the same word said on its own is
+// one (both directions, so the test fails if segmentation breaks either way).
+TEST(KeywordSpotter, VerifyIgnoresAKeywordInsideASentenceButHearsItAlone) {
+    QString missing;
+    if (!corpus::toolsAvailable(&missing))
+        GTEST_SKIP() << missing.toStdString() << " is not installed";
+    QString error;
+    const auto voice = corpus::standardVoices().first();
+    auto word = corpus::synthesize(QStringLiteral("next"), voice, &error);
+    auto sentence = corpus::synthesize(
+        QStringLiteral("I will come back next week with the new wheelchair"), voice, &error);
+    ASSERT_TRUE(word && sentence) << error.toStdString();
+    KeywordSpotter::Config config = shippedConfig();
+    ASSERT_EQ(config.method, KeywordSpotter::Method::Verify);
+    config.confidence.clear();
+    config.defaultConfidence = -10; // every utterance the grammar can read as a keyword
+    corpus::Stream inSentence;
+    inSentence.append(*sentence, {}, 800);
+    inSentence.append(std::vector<std::int16_t>(kSampleRate, 0), {}, 0);
+    KeywordSpotter a;
+    ASSERT_TRUE(a.open(config, &error)) << error.toStdString();
+    EXPECT_TRUE(runSpotter(a, inSentence.samples).fired.empty());
+    corpus::Stream alone;
+    alone.append(*word, QStringLiteral("next"), 800);
+    alone.append(std::vector<std::int16_t>(kSampleRate, 0), {}, 0);
+    KeywordSpotter b;
+    ASSERT_TRUE(b.open(config, &error)) << error.toStdString();
+    const auto run = runSpotter(b, alone.samples);
+    ASSERT_EQ(run.fired.size(), 1u);
+    EXPECT_EQ(run.fired.front().phrase, QStringLiteral("next"));
+    // The command follows the word's end by the closing pause (endSilence) and little more.
+    EXPECT_LT(samplesToMs(run.fired.front().reportedSample - alone.marks[0].end), 500.0);
+}
+
+TEST(KeywordSpotter, ConfidenceErrorsNameTheEntry) {
+    QString error;
+    auto table =
+        KeywordTable::parse(QStringLiteral("next=moveForward, ok=selectCurrent"), {}, -20, &error);
+    ASSERT_TRUE(table);
+    auto good = plugins::parseConfidence(QStringLiteral("next=-2.45, ok=1.16"), *table, &error);
+    ASSERT_TRUE(good) << error.toStdString();
+    EXPECT_DOUBLE_EQ(good->value(QStringLiteral("next")), -2.45);
+    EXPECT_EQ(plugins::confidenceText(*good), QStringLiteral("next=-2.45, ok=1.16"));
+    EXPECT_FALSE(plugins::parseConfidence(QStringLiteral("next=loud"), *table, &error));
+    EXPECT_NE(error.indexOf(QStringLiteral("\"next=loud\"")), -1) << error.toStdString();
+    EXPECT_FALSE(plugins::parseConfidence(QStringLiteral("stop=-1"), *table, &error));
+    EXPECT_NE(error.indexOf(QStringLiteral("not one of the keywords")), -1) << error.toStdString();
+    EXPECT_FALSE(plugins::parseConfidence(QStringLiteral("ok=-50"), *table, &error));
+    EXPECT_NE(error.indexOf(QStringLiteral("-10..10")), -1) << error.toStdString();
+    QVariantMap params = speechtest::shippedDefaults();
+    params.insert(QStringLiteral("method"), QStringLiteral("guess"));
+    EXPECT_FALSE(plugins::pocketSphinxParams(params, &error));
+    EXPECT_NE(error.indexOf(QStringLiteral("method")), -1) << error.toStdString();
+}
+
+// The targets (>= 95 % hits, 0 false commands) are NOT met on the held-out material
+// (other voices, other noise, other sentences, the real recordings) by either method with the
+// stock en-us model: keyphrase spotting 19 % / 0.69 per min; verification with the
+// speech-model tool's minimums 27.8 % / 1.03 per min (docs/speech.md, session 3). These two
+// stay disabled until a method meets them; run them with --gtest_also_run_disabled_tests.
 TEST(KeywordSpotter, DISABLED_HearsAtLeast95PercentOfKeywordsAcrossVoicesAndNoise) {
     NEED_CORPUS(c);
     KeywordSpotter s;
     QString error;
     ASSERT_TRUE(s.open(shippedConfig(), &error)) << error.toStdString();
     const auto score = scoreRun(c->keywords, runSpotter(s, c->keywords.samples));
-    EXPECT_EQ(score.keywords, 36); // 6 voices x 2 keywords x (clean, 15 dB, 10 dB)
+    EXPECT_EQ(score.keywords, 36); // 6 held-out voices x 2 keywords x (clean, 2 noises)
     EXPECT_GE(score.hitRate(), 0.95) << score.hits << "/" << score.keywords;
     EXPECT_EQ(score.falseCommands, 0);
 }
@@ -128,7 +185,8 @@ TEST(KeywordSpotter, DISABLED_FiresWhenTheKeywordEndsNotWhenTheSpeakerStops) {
     // the sentence is still being spoken. (With no pause at all the keyword search misses
     // the keyword: docs/speech.md.)
     QString error;
-    auto word = corpus::synthesize(QStringLiteral("next"), corpus::standardVoices().first(), &error);
+    auto word =
+        corpus::synthesize(QStringLiteral("next"), corpus::standardVoices().first(), &error);
     auto tail = corpus::synthesize(QStringLiteral("and then we will have lunch in the garden "
                                                   "with the whole family"),
                                    corpus::standardVoices().first(), &error);

@@ -23,12 +23,16 @@ using quadrobot::plugins::PocketSphinxHandler;
 
 namespace {
 
-/// "ok ... ok ... ok" by one voice, written to a WAV file. ("ok" is the keyword the stock
-/// model hears reliably in this voice; "next" is not, see docs/speech.md.)
+/// "ok ... ok ... ok" by one voice, written to a WAV file. The tests that use it check the
+/// plumbing (mapping, pace, probe output), not the recognition rate, so they set the minimum
+/// confidence of "ok" to 0: this voice's clean "ok" scores 0.3..0.9 (docs/speech.md), the
+/// shipped minimum (1.16) is chosen for zero false commands and hears few of them.
+constexpr auto kPlumbingConfidence = "ok=0";
 QString writeCommandsWav(const QTemporaryDir &dir, QString *error) {
     corpus::Stream st;
     for (const char *w : {"ok", "ok", "ok"}) {
-        auto clip = corpus::synthesize(QString::fromLatin1(w), corpus::standardVoices().at(0), error);
+        auto clip =
+            corpus::synthesize(QString::fromLatin1(w), corpus::standardVoices().at(0), error);
         if (!clip)
             return {};
         st.append(*clip, QString::fromLatin1(w), 1000);
@@ -66,10 +70,12 @@ TEST_F(PocketSphinxHandlerTest, EmitsTheMappedCommandsFromAFile) {
     const QString wav = writeCommandsWav(dir, &error);
     ASSERT_FALSE(wav.isEmpty()) << error.toStdString();
     // The keyword -> command map comes from the parameters: here "ok" means moveBackward.
-    PocketSphinxHandler h(paramsWith({{QStringLiteral("audioFile"), wav},
-                                      {QStringLiteral("realtime"), false},
-                                      {QStringLiteral("keywords"), QStringLiteral("ok=moveBackward")},
-                                      {QStringLiteral("thresholds"), QStringLiteral("ok=-10")}}));
+    PocketSphinxHandler h(
+        paramsWith({{QStringLiteral("audioFile"), wav},
+                    {QStringLiteral("realtime"), false},
+                    {QStringLiteral("keywords"), QStringLiteral("ok=moveBackward")},
+                    {QStringLiteral("thresholds"), QStringLiteral("ok=-10")},
+                    {QStringLiteral("confidence"), QString::fromLatin1(kPlumbingConfidence)}}));
     QSignalSpy backward(&h, &IControlHandler::moveBackward);
     QSignalSpy select(&h, &IControlHandler::selectCurrent);
     QSignalSpy done(&h, &PocketSphinxHandler::streamFinished);
@@ -86,8 +92,10 @@ TEST_F(PocketSphinxHandlerTest, RealtimeReplayFiresEachCommandSoonAfterItsKeywor
     QString error;
     const QString wav = writeCommandsWav(dir, &error);
     ASSERT_FALSE(wav.isEmpty()) << error.toStdString();
-    PocketSphinxHandler h(paramsWith({{QStringLiteral("audioFile"), wav},
-                                      {QStringLiteral("realtime"), true}}));
+    PocketSphinxHandler h(
+        paramsWith({{QStringLiteral("audioFile"), wav},
+                    {QStringLiteral("realtime"), true},
+                    {QStringLiteral("confidence"), QString::fromLatin1(kPlumbingConfidence)}}));
     QSignalSpy spotted(&h, &PocketSphinxHandler::keywordSpotted);
     QSignalSpy done(&h, &PocketSphinxHandler::streamFinished);
     QElapsedTimer clock;
@@ -102,11 +110,14 @@ TEST_F(PocketSphinxHandlerTest, RealtimeReplayFiresEachCommandSoonAfterItsKeywor
 }
 
 TEST_F(PocketSphinxHandlerTest, AnUnreadableFileMakesTheDeviceUnavailable) {
-    PocketSphinxHandler h(paramsWith({{QStringLiteral("audioFile"),
-                                       QStringLiteral(QUADROBOT_SHARED_DATA_DIR "/speech/vad/leak-test.wav")}}));
+    PocketSphinxHandler h(
+        paramsWith({{QStringLiteral("audioFile"),
+                     QStringLiteral(QUADROBOT_SHARED_DATA_DIR "/speech/vad/leak-test.wav")}}));
     h.start();
-    ASSERT_TRUE(testing_env::waitFor([&] { return h.health() == DeviceHealth::Unavailable; }, 30000));
-    EXPECT_NE(h.healthMessage().indexOf(QStringLiteral("8000 Hz")), -1) << h.healthMessage().toStdString();
+    ASSERT_TRUE(
+        testing_env::waitFor([&] { return h.health() == DeviceHealth::Unavailable; }, 30000));
+    EXPECT_NE(h.healthMessage().indexOf(QStringLiteral("8000 Hz")), -1)
+        << h.healthMessage().toStdString();
 }
 
 TEST_F(PocketSphinxHandlerTest, NoMicrophoneMeansUnavailableWithAMessage) {
@@ -115,7 +126,8 @@ TEST_F(PocketSphinxHandlerTest, NoMicrophoneMeansUnavailableWithAMessage) {
         GTEST_SKIP() << "a capture device is present; this case needs a computer without one";
     PocketSphinxHandler h(paramsWith({}));
     h.start();
-    ASSERT_TRUE(testing_env::waitFor([&] { return h.health() == DeviceHealth::Unavailable; }, 30000));
+    ASSERT_TRUE(
+        testing_env::waitFor([&] { return h.health() == DeviceHealth::Unavailable; }, 30000));
     EXPECT_NE(h.healthMessage().indexOf(QStringLiteral("microphone")), -1)
         << h.healthMessage().toStdString();
 }
@@ -126,8 +138,9 @@ TEST_F(PocketSphinxHandlerTest, MicrophoneDeliversSpeechFormatAudio) {
         GTEST_SKIP() << "no audio capture device here: " << why.toStdString();
     MicrophoneAudioSource mic({});
     std::int64_t got = 0;
-    QObject::connect(&mic, &AudioSource::samplesReady,
-                     [&](const std::vector<std::int16_t> &s) { got += static_cast<std::int64_t>(s.size()); });
+    QObject::connect(&mic, &AudioSource::samplesReady, [&](const std::vector<std::int16_t> &s) {
+        got += static_cast<std::int64_t>(s.size());
+    });
     mic.start();
     testing_env::waitFor([&] { return got > kSampleRate / 2; }, 3000);
     EXPECT_GT(got, kSampleRate / 2);
@@ -141,9 +154,10 @@ TEST_F(PocketSphinxHandlerTest, ProbePrintsTheCommandsOfARecording) {
     QProcess probe;
     probe.setProgram(QStringLiteral(QUADROBOT_BINARY_DIR "/bin/quadrobot-probe"));
     // "--plugin=NAME": QGuiApplication itself takes a separate "--plugin NAME" argument.
-    probe.setArguments({QStringLiteral("--plugin=PocketSphinx"),
-                        QStringLiteral("--param"), QStringLiteral("audioFile=") + wav,
-                        QStringLiteral("--param"), QStringLiteral("realtime=false"),
+    probe.setArguments({QStringLiteral("--plugin=PocketSphinx"), QStringLiteral("--param"),
+                        QStringLiteral("audioFile=") + wav, QStringLiteral("--param"),
+                        QStringLiteral("realtime=false"), QStringLiteral("--param"),
+                        QStringLiteral("confidence=") + QString::fromLatin1(kPlumbingConfidence),
                         QStringLiteral("--duration"), QStringLiteral("8")});
     probe.start();
     ASSERT_TRUE(probe.waitForFinished(60000));
@@ -153,7 +167,8 @@ TEST_F(PocketSphinxHandlerTest, ProbePrintsTheCommandsOfARecording) {
         if (e.value(QLatin1String("type")).toString() == QLatin1String("command_received"))
             commands << e.value(QLatin1String("command")).toString();
     }
-    EXPECT_EQ(commands, (QStringList{QStringLiteral("selectCurrent"), QStringLiteral("selectCurrent"),
-                                     QStringLiteral("selectCurrent")}))
+    EXPECT_EQ(commands,
+              (QStringList{QStringLiteral("selectCurrent"), QStringLiteral("selectCurrent"),
+                           QStringLiteral("selectCurrent")}))
         << probe.readAllStandardError().toStdString();
 }

@@ -24,7 +24,8 @@ inline QVariantMap shippedDefaults() {
     return out;
 }
 
-/// Built once per test program: synthesis takes a few seconds per voice.
+/// The held-out material (voices, noise and sentences never used for tuning, plus the real
+/// recordings), built once per test program: synthesis takes a few seconds per voice.
 inline const quadrobot::speech::corpus::BenchCorpus *sharedCorpus(QString *error) {
     static std::optional<quadrobot::speech::corpus::BenchCorpus> corpus;
     static QString buildError;
@@ -37,7 +38,8 @@ inline const quadrobot::speech::corpus::BenchCorpus *sharedCorpus(QString *error
         else
             corpus = quadrobot::speech::corpus::buildBenchCorpus(
                 {QStringLiteral("next"), QStringLiteral("ok")},
-                QStringLiteral(QUADROBOT_SHARED_DATA_DIR), 2, &buildError);
+                QStringLiteral(QUADROBOT_SHARED_DATA_DIR), 2, &buildError,
+                quadrobot::speech::corpus::CorpusSet::HeldOut);
     }
     *error = buildError;
     return corpus ? &*corpus : nullptr;

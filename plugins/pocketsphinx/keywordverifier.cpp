@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "keywordverifier.h"
+
+#include "audiofile.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QRegularExpression>
+
+#include <pocketsphinx.h>
+#include <sphinxbase/logmath.h>
+
+#include <cmath>
+
+namespace quadrobot::speech {
+
+namespace {
+
+constexpr int kFrameSamples = kSampleRate / 100; // PocketSphinx frames are 10 ms
+constexpr int kSenscrShift = 10;                 // PocketSphinx 5prealpha hmm.h SENSCR_SHIFT
+
+ps_decoder_t *makeDecoder(const QByteArray &hmm, const QByteArray &dict, bool phoneLoop) {
+    // -remove_silence no: the frames are the segment's own, so the alignment maps back to
+    // samples. -dither with a fixed seed: digital zeros in files, and reproducible scores.
+    // Phone loop: context-independent phones (-allphone_ci): measured, the triphone loop with
+    // the phone trigram cost ~30 % of a core on the benchmark, almost all of it in phone-LM
+    // lookups.
+    cmd_ln_t *cmd = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", hmm.constData(), "-dict",
+                                dict.constData(), "-remove_silence", "no", "-dither", "yes",
+                                "-seed", "1", "-allphone_ci", phoneLoop ? "yes" : "no", nullptr);
+    if (!cmd)
+        return nullptr;
+    ps_decoder_t *ps = ps_init(cmd);
+    cmd_ln_free_r(cmd);
+    return ps;
+}
+
+/// Decodes one whole utterance (batch: the cepstral mean is the utterance's own, which suits
+/// short segments better than a running estimate). Returns the acoustic score of the best path
+/// (sum over its segments, fillers included; language and insertion scores left out, so the
+/// phone loop's phone bigram shapes its path but does not enter the ratio), or nothing.
+std::optional<std::int64_t> decodeScore(ps_decoder_t *ps, const std::int16_t *samples,
+                                        std::size_t count) {
+    if (ps_start_utt(ps) < 0)
+        return std::nullopt;
+    ps_process_raw(ps, samples, count, FALSE, TRUE);
+    ps_end_utt(ps);
+    const char *hyp = ps_get_hyp(ps, nullptr);
+    if (!hyp)
+        return std::nullopt;
+    std::int64_t total = 0;
+    int segments = 0;
+    for (ps_seg_t *seg = ps_seg_iter(ps); seg; seg = ps_seg_next(seg)) {
+        int32 ascr = 0;
+        int32 lscr = 0;
+        int32 lback = 0;
+        ps_seg_prob(seg, &ascr, &lscr, &lback);
+        total += ascr;
+        ++segments;
+    }
+    if (segments == 0)
+        return std::nullopt;
+    return total;
+}
+
+} // namespace
+
+bool addPronunciations(ps_decoder_s *ps, const QMap<QString, QString> &pronunciations,
+                       QString *error) {
+    for (auto it = pronunciations.cbegin(); it != pronunciations.cend(); ++it) {
+        const QByteArray word = it.key().toLower().toUtf8();
+        const QByteArray phones = it.value().simplified().toUpper().toUtf8();
+        char *known = ps_lookup_word(ps, word.constData());
+        if (known) {
+            ckd_free(known);
+            continue; // the dictionary already has it
+        }
+        if (ps_add_word(ps, word.constData(), phones.constData(), TRUE) < 0) {
+            *error = QStringLiteral("pronunciations: \"%1\": \"%2\" are not phones of this model")
+                         .arg(it.key(), it.value());
+            return false;
+        }
+    }
+    return true;
+}
+
+KeywordVerifier::KeywordVerifier() = default;
+
+KeywordVerifier::~KeywordVerifier() {
+    if (m_keywordDecoder)
+        ps_free(m_keywordDecoder);
+    if (m_phoneDecoder)
+        ps_free(m_phoneDecoder);
+}
+
+bool KeywordVerifier::open(const QString &acousticModel, const QString &dictionary,
+                           const QString &phoneModel, const QMap<QString, QString> &pronunciations,
+                           const KeywordTable &keywords, QString *error) {
+    if (phoneModel != QLatin1String("none") && !QFileInfo(phoneModel).isFile()) {
+        *error = QStringLiteral("%1: no such phonetic language model (install pocketsphinx-en-us)")
+                     .arg(phoneModel);
+        return false;
+    }
+    const QByteArray hmm = QFile::encodeName(acousticModel);
+    const QByteArray dict = QFile::encodeName(dictionary);
+    m_keywordDecoder = makeDecoder(hmm, dict, false);
+    m_phoneDecoder = makeDecoder(hmm, dict, true);
+    if (!m_keywordDecoder || !m_phoneDecoder) {
+        *error = QStringLiteral("%1: PocketSphinx could not load this model").arg(acousticModel);
+        return false;
+    }
+    if (!addPronunciations(m_keywordDecoder, pronunciations, error))
+        return false;
+    // The grammar: exactly one keyword (PocketSphinx adds optional silence and noise fillers
+    // around it, and every dictionary pronunciation of each word, e.g. next = N EH K S T |
+    // N EH K S).
+    QStringList alternatives;
+    for (const Keyword &k : keywords.keywords())
+        alternatives << k.phrase;
+    const QByteArray jsgf =
+        QStringLiteral("#JSGF V1.0;\ngrammar keywords;\npublic <keyword> = %1;\n")
+            .arg(alternatives.join(QStringLiteral(" | ")))
+            .toUtf8();
+    if (ps_set_jsgf_string(m_keywordDecoder, "keywords", jsgf.constData()) < 0 ||
+        ps_set_search(m_keywordDecoder, "keywords") < 0) {
+        *error = QStringLiteral("PocketSphinx refused the keyword grammar \"%1\"")
+                     .arg(alternatives.join(QStringLiteral(" | ")));
+        return false;
+    }
+    // The phone loop without its phone bigram when phoneModel is "none": a free loop, any
+    // phone after any phone.
+    const QByteArray phones = QFile::encodeName(phoneModel);
+    const int loaded = phoneModel == QLatin1String("none")
+                           ? ps_set_allphone(m_phoneDecoder, "phones", nullptr)
+                           : ps_set_allphone_file(m_phoneDecoder, "phones", phones.constData());
+    if (loaded < 0 || ps_set_search(m_phoneDecoder, "phones") < 0) {
+        *error = QStringLiteral("%1: PocketSphinx could not load this phonetic language model")
+                     .arg(phoneModel);
+        return false;
+    }
+    m_table = &keywords;
+    // PocketSphinx keeps acoustic scores in log base 1.0001 shifted right by 10 bits
+    // (SENSCR_SHIFT in its hmm.h): one unit is 1024 * ln(1.0001) nats.
+    m_lnPerUnit =
+        std::log(logmath_get_base(ps_get_logmath(m_keywordDecoder))) * (1 << kSenscrShift);
+    return true;
+}
+
+std::optional<KeywordVerifier::Score> KeywordVerifier::score(const std::int16_t *samples,
+                                                             std::size_t count, int speechFrames) {
+    if (!m_keywordDecoder || count == 0 || speechFrames <= 0)
+        return std::nullopt;
+    const auto keywordScore = decodeScore(m_keywordDecoder, samples, count);
+    if (!keywordScore)
+        return std::nullopt;
+    Score s;
+    static const QRegularExpression kAlternative(QStringLiteral("\\(\\d+\\)"));
+    QStringList words;
+    for (ps_seg_t *seg = ps_seg_iter(m_keywordDecoder); seg; seg = ps_seg_next(seg)) {
+        QString word = QString::fromUtf8(ps_seg_word(seg));
+        // Fillers: <s>, </s>, <sil>, [NOISE]: not words.
+        if (word.startsWith(QLatin1Char('<')) || word.startsWith(QLatin1Char('[')))
+            continue;
+        word.remove(kAlternative);
+        words << word;
+        int sf = 0;
+        int ef = 0;
+        ps_seg_frames(seg, &sf, &ef);
+        s.keywordEndSample = static_cast<std::int64_t>(ef + 1) * kFrameSamples;
+    }
+    s.keyword = m_table->find(words.join(QLatin1Char(' ')));
+    if (!s.keyword)
+        return std::nullopt;
+    const auto phoneScore = decodeScore(m_phoneDecoder, samples, count);
+    if (!phoneScore)
+        return std::nullopt;
+    s.confidence = static_cast<double>(*keywordScore - *phoneScore) * m_lnPerUnit / speechFrames;
+    return s;
+}
+
+} // namespace quadrobot::speech
