@@ -8,6 +8,7 @@
 #include <QRegularExpression>
 
 #include <pocketsphinx.h>
+#include <sphinxbase/genrand.h>
 #include <sphinxbase/logmath.h>
 
 #include <cmath>
@@ -18,6 +19,7 @@ namespace {
 
 constexpr int kFrameSamples = kSampleRate / 100; // PocketSphinx frames are 10 ms
 constexpr int kSenscrShift = 10;                 // PocketSphinx 5prealpha hmm.h SENSCR_SHIFT
+constexpr unsigned long kDitherSeed = 1;         // as -seed 1: any fixed value, for reproducibility
 
 ps_decoder_t *makeDecoder(const QByteArray &hmm, const QByteArray &dict, bool phoneLoop) {
     // -remove_silence no: the frames are the segment's own, so the alignment maps back to
@@ -43,6 +45,11 @@ std::optional<std::int64_t> decodeScore(ps_decoder_t *ps, const std::int16_t *sa
                                         std::size_t count) {
     if (ps_start_utt(ps) < 0)
         return std::nullopt;
+    // The dither generator is one global of sphinxbase shared by every decoder in the
+    // process: reseeding it per utterance makes an utterance's score depend on its own audio
+    // only, not on what other decoders (the tool's, the bench's, the tests') decoded before
+    // (measured: the same tuning run gave ok's worst false command 1.14 or 0.69).
+    genrand_seed(kDitherSeed);
     ps_process_raw(ps, samples, count, FALSE, TRUE);
     ps_end_utt(ps);
     const char *hyp = ps_get_hyp(ps, nullptr);

@@ -63,7 +63,7 @@ parseConfidence(const QString &text, const speech::KeywordTable &table, QString 
 QString confidenceText(const QMap<QString, double> &confidence) {
     QStringList parts;
     for (auto it = confidence.cbegin(); it != confidence.cend(); ++it)
-        parts << QStringLiteral("%1=%2").arg(it.key()).arg(it.value(), 0, 'g', 3);
+        parts << QStringLiteral("%1=%2").arg(it.key()).arg(it.value(), 0, 'f', 2);
     return parts.join(QStringLiteral(", "));
 }
 

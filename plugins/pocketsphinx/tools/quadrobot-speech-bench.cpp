@@ -20,6 +20,10 @@ using namespace quadrobot::speech;
 
 namespace {
 
+// The shipped default of pocketsphinx.json's "confidence" (the speech-model tool's choice on the
+// tuning set): the bench measures what a new user gets unless told otherwise.
+const QString kShippedConfidence = QStringLiteral("next=-2.72, ok=1.36");
+
 struct Row {
     QString label;
     SpotterScore kw;
@@ -204,7 +208,7 @@ int main(int argc, char *argv[]) {
                                        QStringLiteral("verify"));
     const QCommandLineOption confOpt(QStringLiteral("confidence"),
                                      QStringLiteral("verify: keyword=minimum confidence list"),
-                                     QStringLiteral("C"), QString());
+                                     QStringLiteral("C"), kShippedConfidence);
     const QCommandLineOption setOpt(QStringLiteral("set"),
                                     QStringLiteral("material: tuning, heldout or combined"),
                                     QStringLiteral("SET"), QStringLiteral("heldout"));

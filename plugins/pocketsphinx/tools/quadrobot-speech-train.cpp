@@ -76,9 +76,14 @@ int main(int argc, char *argv[]) {
     const QCommandLineOption dataOpt(
         QStringLiteral("data"), QStringLiteral("shared data folder (--synthetic)"),
         QStringLiteral("DIR"), QStringLiteral(QUADROBOT_SHARED_DATA_DIR));
+    const QCommandLineOption cacheOpt(
+        QStringLiteral("cache"),
+        QStringLiteral("--synthetic: reuse the corpus the bench kept in DIR"),
+        QStringLiteral("DIR"));
     const QCommandLineOption dryOpt(QStringLiteral("dry-run"),
                                     QStringLiteral("print, do not write"));
-    parser.addOptions({configOpt, handlerOpt, sampleOpt, bgOpt, synthOpt, dataOpt, dryOpt});
+    parser.addOptions(
+        {configOpt, handlerOpt, sampleOpt, bgOpt, synthOpt, dataOpt, dryOpt, cacheOpt});
     parser.process(app);
     if (!parser.isSet(configOpt))
         return fail(QStringLiteral("give --config FILE"));
@@ -125,8 +130,9 @@ int main(int argc, char *argv[]) {
         std::fprintf(stderr, "synthesising samples with espeak-ng...\n");
         // The tuning material only: the held-out voices and the real recordings judge the
         // result (quadrobot-speech-bench --set heldout).
-        auto c = corpus::buildBenchCorpus(phrases, parser.value(dataOpt), 3, &error,
-                                          corpus::CorpusSet::Tuning);
+        auto c =
+            corpus::cachedBenchCorpus(phrases, parser.value(dataOpt), 3, corpus::CorpusSet::Tuning,
+                                      parser.value(cacheOpt), &error);
         if (!c)
             return fail(error);
         keywordStream = c->keywords;

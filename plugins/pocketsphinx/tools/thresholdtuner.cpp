@@ -2,6 +2,7 @@
 #include "thresholdtuner.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace quadrobot::speech {
 
@@ -106,8 +107,11 @@ std::optional<ConfidenceChoice> chooseConfidence(const KeywordSpotter::Config &c
         const auto above = std::upper_bound(hitScores.begin(), hitScores.end(), pk.worstFalse);
         // Halfway to the weakest sample above every false command; with no sample above, just
         // above the worst false command (no hits, but no false command either).
-        const double minimum = above != hitScores.end() ? (pk.worstFalse + *above) / 2.0
-                                                        : std::min(0.0, pk.worstFalse + 0.05);
+        const double midpoint =
+            above != hitScores.end() ? (pk.worstFalse + *above) / 2.0 : pk.worstFalse + 0.05;
+        // Rounded up to the 0.01 the configuration keeps (confidenceText): rounding down
+        // could let the worst false command back in.
+        const double minimum = std::ceil(midpoint * 100.0 - 1e-9) / 100.0;
         pk.hits = static_cast<int>(hitScores.end() -
                                    std::lower_bound(hitScores.begin(), hitScores.end(), minimum));
         choice.chosen[k.phrase] = minimum;

@@ -26,7 +26,7 @@ namespace {
 /// "ok ... ok ... ok" by one voice, written to a WAV file. The tests that use it check the
 /// plumbing (mapping, pace, probe output), not the recognition rate, so they set the minimum
 /// confidence of "ok" to 0: this voice's clean "ok" scores 0.3..0.9 (docs/speech.md), the
-/// shipped minimum (1.16) is chosen for zero false commands and hears few of them.
+/// shipped minimum (1.36) is chosen for zero false commands and hears few of them.
 constexpr auto kPlumbingConfidence = "ok=0";
 QString writeCommandsWav(const QTemporaryDir &dir, QString *error) {
     corpus::Stream st;
