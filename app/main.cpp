@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // quadrobot [--config FILE] [--screen ID] [--log-dir DIR] [--screenshots DIR]
 //           [--duration SECONDS] [--exit-after-first-frame] [--version]
+// quadrobot --reload [--config FILE]   (tells the app running with FILE to re-read it)
 #include "quadrobot/actions/actionservice.h"
 #include "quadrobot/core/application.h"
+#include "quadrobot/core/controlchannel.h"
 #include "quadrobot/core/screenshots.h"
 #include "quadrobot/plugin/log.h"
 
@@ -17,6 +19,7 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <cstring>
 #include <memory>
 
 namespace {
@@ -29,9 +32,30 @@ QString defaultConfig() {
     return QStringLiteral(QUADROBOT_DEFAULT_CONFIG);
 }
 
+/// `quadrobot --reload [--config FILE]`: a client only, so it needs no display (a caregiver's
+/// terminal, a script, Settings).
+int sendReload(int argc, char *argv[]) {
+    QCoreApplication app(argc, argv);
+    QCommandLineParser parser;
+    const QCommandLineOption configOpt({QStringLiteral("c"), QStringLiteral("config")},
+                                       QStringLiteral("Main configuration file."),
+                                       QStringLiteral("FILE"), defaultConfig());
+    parser.addOption(configOpt);
+    parser.addOption(QCommandLineOption(QStringLiteral("reload")));
+    parser.process(app);
+    const auto reply =
+        quadrobot::sendControlCommand(parser.value(configOpt), QStringLiteral("reload"));
+    std::fprintf(reply.ok ? stdout : stderr, "quadrobot: %s\n", qPrintable(reply.message));
+    return reply.ok ? 0 : (reply.delivered ? 1 : 2);
+}
+
 } // namespace
 
 int main(int argc, char *argv[]) {
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--reload") == 0)
+            return sendReload(argc, argv);
+    }
     QElapsedTimer sinceStart;
     sinceStart.start();
     QGuiApplication app(argc, argv);
@@ -67,8 +91,14 @@ int main(int argc, char *argv[]) {
                                QStringLiteral("Do not create this instance id (repeatable)."),
                                QStringLiteral("ID"));
     skipOpt.setFlags(QCommandLineOption::HiddenFromHelp);
-    parser.addOptions({configOpt, screenOpt, logOpt, shotOpt, durationOpt, firstFrameOpt, skipOpt});
+    const QCommandLineOption reloadOpt(
+        QStringLiteral("reload"),
+        QStringLiteral("Tell the Quadrobot running with --config FILE to re-read it, print its "
+                       "answer and exit (0: applied, 1: refused, 2: no such app running)."));
+    parser.addOptions({configOpt, screenOpt, logOpt, shotOpt, durationOpt, firstFrameOpt, skipOpt,
+                       reloadOpt});
     parser.process(app);
+
 
     quadrobot::Application::Options options;
     options.configPath = parser.value(configOpt);
@@ -106,8 +136,27 @@ int main(int argc, char *argv[]) {
         };
         QObject::connect(window, &QWindow::widthChanged, geometry);
         QObject::connect(window, &QWindow::heightChanged, geometry);
+        QObject::connect(quadrobot.get(), &quadrobot::Application::reloaded, geometry);
         geometry();
     }
+
+    // Settings' "Apply to running app", `quadrobot --reload` and SIGHUP (issue 7).
+    quadrobot::ControlServer control([q = quadrobot.get()](const QString &command, bool *ok) {
+        if (command == QLatin1String("quit")) {
+            *ok = true;
+            QTimer::singleShot(0, qApp, &QCoreApplication::quit);
+            return QStringLiteral("quitting");
+        }
+        QString message;
+        *ok = q->reload(&message);
+        return message;
+    });
+    QString controlError;
+    if (!control.listen(options.configPath, &controlError)) {
+        quadrobot::log::get("core.app")->warn("no reload command: {}", controlError.toStdString());
+        std::fprintf(stderr, "quadrobot: %s\n", qPrintable(controlError));
+    }
+    control.handleSighup();
 
     if (window) {
         // The start-up time the patient waits for: until the first screen is on the glass.

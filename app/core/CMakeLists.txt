@@ -12,6 +12,7 @@ add_library(quadrobot_core SHARED
     include/quadrobot/core/screenshots.h
     include/quadrobot/core/sessionlog.h
     include/quadrobot/core/xmltree.h
+    include/quadrobot/core/controlchannel.h
     include/quadrobot/core/yesnoselector.h
     # screens and access methods (issue 3)
     include/quadrobot/core/accessmethods.h
@@ -34,6 +35,7 @@ add_library(quadrobot_core SHARED
     src/screenshots.cpp
     src/sessionlog.cpp
     src/xmltree.cpp
+    src/controlchannel.cpp
     src/yesnoselector.cpp)
 add_library(Quadrobot::core ALIAS quadrobot_core)
 set_target_properties(quadrobot_core PROPERTIES AUTOMOC ON
@@ -45,6 +47,8 @@ target_compile_definitions(quadrobot_core PRIVATE
 target_link_libraries(quadrobot_core
     PUBLIC Quadrobot::pluginapi Qt6::Core Qt6::Gui Qt6::Qml Qt6::Quick
     PRIVATE Quadrobot::warnings)
+# The running app's command channel (controlchannel.h: reload from Settings, issue 7).
+target_link_libraries(quadrobot_core PRIVATE Qt6::Network)
 
 # The screens' QML views, compiled into the library (qrc:/qml/...).
 set(_qml_files Main.qml AlertBanner.qml LogViewer.qml ItemSelector.qml YesNoSelector.qml

@@ -97,6 +97,11 @@ ActionService::ActionService(Application *app, QObject *parent)
     Navigator *nav = app->navigator();
     for (const QString &id : nav->screenIds())
         attach(nav->screen(id));
+    // A configuration reload (issue 7) makes new screen objects: listen to those.
+    connect(nav, &Navigator::screensReplaced, this, [this, nav] {
+        for (const QString &id : nav->screenIds())
+            attach(nav->screen(id));
+    });
     connect(nav, &Navigator::currentScreenChanged, this, [this, nav] {
         if (m_hold.active && nav->current() != m_hold.screen.data())
             stopHold(QStringLiteral("left_screen"));

@@ -9,6 +9,7 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QJsonObject>
 #include <QTimer>
 
@@ -218,6 +219,36 @@ bool Application::start(QString *fatal) {
     for (const auto &p : m_catalog->scanProblems())
         log->warn("plugin file: {}", p.toString().toStdString());
 
+    createHandlers();
+
+    m_navigator = std::make_unique<Navigator>(m_handlers.get());
+    connect(m_navigator.get(), &Navigator::navigationFailed, this, [this](const QString &msg) {
+        log::get("core.screens")->error("{}", msg.toStdString());
+        addProblem(msg);
+    });
+    for (const QString &p : m_navigator->createScreens(m_config))
+        addProblem(p);
+    for (const QString &p : connectObjectSelectors(*m_navigator, *m_handlers))
+        addProblem(p);
+    connectTextHandler();
+
+    QString error;
+    if (!m_navigator->show(m_config.startScreen, &error)) {
+        addProblem(error);
+        // Any screen is better than none.
+        const QStringList ids = m_navigator->screenIds();
+        if (ids.isEmpty() || !m_navigator->show(ids.first(), &error)) {
+            *fatal = QStringLiteral("no screen can be shown: %1").arg(error);
+            log->critical("{}", fatal->toStdString());
+            return false;
+        }
+    }
+    m_handlers->startAll();
+    return true;
+}
+
+void Application::createHandlers() {
+    auto log = log::get("core.app");
     m_handlers = std::make_unique<HandlerManager>(m_catalog.get());
     connect(m_handlers.get(), &HandlerManager::deviceHealthChanged, this,
             &Application::onDeviceHealth);
@@ -257,30 +288,133 @@ bool Application::start(QString *fatal) {
         log->warn("{}", w.toStdString());
     if (m_handlers->handlers().isEmpty())
         addProblem(QStringLiteral("No input device could be started."));
+}
 
-    m_navigator = std::make_unique<Navigator>(m_handlers.get());
-    connect(m_navigator.get(), &Navigator::navigationFailed, this, [this](const QString &msg) {
-        log::get("core.screens")->error("{}", msg.toStdString());
-        addProblem(msg);
-    });
-    for (const QString &p : m_navigator->createScreens(m_config))
-        addProblem(p);
+void Application::failReload(const QStringList &errors, QString *message) {
+    auto log = log::get("core.app");
+    for (const QString &e : errors)
+        log->error("configuration not reloaded: {}", e.toStdString());
+    const QString first = errors.value(0);
+    *message = first;
+    EventLog::record(QStringLiteral("config_reload_failed"),
+                     {{QStringLiteral("config"), m_options.configPath},
+                      {QStringLiteral("errors"), static_cast<int>(errors.size())},
+                      {QStringLiteral("error"), first}});
+    addProblem(QStringLiteral("The changed configuration was not applied: %1. The previous "
+                              "configuration keeps working.")
+                   .arg(first));
+}
+
+bool Application::reload(QString *message) {
+    QElapsedTimer took;
+    took.start();
+    auto log = log::get("core.app");
+    log->info("reloading the configuration {}", m_options.configPath.toStdString());
+    auto loaded = loadAppConfig(m_options.configPath);
+    if (!loaded.config) {
+        QStringList errors;
+        for (const auto &e : loaded.errors)
+            errors.append(e.toString());
+        if (errors.isEmpty())
+            errors.append(QStringLiteral("%1: the configuration cannot be used")
+                              .arg(m_options.configPath));
+        failReload(errors, message);
+        return false;
+    }
+    for (const auto &w : loaded.warnings)
+        log->warn("configuration: {}", w.toString().toStdString());
+    // The screens first: a list or keyboard layout that does not load refuses the reload
+    // before anything the patient uses now is touched.
+    QStringList screenProblems;
+    Navigator::ScreenMap screens = Navigator::buildScreens(*loaded.config, &screenProblems);
+    if (!screenProblems.isEmpty()) {
+        failReload(screenProblems, message);
+        return false;
+    }
+
+    // What the patient typed, per keyboard screen.
+    QMap<QString, QString> typed;
+    for (const QString &id : m_navigator->screenIds()) {
+        if (auto *t = qobject_cast<TextInputScreen *>(m_navigator->screen(id)))
+            typed.insert(id, t->text());
+    }
+    const QString current = m_navigator->current() ? m_navigator->current()->screenId() : QString();
+
+    // The old devices go before the new ones open: a serial port, HID device or socket can be
+    // held by one instance only.
+    m_navigator->setHandlers(nullptr);
+    m_handlers.reset();
+    m_deviceAlerts.clear();
+    m_fallbackCauses.clear();
+    m_problems.clear(); // the previous file's problems; the new ones are added below
+    m_config = *loaded.config;
+    dropSkippedInstances();
+    createHandlers();
+    m_navigator->setHandlers(m_handlers.get());
+
+    // The old screens and their word predictor live until the view has let go of them.
+    struct Retired {
+        Navigator::ScreenMap screens;
+        std::unique_ptr<ITextHandler> textHandler;
+    };
+    auto retired = std::make_shared<Retired>();
+    retired->textHandler = std::move(m_textHandler);
+    retired->screens = m_navigator->replaceScreens(std::move(screens));
     for (const QString &p : connectObjectSelectors(*m_navigator, *m_handlers))
         addProblem(p);
     connectTextHandler();
 
-    QString error;
-    if (!m_navigator->show(m_config.startScreen, &error)) {
-        addProblem(error);
-        // Any screen is better than none.
-        const QStringList ids = m_navigator->screenIds();
-        if (ids.isEmpty() || !m_navigator->show(ids.first(), &error)) {
-            *fatal = QStringLiteral("no screen can be shown: %1").arg(error);
-            log->critical("{}", fatal->toStdString());
-            return false;
+    QList<TextInputScreen *> keyboards;
+    for (const QString &id : m_navigator->screenIds()) {
+        if (auto *t = qobject_cast<TextInputScreen *>(m_navigator->screen(id)))
+            keyboards.append(t);
+    }
+    int carried = 0;
+    for (TextInputScreen *k : keyboards) {
+        // A renamed keyboard still gets the text when there was and is only one.
+        const QString text = typed.contains(k->screenId())
+                                 ? typed.value(k->screenId())
+                                 : (typed.size() == 1 && keyboards.size() == 1
+                                        ? typed.first()
+                                        : QString());
+        if (!text.isEmpty()) {
+            k->carryOverText(text);
+            carried += int(text.size());
         }
     }
+
+    QString error;
+    const QString show = m_navigator->screen(current) ? current : m_config.startScreen;
+    if (!m_navigator->show(show, &error)) {
+        addProblem(error);
+        const QStringList ids = m_navigator->screenIds();
+        if (!ids.isEmpty())
+            m_navigator->show(ids.first(), &error);
+    }
     m_handlers->startAll();
+    QTimer::singleShot(0, this, [retired] { retired->screens.clear(); });
+    emit styleChanged();
+    emit alertChanged();
+    emit reloaded();
+
+    const int handlerCount = int(m_handlers->handlers().size());
+    EventLog::record(QStringLiteral("config_reloaded"),
+                     {{QStringLiteral("config"), m_options.configPath},
+                      {QStringLiteral("handlers"), handlerCount},
+                      {QStringLiteral("screens"), static_cast<int>(m_navigator->screenIds().size())},
+                      {QStringLiteral("screen"), m_navigator->current()
+                                                     ? m_navigator->current()->screenId()
+                                                     : QString()},
+                      {QStringLiteral("text_kept"), carried},
+                      {QStringLiteral("took_ms"), static_cast<int>(took.elapsed())}});
+    *message = QStringLiteral("%1 reloaded: %2 device(s), %3 screen(s), %4 typed character(s) "
+                              "kept, in %5 ms")
+                   .arg(m_options.configPath)
+                   .arg(handlerCount)
+                   .arg(m_navigator->screenIds().size())
+                   .arg(carried)
+                   .arg(took.elapsed());
+    log->info("{}", message->toStdString());
     return true;
 }
 

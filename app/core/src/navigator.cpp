@@ -17,25 +17,55 @@ Navigator::~Navigator() {
         m_handlers->connectGUI(nullptr);
 }
 
-QStringList Navigator::createScreens(const AppConfig &config) {
-    QStringList problems;
+Navigator::ScreenMap Navigator::buildScreens(const AppConfig &config, QStringList *problems) {
+    ScreenMap screens;
     for (const auto &sc : config.screens) {
         QString error;
         auto screen = ScreenRegistry::create(sc, config, &error);
         if (!screen) {
-            problems.append(error);
+            problems->append(error);
             log::get("core.screens")->error("screen {} skipped: {}", sc.id.toStdString(),
                                             error.toStdString());
             continue;
         }
-        connect(screen.get(), &Screen::navigateTo, this, [this](const QString &id) {
-            QString why;
-            if (!show(id, &why))
-                emit navigationFailed(why);
-        });
-        m_screens[sc.id] = std::move(screen);
+        screens[sc.id] = std::move(screen);
+    }
+    return screens;
+}
+
+QStringList Navigator::createScreens(const AppConfig &config) {
+    QStringList problems;
+    ScreenMap screens = buildScreens(config, &problems);
+    for (auto &[id, screen] : screens) {
+        wire(screen.get());
+        m_screens[id] = std::move(screen);
     }
     return problems;
+}
+
+void Navigator::wire(Screen *screen) {
+    connect(screen, &Screen::navigateTo, this, [this](const QString &next) {
+        QString why;
+        if (!show(next, &why))
+            emit navigationFailed(why);
+    });
+}
+
+Navigator::ScreenMap Navigator::replaceScreens(ScreenMap screens) {
+    if (m_handlers)
+        m_handlers->connectGUI(nullptr);
+    ScreenMap old = std::move(m_screens);
+    m_screens.clear();
+    for (auto &[id, s] : old)
+        disconnect(s.get(), nullptr, this, nullptr);
+    m_current = nullptr;
+    m_history.clear();
+    for (auto &[id, screen] : screens) {
+        wire(screen.get());
+        m_screens[id] = std::move(screen);
+    }
+    emit screensReplaced();
+    return old;
 }
 
 bool Navigator::show(const QString &requested, QString *error) {

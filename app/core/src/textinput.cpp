@@ -205,6 +205,11 @@ void TextInputScreen::setText(const QString &text, const QString &cause) {
         h->onTextChanged(m_text);
 }
 
+void TextInputScreen::carryOverText(const QString &text) {
+    commitPending();
+    setText(text, QStringLiteral("reload"));
+}
+
 void TextInputScreen::commitPending() {
     m_multitap.stop();
     if (m_pendingKey < 0)

@@ -26,7 +26,7 @@ class Application : public QObject {
     Q_OBJECT
     Q_PROPERTY(QObject *navigator READ navigatorObject CONSTANT)
     Q_PROPERTY(QObject *log READ logObject CONSTANT)
-    Q_PROPERTY(QVariantMap style READ style CONSTANT)
+    Q_PROPERTY(QVariantMap style READ style NOTIFY styleChanged)
     Q_PROPERTY(QString alert READ alert NOTIFY alertChanged)
     Q_PROPERTY(QStringList problems READ problems NOTIFY alertChanged)
 public:
@@ -68,8 +68,21 @@ public:
     /// error, e.g. a bad <action>); the run goes on.
     void addProblem(const QString &message);
 
+    /// Re-reads the configuration file while running (issue 7: Settings' "Apply to running
+    /// app", `quadrobot --reload`, SIGHUP). The new file is validated and its screens (lists,
+    /// layouts) are built first; if anything fails the running configuration stays as it was,
+    /// *message and the banner give "file:line:column: ..." and config_reload_failed is
+    /// recorded. Otherwise the devices, fuser, word prediction and screens are replaced, the
+    /// text typed on each keyboard is carried over (same screen id, or the only keyboard),
+    /// the current screen stays if it still exists, and config_reloaded is recorded.
+    /// The session log and <actions> keep their start-up settings until a restart.
+    bool reload(QString *message);
+
 signals:
     void alertChanged();
+    void styleChanged();
+    /// A reload replaced the devices (the window gives them its geometry again).
+    void reloaded();
 
 private:
     void onDeviceHealth(const QString &id, DeviceHealth health, const QString &message);
@@ -83,6 +96,9 @@ private:
     void watchLogWrites();
     /// Creates the configured textHandler and gives it to every TextInput screen.
     void connectTextHandler();
+    /// Creates the configured devices and fuser into m_handlers and shows what failed.
+    void createHandlers();
+    void failReload(const QStringList &errors, QString *message);
 
     Options m_options;
     AppConfig m_config;

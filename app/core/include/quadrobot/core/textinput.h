@@ -40,6 +40,9 @@ public:
     void setTextHandler(ITextHandler *handler, const QString &status = {});
 
     QString text() const { return m_text; }
+    /// The text typed on the screen this one replaces (a configuration reload, issue 7):
+    /// recorded as text_changed with cause "reload"; a pending multi-tap letter is final.
+    void carryOverText(const QString &text);
     int pendingLength() const { return m_pendingKey >= 0 ? 1 : 0; }
     QStringList predictions() const { return m_predictions; }
     QString predictionStatus() const { return m_predictionStatus; }
