@@ -6,13 +6,15 @@ set(_settings_headers
     include/quadrobot/settings/layoutmodel.h
     include/quadrobot/settings/listmodel.h
     include/quadrobot/settings/profilestore.h
-    include/quadrobot/settings/watchedfile.h)
+    include/quadrobot/settings/watchedfile.h
+    include/quadrobot/settings/xmlmerge.h)
 set(_settings_sources
     src/configmodel.cpp
     src/layoutmodel.cpp
     src/listmodel.cpp
     src/profilestore.cpp
-    src/watchedfile.cpp)
+    src/watchedfile.cpp
+    src/xmlmerge.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/mainwindow.cpp)
     list(APPEND _settings_headers
         include/quadrobot/settings/devicespage.h
@@ -22,6 +24,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/mainwindow.cpp)
         include/quadrobot/settings/layouteditorpage.h
         include/quadrobot/settings/listeditorpage.h
         include/quadrobot/settings/mainwindow.h
+        include/quadrobot/settings/mergedialog.h
         include/quadrobot/settings/profilespage.h
         include/quadrobot/settings/regioncanvas.h
         include/quadrobot/settings/reportpage.h
@@ -35,6 +38,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/mainwindow.cpp)
         src/layouteditorpage.cpp
         src/listeditorpage.cpp
         src/mainwindow.cpp
+        src/mergedialog.cpp
         src/profilespage.cpp
         src/regioncanvas.cpp
         src/reportpage.cpp

@@ -3,6 +3,7 @@
 
 #include "quadrobot/core/keyboardlayout.h"
 #include "quadrobot/core/plugincatalog.h"
+#include "quadrobot/settings/xmlmerge.h"
 
 #include <QFileInfo>
 #include <QHash>
@@ -16,15 +17,6 @@ const QString kHandler = QStringLiteral("handler");
 const QString kScreens = QStringLiteral("screens");
 const QString kScreen = QStringLiteral("screen");
 const QString kParam = QStringLiteral("param");
-
-XmlDocument cloneDocument(const XmlDocument &doc) {
-    XmlDocument copy;
-    for (const auto &c : doc.prolog)
-        copy.prolog.push_back(c->clone());
-    if (doc.root)
-        copy.root = doc.root->clone();
-    return copy;
-}
 
 int indexAmong(const XmlNode &parent, const XmlNode *child) {
     int i = 0;
@@ -638,6 +630,12 @@ ConfigModel::SaveResult ConfigModel::saveImpl(bool overwrite, QString *message) 
 }
 
 bool ConfigModel::reload(ConfigError *error) { return load(path(), error); }
+
+void ConfigModel::acceptMerge(XmlDocument merged, const QByteArray &diskData) {
+    m_doc = std::move(merged);
+    m_file.adopt(diskData);
+    touch();
+}
 
 bool sameTree(const XmlNode &a, const XmlNode &b) {
     if (a.kind != b.kind || a.name != b.name || a.attributes != b.attributes || a.text != b.text ||

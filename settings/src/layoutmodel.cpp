@@ -123,6 +123,12 @@ void LayoutModel::create(const QString &path, const XmlDocument *from) {
     touch();
 }
 
+void LayoutModel::acceptMerge(XmlDocument merged, const QByteArray &diskData) {
+    m_doc = std::move(merged);
+    m_file.adopt(diskData);
+    touch();
+}
+
 void LayoutModel::touch() {
     m_modified = true;
     emit changed();

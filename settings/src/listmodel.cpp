@@ -346,6 +346,15 @@ QStringList ListModel::validate(bool *hasErrors) const {
     return out;
 }
 
+void ListModel::acceptMerge(XmlDocument merged, const QByteArray &diskData) {
+    beginResetModel();
+    m_doc = std::move(merged);
+    m_file.adopt(diskData);
+    m_modified = true;
+    endResetModel();
+    emit modifiedChanged();
+}
+
 ListModel::SaveResult ListModel::save(bool overwrite, QString *message) {
     bool hasErrors = false;
     const QStringList problems = validate(&hasErrors);

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "quadrobot/settings/mainwindow.h"
 
+#include "quadrobot/core/controlchannel.h"
 #include "quadrobot/core/plugincatalog.h"
 #include "quadrobot/settings/devicespage.h"
 #include "quadrobot/settings/layouteditorpage.h"
 #include "quadrobot/settings/listeditorpage.h"
+#include "quadrobot/settings/mergedialog.h"
 #include "quadrobot/settings/profilespage.h"
 #include "quadrobot/settings/reportpage.h"
 #include "quadrobot/settings/profilestore.h"
@@ -23,6 +25,9 @@
 #include <QShortcut>
 #include <QTabWidget>
 #include <QVBoxLayout>
+
+#include <functional>
+#include <vector>
 
 namespace quadrobot::settings {
 
@@ -52,8 +57,11 @@ MainWindow::MainWindow(PluginCatalog *catalog, ProfileStore *profiles, QString t
     reloadButton->setObjectName(QStringLiteral("conflictReload"));
     auto *keepButton = new QPushButton(tr("&Keep my version"), m_conflict);
     keepButton->setObjectName(QStringLiteral("conflictKeep"));
+    auto *mergeButton = new QPushButton(tr("&Merge both…"), m_conflict);
+    mergeButton->setObjectName(QStringLiteral("conflictMerge"));
     cl->addWidget(m_conflictText, 1);
     cl->addWidget(reloadButton);
+    cl->addWidget(mergeButton);
     cl->addWidget(keepButton);
     m_conflict->hide();
     layout->addWidget(m_conflict);
@@ -85,9 +93,12 @@ MainWindow::MainWindow(PluginCatalog *catalog, ProfileStore *profiles, QString t
     saveButton->setObjectName(QStringLiteral("save"));
     auto *reloadAll = new QPushButton(tr("Reload (F5)"), central);
     reloadAll->setObjectName(QStringLiteral("reload"));
+    auto *apply = new QPushButton(tr("Apply to running app (Ctrl+R)"), central);
+    apply->setObjectName(QStringLiteral("applyRunning"));
     bottom->addWidget(m_status, 1);
     bottom->addWidget(reloadAll);
     bottom->addWidget(saveButton);
+    bottom->addWidget(apply);
     layout->addLayout(bottom);
     setCentralWidget(central);
 
@@ -99,6 +110,7 @@ MainWindow::MainWindow(PluginCatalog *catalog, ProfileStore *profiles, QString t
     };
     key(QKeySequence::Save, [this] { save(); });
     key(QKeySequence(Qt::Key_F5), [this] { reload(); });
+    key(QKeySequence(Qt::CTRL | Qt::Key_R), [this] { applyToRunningApp(); });
     for (int i = 0; i < m_tabs->count(); ++i)
         key(QKeySequence(Qt::CTRL | Qt::Key(Qt::Key_1 + i)), [this, i] {
             m_tabs->setCurrentIndex(i);
@@ -112,8 +124,10 @@ MainWindow::MainWindow(PluginCatalog *catalog, ProfileStore *profiles, QString t
         });
     connect(saveButton, &QPushButton::clicked, this, [this] { save(); });
     connect(reloadAll, &QPushButton::clicked, this, [this] { reload(); });
+    connect(apply, &QPushButton::clicked, this, [this] { applyToRunningApp(); });
     connect(reloadButton, &QPushButton::clicked, this, [this] { reload(); });
     connect(keepButton, &QPushButton::clicked, this, [this] { saveOverwriting(); });
+    connect(mergeButton, &QPushButton::clicked, this, [this] { merge(); });
     connect(m_model, &ConfigModel::changed, this, &MainWindow::onModelChanged);
     connect(m_profilesPage, &ProfilesPage::profileChosen, this, [this](const QString &path) {
         if (m_model->isModified() && !save())
@@ -232,9 +246,14 @@ void MainWindow::checkDisk() {
                   false);
         return;
     }
-    m_conflictText->setText(tr("%1 was changed by another program. Reload drops your edits; "
+    showConflict(tr("%1 was changed by another program. Reload drops your edits; "
                                "Keep saves yours (the other version becomes %1.bak).")
                                 .arg(QFileInfo(m_model->path()).fileName()));
+}
+
+void MainWindow::showConflict(const QString &text) {
+    m_conflictText->setText(text + tr(" Merge combines both and asks about the fields changed "
+                                      "on both sides."));
     m_conflict->show();
 }
 
@@ -249,8 +268,7 @@ bool MainWindow::saveImpl(bool overwrite) {
         const auto r = layout->save(overwrite, &message);
         if (r != LayoutModel::SaveResult::Saved) {
             if (r == LayoutModel::SaveResult::ChangedOnDisk) {
-                m_conflictText->setText(message);
-                m_conflict->show();
+                showConflict(message);
             }
             setStatus(message, true);
             updateTitle();
@@ -261,8 +279,7 @@ bool MainWindow::saveImpl(bool overwrite) {
         const auto r = list->save(overwrite, &message);
         if (r != ListModel::SaveResult::Saved) {
             if (r == ListModel::SaveResult::ChangedOnDisk) {
-                m_conflictText->setText(message);
-                m_conflict->show();
+                showConflict(message);
             }
             setStatus(message, true);
             updateTitle();
@@ -279,10 +296,9 @@ bool MainWindow::saveImpl(bool overwrite) {
         updateTitle();
         return true;
     case ConfigModel::SaveResult::ChangedOnDisk:
-        m_conflictText->setText(tr("%1 was changed by another program. Reload drops your edits; "
-                                   "Keep saves yours (the other version becomes %1.bak).")
-                                    .arg(QFileInfo(m_model->path()).fileName()));
-        m_conflict->show();
+        showConflict(tr("%1 was changed by another program. Reload drops your edits; "
+                        "Keep saves yours (the other version becomes %1.bak).")
+                         .arg(QFileInfo(m_model->path()).fileName()));
         break;
     case ConfigModel::SaveResult::Invalid:
     case ConfigModel::SaveResult::WriteFailed:
@@ -290,6 +306,121 @@ bool MainWindow::saveImpl(bool overwrite) {
     }
     setStatus(message, true);
     updateTitle();
+    return false;
+}
+
+namespace {
+
+/// One edited file's merge, decided and ready to take over.
+struct PendingMerge {
+    XmlDocument merged;
+    QByteArray disk;
+    std::function<void(XmlDocument, const QByteArray &)> accept;
+};
+
+/// Merges \a model (ConfigModel, ListModel or LayoutModel) with its version on disk, asking
+/// about conflicts. Returns false (with *message) when cancelled or the disk version is not
+/// readable; true with nothing added when the file did not change.
+template <class Model>
+bool prepareMerge(Model *model, QWidget *parent, std::vector<PendingMerge> *out,
+                  QString *message) {
+    if (!model->changedOnDisk())
+        return true;
+    const QString name = QFileInfo(model->path()).fileName();
+    ConfigError error;
+    auto disk = readDiskVersion(model->path(), &error);
+    if (!disk) {
+        *message = QCoreApplication::translate("quadrobot::settings::MainWindow",
+                                               "Cannot merge %1: %2. Reload it or keep yours.")
+                       .arg(name, error.toString());
+        return false;
+    }
+    XmlDocument base;
+    if (const QByteArray data = model->file().baseData(); !data.isEmpty()) {
+        auto parsed = XmlDocument::parse(data, model->path(), &error);
+        if (parsed)
+            base = std::move(*parsed);
+    }
+    XmlMerge merge(base, model->document(), disk->document);
+    if (!merge.conflicts().isEmpty()) {
+        MergeDialog dialog(name, &merge, parent);
+        if (dialog.exec() != QDialog::Accepted) {
+            *message = QCoreApplication::translate("quadrobot::settings::MainWindow",
+                                                   "Merge cancelled: nothing was changed.");
+            return false;
+        }
+    }
+    auto result = merge.result();
+    if (!result) {
+        *message = QCoreApplication::translate("quadrobot::settings::MainWindow",
+                                               "Cannot merge %1: both versions removed its "
+                                               "root element.")
+                       .arg(name);
+        return false;
+    }
+    out->push_back({std::move(*result), disk->data,
+                    [model](XmlDocument doc, const QByteArray &data) {
+                        model->acceptMerge(std::move(doc), data);
+                    }});
+    return true;
+}
+
+} // namespace
+
+bool MainWindow::merge() {
+    m_tryIt->stop();
+    std::vector<PendingMerge> pending;
+    QString message;
+    bool ok = true;
+    // Every dialog first, then everything at once: a cancel leaves every file as it was.
+    for (LayoutModel *layout : m_layouts->modifiedLayouts())
+        ok = ok && prepareMerge(layout, this, &pending, &message);
+    for (ListModel *list : m_lists->modifiedLists())
+        ok = ok && prepareMerge(list, this, &pending, &message);
+    if (m_model->isModified())
+        ok = ok && prepareMerge(m_model, this, &pending, &message);
+    if (!ok) {
+        setStatus(message, true);
+        return false;
+    }
+    for (auto &p : pending)
+        p.accept(std::move(p.merged), p.disk);
+    m_devices->refresh();
+    m_screens->refresh();
+    m_lists->refresh();
+    m_layouts->refresh();
+    m_screenSignature.clear();
+    onModelChanged();
+    m_conflict->hide();
+    // save() validates the merged files exactly as it validates any edit.
+    if (!save())
+        return false;
+    setStatus(tr("Merged with the version on disk and saved (%n file(s); the version on disk is "
+                 "kept as .bak).",
+                 nullptr, int(pending.size())),
+              false);
+    return true;
+}
+
+bool MainWindow::applyToRunningApp() {
+    const bool unsaved = m_model->isModified() || !m_lists->modifiedLists().isEmpty() ||
+                         !m_layouts->modifiedLayouts().isEmpty();
+    if (unsaved && !save())
+        return false; // the reason is in the status line
+    // A reload with real devices takes a few hundred ms; 10 s covers a slow serial device.
+    const ControlReply reply = sendControlCommand(m_model->path(), QStringLiteral("reload"), 10000);
+    if (reply.ok) {
+        setStatus(tr("The running app applied %1: %2")
+                      .arg(QFileInfo(m_model->path()).fileName(), reply.message),
+                  false);
+        return true;
+    }
+    if (reply.delivered)
+        setStatus(tr("The running app kept its previous configuration: %1").arg(reply.message),
+                  true);
+    else
+        setStatus(tr("Saved. No running app uses this file now; it reads it when it starts."),
+                  false);
     return false;
 }
 

@@ -24,12 +24,19 @@ bool WatchedFile::read(const QString &path, QByteArray *data, QString *error) {
     *data = file.readAll();
     m_path = path;
     m_hash = hash(*data);
+    m_base = *data;
     return true;
 }
 
 void WatchedFile::reset(const QString &path) {
     m_path = path;
     m_hash.clear();
+    m_base.clear();
+}
+
+void WatchedFile::adopt(const QByteArray &diskData) {
+    m_hash = hash(diskData);
+    m_base = diskData;
 }
 
 bool WatchedFile::changedOnDisk() const {
@@ -51,6 +58,7 @@ bool WatchedFile::write(const QByteArray &data, QString *error) {
     if (!writeFileAtomically(m_path, data, /*keepBackup=*/true, error))
         return false;
     m_hash = hash(data);
+    m_base = data;
     return true;
 }
 
@@ -58,7 +66,8 @@ SaveResult WatchedFile::save(const QByteArray &data, bool overwrite, QString *me
     if (!overwrite && changedOnDisk()) {
         *message = QCoreApplication::translate("quadrobot::settings::WatchedFile",
                                                "%1 was changed by another program since it was "
-                                               "opened. Reload it, or keep your version.")
+                                               "opened. Reload it, merge both versions, or keep "
+                                               "yours.")
                        .arg(QFileInfo(m_path).fileName());
         return SaveResult::ChangedOnDisk;
     }

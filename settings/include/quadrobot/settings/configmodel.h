@@ -121,6 +121,12 @@ public:
     SaveResult saveOverwriting(QString *message);
     /// Drops the edits and reads the file again.
     bool reload(ConfigError *error);
+    /// The file's state on disk when read or last saved (WatchedFile::baseData is the base
+    /// of a merge).
+    const WatchedFile &file() const { return m_file; }
+    /// Takes \a merged (XmlMerge of the edits with \a diskData, the version now on disk) as
+    /// the edited tree; it stays unsaved, and saving validates it like any edit.
+    void acceptMerge(XmlDocument merged, const QByteArray &diskData);
 
 signals:
     /// Any edit (or load); pages refresh and re-validate.

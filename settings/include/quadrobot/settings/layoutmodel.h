@@ -64,6 +64,12 @@ public:
     bool isModified() const { return m_modified; }
     bool changedOnDisk() const { return m_file.changedOnDisk(); }
     const XmlDocument &document() const { return m_doc; }
+    /// The file's state on disk when read or last saved (WatchedFile::baseData is the base
+    /// of a merge).
+    const WatchedFile &file() const { return m_file; }
+    /// Takes \a merged (XmlMerge of the edits with \a diskData, the version now on disk) as
+    /// the edited tree; it stays unsaved, and saving validates it like any edit.
+    void acceptMerge(XmlDocument merged, const QByteArray &diskData);
 
     /// <layout> attributes: name, multitap ("true"/"false"), multitapTimeout (ms). Empty
     /// removes the attribute, so the loader's default applies.

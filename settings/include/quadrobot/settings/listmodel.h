@@ -54,6 +54,12 @@ public:
     QStringList validate(bool *hasErrors) const;
     SaveResult save(bool overwrite, QString *message);
     bool reload(ConfigError *error) { return load(path(), error); }
+    /// The file's state on disk when read or last saved (WatchedFile::baseData is the base
+    /// of a merge).
+    const WatchedFile &file() const { return m_file; }
+    /// Takes \a merged (XmlMerge of the edits with \a diskData, the version now on disk) as
+    /// the edited tree; it stays unsaved, and saving validates it like any edit.
+    void acceptMerge(XmlDocument merged, const QByteArray &diskData);
 
     // QAbstractItemModel
     QModelIndex index(int row, int column, const QModelIndex &parent = {}) const override;

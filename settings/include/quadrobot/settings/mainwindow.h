@@ -57,8 +57,17 @@ public:
     bool save();
     /// "Keep my version": saves over the change on disk (still validated).
     bool saveOverwriting();
+    /// "Merge": for every edited file that changed on disk, a three-way merge (XmlMerge) of
+    /// the version loaded, the edits and the version on disk; fields changed on both sides are
+    /// asked in a MergeDialog. Then saves (validated, atomic, .bak). False if cancelled, if a
+    /// version on disk cannot be read, or if the merged files do not validate (then the merge
+    /// stays on screen, unsaved, with its problems).
+    bool merge();
     /// Drops the edits and reads the files again.
     bool reload();
+    /// "Apply to running app" (Ctrl+R): saves if needed, then asks the app running with this
+    /// file to reload it (ControlServer). True when the app applied it.
+    bool applyToRunningApp();
     QString statusText() const;
     bool conflictShown() const;
     /// Grabs every page to "<dir>/settings-<page>.png"; returns the files written.
@@ -73,6 +82,7 @@ private:
     void setStatus(const QString &text, bool problem);
     bool saveImpl(bool overwrite);
     void updateTitle();
+    void showConflict(const QString &text);
 
     PluginCatalog *m_catalog;
     ProfileStore *m_profiles;

@@ -31,11 +31,19 @@ public:
     /// writes (Saved, or WriteFailed with *message the reason).
     SaveResult save(const QByteArray &data, bool overwrite, QString *message);
 
+    /// The bytes last read or written: the common ancestor ("base") of a three-way merge
+    /// when the file changed on disk under unsaved edits (XmlMerge). Empty for a new file.
+    QByteArray baseData() const { return m_base; }
+    /// After a merge: \a diskData (what the merge read from disk) is the new base, so the next
+    /// save() is refused only if the file changes again.
+    void adopt(const QByteArray &diskData);
+
     static QByteArray hash(const QByteArray &data);
 
 private:
     QString m_path;
     QByteArray m_hash;     ///< empty: the file did not exist when read
+    QByteArray m_base;
 };
 
 } // namespace quadrobot::settings
