@@ -6,6 +6,7 @@
 #include <QSet>
 
 #include <algorithm>
+#include <utility>
 #include <memory>
 #include <vector>
 
@@ -129,6 +130,75 @@ std::vector<Keyed> keyChildren(const XmlNode *parent, bool documentLevel) {
     return out;
 }
 
+bool anonymous(const XmlNode &n) { return n.kind == XmlNode::Kind::Element && !hasIdentity(n); }
+
+/// Elements without an identity attribute (a keyboard `<row>`) cannot be matched by name: a
+/// row inserted above would shift every row's position. They are aligned with base the way
+/// diff3 aligns lines: the longest common subsequence of identical elements are the same
+/// element; between two such anchors, the remaining ones of the same name are paired in order
+/// (edited in place); what is left is new on this side (keyed "<side>-new<n>") or removed.
+void alignAnonymous(const XmlNode &side, const XmlNode &base, const std::vector<Keyed> &baseKeys,
+                    const QString &sideName, std::vector<Keyed> *keys) {
+    std::vector<size_t> s, b; // indices into children
+    for (size_t i = 0; i < side.children.size(); ++i)
+        if (anonymous(*side.children[i]))
+            s.push_back(i);
+    for (size_t i = 0; i < base.children.size(); ++i)
+        if (anonymous(*base.children[i]))
+            b.push_back(i);
+    // LCS table over identical anonymous elements.
+    std::vector<std::vector<int>> lcs(s.size() + 1, std::vector<int>(b.size() + 1, 0));
+    for (size_t i = s.size(); i-- > 0;)
+        for (size_t j = b.size(); j-- > 0;)
+            lcs[i][j] = sameNode(*side.children[s[i]], *base.children[b[j]])
+                            ? lcs[i + 1][j + 1] + 1
+                            : std::max(lcs[i + 1][j], lcs[i][j + 1]);
+    std::vector<int> match(s.size(), -1); // side anonymous index -> base anonymous index
+    for (size_t i = 0, j = 0; i < s.size() && j < b.size();) {
+        if (sameNode(*side.children[s[i]], *base.children[b[j]])) {
+            match[i++] = int(j++);
+        } else if (lcs[i + 1][j] >= lcs[i][j + 1]) {
+            ++i;
+        } else {
+            ++j;
+        }
+    }
+    // Between anchors: pair the unmatched ones of the same name, in order.
+    std::vector<bool> baseUsed(b.size(), false);
+    for (int m : match)
+        if (m >= 0)
+            baseUsed[size_t(m)] = true;
+    size_t i = 0;
+    int lastBase = -1;
+    while (i < s.size()) {
+        if (match[i] >= 0) {
+            lastBase = match[i++];
+            continue;
+        }
+        size_t end = i;
+        while (end < s.size() && match[end] < 0)
+            ++end;
+        const int nextBase = end < s.size() ? match[end] : int(b.size());
+        for (size_t k = i; k < end; ++k) {
+            for (int j = lastBase + 1; j < nextBase; ++j) {
+                if (!baseUsed[size_t(j)] &&
+                    base.children[b[size_t(j)]]->name == side.children[s[k]]->name) {
+                    baseUsed[size_t(j)] = true;
+                    match[k] = j;
+                    break;
+                }
+            }
+        }
+        i = end;
+    }
+    int fresh = 0;
+    for (size_t k = 0; k < s.size(); ++k) {
+        Keyed &key = (*keys)[s[k]];
+        key.key = match[k] >= 0 ? baseKeys[b[size_t(match[k])]].key
+                                : QStringLiteral("%1-new%2").arg(sideName).arg(fresh++);
+    }
+}
+
 QString join(const QString &path, const QString &label) {
     if (path.isEmpty())
         return label;
@@ -231,8 +301,12 @@ private:
     void mergeChildren(const XmlNode *b, const XmlNode &m, const XmlNode &t, XmlNode *out,
                        const QString &path, bool documentLevel) {
         const auto bs = keyChildren(b, documentLevel);
-        const auto ms = keyChildren(&m, documentLevel);
-        const auto ts = keyChildren(&t, documentLevel);
+        auto ms = keyChildren(&m, documentLevel);
+        auto ts = keyChildren(&t, documentLevel);
+        if (b) {
+            alignAnonymous(m, *b, bs, QStringLiteral("mine"), &ms);
+            alignAnonymous(t, *b, bs, QStringLiteral("theirs"), &ts);
+        } // else both sides added this element: their anonymous children pair by position
         QHash<QString, const Keyed *> bk, mk, tk;
         for (const auto &k : bs)
             bk.insert(k.key, &k);
@@ -244,7 +318,7 @@ private:
         // Decide each child in a fixed order (mine's, then disk's, then base's), so that the
         // second pass meets the conflicts in the order the first one listed them.
         QStringList all;
-        for (const auto *seq : {&ms, &ts, &bs}) {
+        for (const std::vector<Keyed> *seq : {&std::as_const(ms), &std::as_const(ts), &bs}) {
             for (const auto &k : *seq) {
                 if (!all.contains(k.key))
                     all.append(k.key);

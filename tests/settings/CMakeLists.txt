@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 set(_settings_tests configmodel listmodel profilestore layoutmodel xmlmerge)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pages_test.cpp)
-    list(APPEND _settings_tests pages layouteditor fieldeditors mergedialog)
+    list(APPEND _settings_tests pages layouteditor fieldeditors mergedialog apply)
 endif()
 foreach(t IN LISTS _settings_tests)
     quadrobot_add_gtest(settings_${t}_test SOURCES ${t}_test.cpp
@@ -10,3 +10,8 @@ foreach(t IN LISTS _settings_tests)
     target_include_directories(settings_${t}_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/app/core)
     add_dependencies(settings_${t}_test naivefuser autoscroll keyswitch scriptedinput)
 endforeach()
+# Apply to running app talks to the real executable.
+if(TARGET settings_apply_test)
+    add_dependencies(settings_apply_test quadrobot)
+    target_link_libraries(settings_apply_test PRIVATE Qt6::Network)
+endif()

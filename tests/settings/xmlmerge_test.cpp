@@ -298,6 +298,32 @@ TEST(XmlMerge, KeyboardLayoutKeysAndRowsMerge) {
     EXPECT_TRUE(text(*result).contains(QStringLiteral("T9 (text on 9 keys)"))); // prolog comment
 }
 
+TEST(XmlMerge, ARowInsertedAboveDoesNotShiftTheOtherSidesEdits) {
+    // Rows have no id: Settings inserts a row at the top while the other editor relabels a
+    // key of the (then) first row and removes the last row's Speak key.
+    QFile f(QStringLiteral(QUADROBOT_SOURCE_DIR "/config/layouts/t9.xml"));
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QByteArray base = f.readAll();
+    const auto mine = replaced(base, "    <row>\n        <key label=\".,?! 1\"",
+                               "    <row><key chars=\"äöü\"/></row>\n"
+                               "    <row>\n        <key label=\".,?! 1\"");
+    auto theirs = replaced(base, "label=\"abc 2\"", "label=\"ABC\"");
+    theirs = replaced(theirs, "\n        <key action=\"speak\"/>", "");
+    XmlMerge merge(parse(base, QStringLiteral("t9.xml")), parse(mine), parse(theirs));
+    EXPECT_TRUE(merge.conflicts().isEmpty()) << merge.conflicts().value(0).field.toStdString();
+    const auto result = merge.result();
+    ASSERT_TRUE(result);
+    const auto rows = result->root->elements(QStringLiteral("row"));
+    ASSERT_EQ(rows.size(), 5u);
+    EXPECT_EQ(rows[0]->elements()[0]->attribute(QStringLiteral("chars")), QStringLiteral("äöü"));
+    EXPECT_EQ(rows[1]->elements()[1]->attribute(QStringLiteral("label")), QStringLiteral("ABC"));
+    EXPECT_EQ(rows[4]->elements().size(), 4u); // Speak removed on disk
+    const auto expected = replaced(theirs, "    <row>\n        <key label=\".,?! 1\"",
+                                   "    <row><key chars=\"äöü\"/></row>\n"
+                                   "    <row>\n        <key label=\".,?! 1\"");
+    EXPECT_EQ(text(*result), text(parse(expected)));
+}
+
 TEST(XmlMerge, ElementTextMergesLikeAnAttribute) {
     const QByteArray base = "<quadrobot><handlers><handler plugin=\"A\" id=\"a\">"
                             "<param name=\"x\">1</param><param name=\"y\">2</param>"
