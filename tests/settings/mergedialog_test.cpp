@@ -201,17 +201,30 @@ protected:
     void TearDown() override { m_window.reset(); }
 
     /// Answers the merge dialog when it opens (it is modal): \a keys to the focused widget.
-    void answerDialog(QList<Qt::Key> keys) {
-        QTimer::singleShot(20, m_window.get(), [this, keys] {
+    void answerDialog(QList<Qt::Key> keys, int attempts = 0) {
+        QTimer::singleShot(20, m_window.get(), [this, keys, attempts] {
             auto *dialog = qobject_cast<MergeDialog *>(QApplication::activeModalWidget());
-            if (!dialog) {
-                answerDialog(keys); // not open yet
+            QWidget *focus = QApplication::focusWidget();
+            if (!dialog || !focus || !dialog->isAncestorOf(focus)) {
+                if (dialog)
+                    QApplication::setActiveWindow(dialog);
+                if (attempts > 500) { // 10 s: never hang the suite on a dialog
+                    ADD_FAILURE() << "the merge dialog never took the keyboard focus";
+                    if (dialog)
+                        dialog->reject();
+                    return;
+                }
+                answerDialog(keys, attempts + 1); // not open (or not focused) yet
                 return;
             }
             m_dialogShown = true;
             for (Qt::Key k : keys)
                 press(k);
             press(Qt::Key_Return, Qt::ControlModifier);
+            if (dialog->isVisible()) {
+                ADD_FAILURE() << "Ctrl+Return did not merge";
+                dialog->reject();
+            }
         });
     }
 
