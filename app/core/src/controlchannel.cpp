@@ -138,8 +138,12 @@ ControlReply sendControlCommand(const QString &configPath, const QString &comman
     QLocalSocket socket;
     socket.connectToServer(ControlServer::serverName(configPath));
     if (!socket.waitForConnected(qMin(timeoutMs, 2000))) {
-        reply.message = QStringLiteral("no running Quadrobot uses %1 (%2)")
-                            .arg(configPath, socket.errorString());
+        // No socket file, or one left by an app that has ended: nobody runs with this file.
+        const bool nobody = socket.error() == QLocalSocket::ServerNotFoundError ||
+                            socket.error() == QLocalSocket::ConnectionRefusedError;
+        reply.message = nobody ? QStringLiteral("no running Quadrobot uses %1").arg(configPath)
+                               : QStringLiteral("no running Quadrobot uses %1 (%2)")
+                                     .arg(configPath, socket.errorString());
         return reply;
     }
     socket.write((command + QLatin1Char('\n')).toUtf8());
