@@ -88,7 +88,8 @@ protected:
         ASSERT_TRUE(f.open(QIODevice::WriteOnly));
         f.write(kConfig);
         f.close();
-        m_catalog = std::make_unique<PluginCatalog>(QStringList{QStringLiteral(QUADROBOT_PLUGIN_DIR)});
+        m_catalog = std::make_unique<PluginCatalog>(
+            QStringList{QStringLiteral(QUADROBOT_PLUGIN_DIR)});
         m_catalog->scan();
         m_store = std::make_unique<ProfileStore>(m_dir.filePath(QStringLiteral("profiles")));
         m_window = std::make_unique<MainWindow>(m_catalog.get(), m_store.get(), m_dir.path());

@@ -189,7 +189,8 @@ protected:
         }
         m_path = QDir(m_config).filePath(QStringLiteral("quadrobot.xml"));
         m_list = QDir(m_config).filePath(QStringLiteral("lists/main.xml"));
-        m_catalog = std::make_unique<PluginCatalog>(QStringList{QStringLiteral(QUADROBOT_PLUGIN_DIR)});
+        m_catalog = std::make_unique<PluginCatalog>(
+            QStringList{QStringLiteral(QUADROBOT_PLUGIN_DIR)});
         m_catalog->scan();
         m_store = std::make_unique<ProfileStore>(m_dir.filePath(QStringLiteral("profiles")));
         m_window = std::make_unique<MainWindow>(m_catalog.get(), m_store.get(), m_config);

@@ -401,7 +401,8 @@ bool Application::reload(QString *message) {
     EventLog::record(QStringLiteral("config_reloaded"),
                      {{QStringLiteral("config"), m_options.configPath},
                       {QStringLiteral("handlers"), handlerCount},
-                      {QStringLiteral("screens"), static_cast<int>(m_navigator->screenIds().size())},
+                      {QStringLiteral("screens"),
+                       static_cast<int>(m_navigator->screenIds().size())},
                       {QStringLiteral("screen"), m_navigator->current()
                                                      ? m_navigator->current()->screenId()
                                                      : QString()},

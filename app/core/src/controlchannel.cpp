@@ -80,7 +80,9 @@ bool ControlServer::listen(const QString &configPath, QString *error) {
     return true;
 }
 
-QString ControlServer::socketPath() const { return m_server ? m_server->fullServerName() : QString(); }
+QString ControlServer::socketPath() const {
+    return m_server ? m_server->fullServerName() : QString();
+}
 
 void ControlServer::onConnection() {
     while (QLocalSocket *socket = m_server->nextPendingConnection()) {
@@ -98,7 +100,8 @@ void ControlServer::onConnection() {
             if (command == QLatin1String("reload") || command == QLatin1String("quit"))
                 answer = m_handler(command, &ok);
             else
-                answer = QStringLiteral("unknown command \"%1\" (known: reload, quit)").arg(command);
+                answer = QStringLiteral("unknown command \"%1\" (known: reload, quit)")
+                             .arg(command);
             log::get("core.control")->info("command \"{}\": {}", command.toStdString(),
                                            answer.toStdString());
             const QString line = (ok ? QStringLiteral("ok ") : QStringLiteral("error ")) +

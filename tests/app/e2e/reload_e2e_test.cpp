@@ -79,7 +79,8 @@ QList<QJsonObject> readEvents(const QString &logDir) {
 
 /// Waits until \a done holds for the events written so far (the app writes them as they
 /// happen); the machine is shared by several builds, so the limit is generous.
-bool waitForEvents(const QString &logDir, const std::function<bool(const QList<QJsonObject> &)> &done,
+bool waitForEvents(const QString &logDir,
+                   const std::function<bool(const QList<QJsonObject> &)> &done,
                    int timeoutMs = 20000) {
     QElapsedTimer t;
     t.start();
@@ -120,7 +121,8 @@ TEST(ConfigReload, TheRunningAppTakesTheNewFileKeepsTheTextAndRefusesABrokenOne)
     // Before: the patient types "hi" with the first device.
     writeFile(configPath,
               config(scripted(QStringLiteral("typist"),
-                              QStringLiteral("100 selectCurrent; 100 moveForward; 100 selectCurrent"),
+                              QStringLiteral("100 selectCurrent; 100 moveForward; "
+                                             "100 selectCurrent"),
                               600),
                      30));
 
@@ -147,7 +149,8 @@ TEST(ConfigReload, TheRunningAppTakesTheNewFileKeepsTheTextAndRefusesABrokenOne)
     writeFile(configPath, config(newHandlers, 60));
     const Cli applied = reloadCommand(configPath);
     EXPECT_EQ(applied.exitCode, 0) << applied.output.toStdString();
-    EXPECT_TRUE(applied.output.contains(QStringLiteral("reloaded"))) << applied.output.toStdString();
+    EXPECT_TRUE(applied.output.contains(QStringLiteral("reloaded")))
+        << applied.output.toStdString();
     EXPECT_TRUE(applied.output.contains(QStringLiteral("2 typed character(s) kept")))
         << applied.output.toStdString();
 
@@ -227,5 +230,6 @@ TEST(ConfigReload, ReloadWithoutARunningAppSaysSo) {
     writeFile(configPath, QStringLiteral("<quadrobot/>"));
     const Cli r = reloadCommand(configPath);
     EXPECT_EQ(r.exitCode, 2) << r.output.toStdString();
-    EXPECT_TRUE(r.output.contains(QStringLiteral("no running Quadrobot"))) << r.output.toStdString();
+    EXPECT_TRUE(r.output.contains(QStringLiteral("no running Quadrobot")))
+        << r.output.toStdString();
 }

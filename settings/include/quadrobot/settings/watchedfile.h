@@ -10,7 +10,9 @@ namespace quadrobot::settings {
 enum class SaveResult { Saved, Invalid, ChangedOnDisk, WriteFailed };
 
 /// Remembers what a file looked like when it was read (the SHA-256 of its bytes) so that an
-/// editor can tell, before writing, whether the app or another editor has changed it since. Saving over such a change is refused, never done silently (issue 7).
+/// editor can tell, before writing, whether the app or another editor has changed it since.
+/// Saving over such a change is refused, never done silently (issue 7); the bytes read are
+/// also the base of a three-way merge (XmlMerge).
 class WatchedFile {
 public:
     /// Reads \a path and remembers its state; returns false and sets *error if unreadable.
