@@ -6,6 +6,7 @@
 #include "qt_test_env.h"
 
 #include <QFile>
+#include <QPointer>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 
@@ -98,7 +99,7 @@ TEST_F(ReloadTest, AScreenThatCannotBeBuiltRefusesTheReload) {
 }
 
 TEST_F(ReloadTest, TheNewFileRunsAndTheTextMovesToTheRenamedKeyboard) {
-    IControlHandler *keys = m_app->handlers()->handler(QStringLiteral("keys"));
+    const QPointer<QObject> keys = m_app->handlers()->handler(QStringLiteral("keys"));
     QSignalSpy style(m_app.get(), &Application::styleChanged);
     write(m_path, config(60, QStringLiteral("typing")));
     QString message;
@@ -107,9 +108,9 @@ TEST_F(ReloadTest, TheNewFileRunsAndTheTextMovesToTheRenamedKeyboard) {
         << message.toStdString();
     EXPECT_EQ(style.count(), 1);
     EXPECT_EQ(m_app->style().value(QStringLiteral("fontSize")).toInt(), 60);
-    // New device objects, the old ones closed.
+    // New device objects, the old ones closed (deleted: the address may be reused).
     EXPECT_NE(m_app->handlers()->handler(QStringLiteral("keys")), nullptr);
-    EXPECT_NE(m_app->handlers()->handler(QStringLiteral("keys")), keys);
+    EXPECT_TRUE(keys.isNull());
     // The old keyboard is gone from the navigator; the current one is the renamed keyboard
     // (the old current id is gone, so the new start screen) and has the text.
     auto *now = qobject_cast<TextInputScreen *>(m_app->navigator()->current());
