@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-set(_settings_tests configmodel listmodel profilestore layoutmodel)
+set(_settings_tests configmodel listmodel profilestore layoutmodel xmlmerge)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pages_test.cpp)
-    list(APPEND _settings_tests pages layouteditor fieldeditors)
+    list(APPEND _settings_tests pages layouteditor fieldeditors mergedialog apply)
 endif()
 foreach(t IN LISTS _settings_tests)
     quadrobot_add_gtest(settings_${t}_test SOURCES ${t}_test.cpp
@@ -16,4 +16,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/calibrationpanel_test.cpp AND TARGET quadr
         LIBS Quadrobot::settings Qt6::Test)
     set_target_properties(settings_calibrationpanel_test PROPERTIES AUTOMOC ON)
     add_dependencies(settings_calibrationpanel_test quadrobot-calibrate objecthandler)
+endif()
+# Apply to running app talks to the real executable.
+if(TARGET settings_apply_test)
+    add_dependencies(settings_apply_test quadrobot)
+    target_link_libraries(settings_apply_test PRIVATE Qt6::Network)
 endif()

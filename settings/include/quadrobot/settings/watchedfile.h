@@ -10,7 +10,9 @@ namespace quadrobot::settings {
 enum class SaveResult { Saved, Invalid, ChangedOnDisk, WriteFailed };
 
 /// Remembers what a file looked like when it was read (the SHA-256 of its bytes) so that an
-/// editor can tell, before writing, whether the app or another editor has changed it since. Saving over such a change is refused, never done silently (issue 7).
+/// editor can tell, before writing, whether the app or another editor has changed it since.
+/// Saving over such a change is refused, never done silently (issue 7); the bytes read are
+/// also the base of a three-way merge (XmlMerge).
 class WatchedFile {
 public:
     /// Reads \a path and remembers its state; returns false and sets *error if unreadable.
@@ -31,11 +33,19 @@ public:
     /// writes (Saved, or WriteFailed with *message the reason).
     SaveResult save(const QByteArray &data, bool overwrite, QString *message);
 
+    /// The bytes last read or written: the common ancestor ("base") of a three-way merge
+    /// when the file changed on disk under unsaved edits (XmlMerge). Empty for a new file.
+    QByteArray baseData() const { return m_base; }
+    /// After a merge: \a diskData (what the merge read from disk) is the new base, so the next
+    /// save() is refused only if the file changes again.
+    void adopt(const QByteArray &diskData);
+
     static QByteArray hash(const QByteArray &data);
 
 private:
     QString m_path;
     QByteArray m_hash;     ///< empty: the file did not exist when read
+    QByteArray m_base;
 };
 
 } // namespace quadrobot::settings
