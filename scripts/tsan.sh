@@ -13,6 +13,10 @@ tests=(sippuff_handler_test pocketsphinx_test googlespeech_test objecthandler_te
        objecthandler_projector_test vision_projector_test actions_mqtt_test actions_speech_test
        core_sessionlog_test faults_plugin_test)
 mode="${1:-all}"
+# halt_on_error: the first race fails the run; second_deadlock_stack: both lock orders shown;
+# the suppressions name third-party internals only (tests/sanitizers/tsan.supp). Set before
+# the build too: gtest_discover_tests runs each program at build time to list its tests.
+export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$root/tests/sanitizers/tsan.supp"
 if [[ "$mode" != "--run-only" ]]; then
     "$root/scripts/build.sh" tsan --target "${tests[@]}"
 fi
@@ -20,9 +24,6 @@ fi
 export QT_QPA_PLATFORM=offscreen
 # The test programs find their data and plugins like under CTest.
 cd "$root/build/tsan"
-# halt_on_error: the first race fails the run; second_deadlock_stack: both lock orders shown;
-# the suppressions name Qt's own reference counting only (tests/sanitizers/tsan.supp).
-export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$root/tests/sanitizers/tsan.supp"
 status=0
 summary=()
 for t in "${tests[@]}"; do

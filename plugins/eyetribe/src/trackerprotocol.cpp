@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "trackerprotocol.h"
 
+#include <cmath>
+
 #include <QJsonArray>
 #include <QJsonDocument>
 
@@ -151,7 +153,11 @@ std::optional<GazeFrame> GazeFrame::fromValues(const QJsonObject &values) {
         return std::nullopt;
     const QJsonObject f = fv.toObject();
     GazeFrame g;
-    g.timeMs = static_cast<qint64>(f.value(QStringLiteral("time")).toDouble());
+    // A "time" that is not a finite number of ms within ±2^53 (a corrupt frame) would make
+    // the cast undefined (found by the eyetribe fuzzer): such a frame carries no time, 0.
+    const double timeMs = f.value(QStringLiteral("time")).toDouble();
+    g.timeMs = std::isfinite(timeMs) && std::abs(timeMs) < 9.0e15 ? static_cast<qint64>(timeMs)
+                                                                   : 0;
     g.timestamp = f.value(QStringLiteral("timestamp")).toString();
     g.state = f.value(QStringLiteral("state")).toInt();
     g.fixated = f.value(QStringLiteral("fix")).toBool();
