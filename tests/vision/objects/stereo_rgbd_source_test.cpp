@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 
@@ -253,6 +254,44 @@ TEST(StereoFolderSource, BadInputIsNamed) {
     EXPECT_NE(error.find("left2.png: not a readable image"), std::string::npos) << error;
     EXPECT_FALSE(source->next(&error));
     EXPECT_EQ(error, "end of sequence");
+}
+
+TEST(StereoCameraSource, MissingCalibrationOrDeviceIsNamed) {
+    std::string error;
+    EXPECT_FALSE(StereoCameraSource::open("/dev/video0", "/dev/video1", {}, &error));
+    EXPECT_NE(error.find("no calibration file"), std::string::npos) << error;
+    EXPECT_FALSE(StereoCameraSource::open("/dev/nonexistent-left", "/dev/nonexistent-right",
+                                          kTrainingQ / "ArtL" / "calib.txt", &error));
+    EXPECT_NE(error.find("/dev/nonexistent-left"), std::string::npos) << error;
+}
+
+TEST(StereoCameraSource, LiveCameraGivesOrganisedCloudsWithIncreasingTimestamps) {
+    // A live pair needs two V4L2 cameras and their calibration, named by the environment.
+    const char *left = std::getenv("QUADROBOT_STEREO_LEFT");
+    const char *right = std::getenv("QUADROBOT_STEREO_RIGHT");
+    const char *calibration = std::getenv("QUADROBOT_STEREO_CALIBRATION");
+    if (!left || !right || !calibration)
+        GTEST_SKIP() << "no stereo camera: set QUADROBOT_STEREO_LEFT, QUADROBOT_STEREO_RIGHT "
+                        "(/dev/videoN) and QUADROBOT_STEREO_CALIBRATION (a .yml)";
+    RgbdSourceConfig config;
+    config.type = RgbdSourceType::Stereo;
+    config.leftDevice = left;
+    config.rightDevice = right;
+    config.calibration = calibration;
+    std::string error;
+    auto source = openRgbdSource(config, &error);
+    ASSERT_TRUE(source) << error;
+    const StereoCalibration calib = readStereoCalibration(calibration);
+    double last = -1;
+    for (int k = 0; k < 3; ++k) {
+        auto frame = source->grab(&error);
+        ASSERT_TRUE(frame) << error;
+        EXPECT_EQ(frame->width, calib.imageSize.width);
+        EXPECT_EQ(frame->height, calib.imageSize.height);
+        EXPECT_GT(frame->timestamp, last);
+        last = frame->timestamp;
+        EXPECT_GT(frame->validCount(), 0u);
+    }
 }
 
 TEST(RgbdSourceFactory, StereoOptionsAreCheckedAndNamed) {

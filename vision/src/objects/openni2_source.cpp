@@ -46,12 +46,13 @@ std::vector<std::string> openNI2Devices(std::string *error) {
 }
 
 struct OpenNI2Source::Impl {
-    std::unique_ptr<pcl::io::OpenNI2Grabber> grabber;
     std::string name;
     std::mutex mutex;
     std::condition_variable arrived;
     std::optional<RgbdFrame> latest; ///< newest cloud not yet handed out (older ones dropped)
     double lastStamp = -1.0;
+    /// Last, so it is destroyed first: its thread calls onCloud() until it is gone.
+    std::unique_ptr<pcl::io::OpenNI2Grabber> grabber;
 
     // Runs on the grabber's thread: copy out of PCL's types, keep only the newest frame so a
     // slow pipeline works on the present, not on a queue of the past.

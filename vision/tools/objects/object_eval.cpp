@@ -143,7 +143,7 @@ int runStreams(const std::vector<RgbdSourceConfig> &sources,
     std::printf("load average before: %s (1, 5, 15 min; %u cores)\n", loadAverage().c_str(),
                 std::max(1u, unsigned(sysconf(_SC_NPROCESSORS_ONLN))));
     std::printf("source  | size    | frames | read  match conv | source ms | conv  plane prism "
-                "clust class shape | pipeline ms | wall ms | cpu ms | fps wall | fps cpu | "
+                "clust class shape | pipeline ms | wall ms | cpu ms (source) | fps wall | fps cpu | "
                 "table | objects\n");
     int failed = 0;
     for (std::size_t si = 0; si < sources.size(); ++si) {
@@ -160,7 +160,7 @@ int runStreams(const std::vector<RgbdSourceConfig> &sources,
         TabletopDetector detector(params);
         StageTimings mean;
         StereoTimings stereoMean;
-        double sourceMs = 0, wallMs = 0, cpuMs = 0, lastStamp = -1;
+        double sourceMs = 0, wallMs = 0, cpuMs = 0, sourceCpuMs = 0, lastStamp = -1;
         int n = 0, tables = 0, width = 0, height = 0;
         std::size_t objects = 0;
         bool increasing = true;
@@ -169,6 +169,7 @@ int runStreams(const std::vector<RgbdSourceConfig> &sources,
             const std::clock_t c0 = std::clock();
             auto frame = source->grab(&error);
             const auto t1 = std::chrono::steady_clock::now();
+            const std::clock_t cs = std::clock();
             if (!frame) {
                 if (error != "end of sequence") {
                     std::fprintf(stderr, "object_eval: %s\n", error.c_str());
@@ -195,6 +196,7 @@ int runStreams(const std::vector<RgbdSourceConfig> &sources,
             sourceMs += std::chrono::duration<double, std::milli>(t1 - t0).count();
             wallMs += std::chrono::duration<double, std::milli>(t2 - t0).count();
             cpuMs += 1000.0 * double(c1 - c0) / CLOCKS_PER_SEC;
+            sourceCpuMs += 1000.0 * double(cs - c0) / CLOCKS_PER_SEC;
             tables += r.table.found ? 1 : 0;
             objects = r.objects.size();
             if (!dumpDir.empty() && k == frames) {
@@ -221,11 +223,11 @@ int runStreams(const std::vector<RgbdSourceConfig> &sources,
         char size[32];
         std::snprintf(size, sizeof size, "%dx%d", width, height);
         std::printf("%-7s | %-7s | %6d | %5.1f %5.1f %4.1f | %9.1f | %5.1f %5.1f %5.1f %5.1f "
-                    "%5.1f %5.1f | %11.1f | %7.1f | %6.1f | %8.1f | %7.1f | %2d/%-2d | %zu\n",
+                    "%5.1f %5.1f | %11.1f | %7.1f | %6.1f (%5.1f) | %8.1f | %7.1f | %2d/%-2d | %zu\n",
                     name, size, n, w * stereoMean.read, w * stereoMean.match,
                     w * stereoMean.convert, w * sourceMs, w * mean.convert, w * mean.plane,
                     w * mean.prism, w * mean.cluster, w * mean.classify, w * mean.shapes,
-                    w * mean.total, w * wallMs, w * cpuMs, 1000.0 / (w * wallMs),
+                    w * mean.total, w * wallMs, w * cpuMs, w * sourceCpuMs, 1000.0 / (w * wallMs),
                     1000.0 / (w * cpuMs), tables, n, objects);
         std::printf("        %s; timestamps %s\n", source->describe().c_str(),
                     increasing ? "increasing" : "NOT increasing");
