@@ -93,6 +93,29 @@ void printResult(const ProcamCalibration &c) {
                     i < c.projectorViewErrors.size() ? c.projectorViewErrors[i] : 0.0);
 }
 
+// A capture folder may say where its frames' pattern was projected (the live tool moves it
+// over the projector image between views): "x y [third]" in projector pixels, where the
+// optional third number (\a thirdName, in \a units) replaces *third when positive. False with
+// a message naming file:1:1 when the file is there but malformed; true (nothing changed)
+// without it.
+bool readProjectedOrigin(const std::string &dir, const char *thirdName, const char *units,
+                         cv::Point2d *origin, double *third) {
+    const fs::path originFile = fs::path(dir) / "projected_origin.txt";
+    if (!fs::exists(originFile))
+        return true;
+    std::ifstream in(originFile);
+    double x = -1, y = -1, value = 0;
+    if (!(in >> x >> y) || x < 0 || y < 0) {
+        std::fprintf(stderr, "quadrobot-calibrate: %s:1:1: expected \"x y [%s]\" (%s)\n",
+                     originFile.string().c_str(), thirdName, units);
+        return false;
+    }
+    if (in >> value && value > 0)
+        *third = value;
+    *origin = {x, y};
+    return true;
+}
+
 std::vector<fs::path> imagesOf(const std::string &dir) {
     std::vector<fs::path> files;
     for (const auto &e : fs::directory_iterator(dir)) {
@@ -243,21 +266,10 @@ int main(int argc, char **argv) {
                 return 1;
             }
             RandomDotParams here = p;
-            const fs::path originFile = fs::path(dir) / "projected_origin.txt";
-            if (fs::exists(originFile)) {
-                std::ifstream in(originFile);
-                double x = -1, y = -1, scale = 0;
-                if (!(in >> x >> y) || x < 0 || y < 0) {
-                    std::fprintf(stderr,
-                                 "quadrobot-calibrate: %s:1:1: expected \"x y [scale]\" "
-                                 "(projector pixels, pixels per pattern unit)\n",
-                                 originFile.string().c_str());
-                    return 1;
-                }
-                if (in >> scale && scale > 0)
-                    here.projectedScalePx = scale;
-                here.projectedOrigin = {x, y};
-            }
+            if (!readProjectedOrigin(dir, "scale", "projector pixels, pixels per pattern unit",
+                                     &here.projectedOrigin,
+                                     &here.projectedScalePx))
+                return 1;
             StillBoardGate gate;
             int frame = 0;
             for (const fs::path &f : imagesOf(dir)) {
@@ -322,24 +334,11 @@ int main(int argc, char **argv) {
                 std::fprintf(stderr, "quadrobot-calibrate: %s: not a folder\n", dir.c_str());
                 return 1;
             }
-            // A folder may say where its frames' grid was projected (the live tool moves it
-            // over the projector image between views): "x y" of the top-left circle, px.
+            // "x y" of the top-left circle, px.
             DotPatternParams here = p;
-            const fs::path originFile = fs::path(dir) / "projected_origin.txt";
-            if (fs::exists(originFile)) {
-                std::ifstream in(originFile);
-                double x = -1, y = -1, spacing = 0;
-                if (!(in >> x >> y) || x < 0 || y < 0) {
-                    std::fprintf(stderr,
-                                 "quadrobot-calibrate: %s:1:1: expected \"x y [spacing]\" "
-                                 "(projector pixels)\n",
-                                 originFile.string().c_str());
-                    return 1;
-                }
-                if (in >> spacing && spacing > 0)
-                    here.projectedSpacingPx = spacing;
-                here.projectedOrigin = {x, y};
-            }
+            if (!readProjectedOrigin(dir, "spacing", "projector pixels", &here.projectedOrigin,
+                                     &here.projectedSpacingPx))
+                return 1;
             StillBoardGate gate;
             int frame = 0;
             for (const fs::path &f : imagesOf(dir)) {
