@@ -6,6 +6,7 @@
 #include "quadrobot/core/plugincatalog.h"
 #include "quadrobot/settings/mainwindow.h"
 #include "quadrobot/settings/profilestore.h"
+#include "settings_test_support.h"
 
 #include <QApplication>
 #include <QDir>
@@ -22,19 +23,9 @@
 
 using namespace quadrobot;
 using namespace quadrobot::settings;
+using namespace settings_test;
 
 namespace {
-
-void ensureWidgetsApp() {
-    static int argc = 1;
-    static char name[] = "settings_apply_test";
-    static char *argv[] = {name, nullptr};
-    if (!QCoreApplication::instance()) {
-        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-            qputenv("QT_QPA_PLATFORM", "offscreen");
-        new QApplication(argc, argv);
-    }
-}
 
 const char *kConfig = R"(<?xml version="1.0"?>
 <quadrobot version="1">

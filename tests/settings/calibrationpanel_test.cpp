@@ -7,6 +7,7 @@
 #include "quadrobot/settings/calibrationpanel.h"
 #include "quadrobot/settings/configmodel.h"
 #include "quadrobot/settings/devicespage.h"
+#include "settings_test_support.h"
 
 #include <QApplication>
 #include <QDir>
@@ -21,19 +22,9 @@
 
 using namespace quadrobot;
 using namespace quadrobot::settings;
+using namespace settings_test;
 
 namespace {
-
-void ensureWidgetsApp() {
-    static int argc = 1;
-    static char name[] = "settings_calibrationpanel_test";
-    static char *argv[] = {name, nullptr};
-    if (!QCoreApplication::instance()) {
-        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-            qputenv("QT_QPA_PLATFORM", "offscreen");
-        new QApplication(argc, argv);
-    }
-}
 
 const QString kTool = QStringLiteral(QUADROBOT_BINARY_DIR "/bin/quadrobot-calibrate");
 const QString kGrayCode = QStringLiteral(QUADROBOT_SHARED_DATA_DIR "/procam/graycode");

@@ -3,6 +3,7 @@
 
 #include "quadrobot/core/plugincatalog.h"
 #include "qt_test_env.h"
+#include "settings_test_support.h"
 
 #include <QDir>
 #include <QDirIterator>
@@ -13,34 +14,9 @@
 
 using namespace quadrobot;
 using namespace quadrobot::settings;
+using namespace settings_test;
 
 namespace {
-
-QByteArray readAll(const QString &path) {
-    QFile f(path);
-    EXPECT_TRUE(f.open(QIODevice::ReadOnly)) << path.toStdString();
-    return f.readAll();
-}
-
-void writeAll(const QString &path, const QByteArray &data) {
-    QDir().mkpath(QFileInfo(path).absolutePath());
-    QFile f(path);
-    ASSERT_TRUE(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
-    f.write(data);
-}
-
-/// Copies the shipped config/ folder so saves never touch the repository.
-QString copyConfig(const QTemporaryDir &dir) {
-    const QDir src(QStringLiteral(QUADROBOT_SOURCE_DIR "/config"));
-    QDirIterator it(src.path(), QDir::Files, QDirIterator::Subdirectories);
-    while (it.hasNext()) {
-        const QString f = it.next();
-        const QString target = QDir(dir.path()).filePath(src.relativeFilePath(f));
-        QDir().mkpath(QFileInfo(target).absolutePath());
-        QFile::copy(f, target);
-    }
-    return dir.path();
-}
 
 bool hasError(const QList<FieldError> &errors, const QString &field, bool warning = false) {
     for (const auto &e : errors) {
@@ -94,7 +70,7 @@ protected:
 // Every shipped configuration: load -> save -> load gives the same tree and the same typed
 // configuration, and the second save is byte-identical to the first.
 TEST_F(ConfigModelTest, RoundTripsEveryShippedConfiguration) {
-    const QString root = copyConfig(m_dir);
+    const QString root = copyShippedConfig(m_dir.path());
     int checked = 0;
     for (const QString &name : QDir(root).entryList({QStringLiteral("*.xml")}, QDir::Files)) {
         const QString path = QDir(root).filePath(name);
@@ -155,7 +131,7 @@ TEST_F(ConfigModelTest, KeepsUnknownElementsAttributesAndCommentsThroughEdits) {
 }
 
 TEST_F(ConfigModelTest, EditsHandlersFuserAndScreens) {
-    const QString path = QDir(copyConfig(m_dir)).filePath(QStringLiteral("quadrobot.xml"));
+    const QString path = QDir(copyShippedConfig(m_dir.path())).filePath(QStringLiteral("quadrobot.xml"));
     ConfigModel model(m_catalog.get());
     ConfigError error;
     ASSERT_TRUE(model.load(path, &error));
@@ -191,7 +167,7 @@ TEST_F(ConfigModelTest, EditsHandlersFuserAndScreens) {
 
 // One test per kind of field: the error names the field the page shows it next to.
 TEST_F(ConfigModelTest, ReportsValidationErrorsPerField) {
-    const QString path = QDir(copyConfig(m_dir)).filePath(QStringLiteral("quadrobot.xml"));
+    const QString path = QDir(copyShippedConfig(m_dir.path())).filePath(QStringLiteral("quadrobot.xml"));
     ConfigModel model(m_catalog.get());
     ConfigError error;
     ASSERT_TRUE(model.load(path, &error));
@@ -271,7 +247,7 @@ TEST_F(ConfigModelTest, ReportsValidationErrorsPerField) {
 }
 
 TEST_F(ConfigModelTest, InvalidSaveLeavesTheFileUntouched) {
-    const QString path = QDir(copyConfig(m_dir)).filePath(QStringLiteral("quadrobot.xml"));
+    const QString path = QDir(copyShippedConfig(m_dir.path())).filePath(QStringLiteral("quadrobot.xml"));
     const QByteArray before = readAll(path);
     ConfigModel model(m_catalog.get());
     ConfigError error;
@@ -288,7 +264,7 @@ TEST_F(ConfigModelTest, InvalidSaveLeavesTheFileUntouched) {
 }
 
 TEST_F(ConfigModelTest, RefusesToOverwriteAChangeOnDiskAndOffersReload) {
-    const QString path = QDir(copyConfig(m_dir)).filePath(QStringLiteral("quadrobot.xml"));
+    const QString path = QDir(copyShippedConfig(m_dir.path())).filePath(QStringLiteral("quadrobot.xml"));
     ConfigModel model(m_catalog.get());
     ConfigError error;
     ASSERT_TRUE(model.load(path, &error));
@@ -321,7 +297,7 @@ TEST_F(ConfigModelTest, RefusesToOverwriteAChangeOnDiskAndOffersReload) {
 }
 
 TEST_F(ConfigModelTest, SyntaxErrorNamesFileLineColumnAndKeepsPreviousDocument) {
-    const QString good = QDir(copyConfig(m_dir)).filePath(QStringLiteral("quadrobot.xml"));
+    const QString good = QDir(copyShippedConfig(m_dir.path())).filePath(QStringLiteral("quadrobot.xml"));
     const QString bad = m_dir.filePath(QStringLiteral("broken.xml"));
     writeAll(bad, "<quadrobot version=\"1\">\n  <handlers>\n</quadrobot>\n");
     ConfigModel model(m_catalog.get());

@@ -2,6 +2,7 @@
 // Device pickers of the Devices page: the machine's HID devices and serial ports are offered,
 // and a device that is not plugged in now can still be typed.
 #include "quadrobot/settings/fieldeditors.h"
+#include "settings_test_support.h"
 
 #include <QApplication>
 #include <QComboBox>
@@ -15,19 +16,9 @@
 
 using namespace quadrobot;
 using namespace quadrobot::settings;
+using namespace settings_test;
 
 namespace {
-
-void ensureWidgetsApp() {
-    static int argc = 1;
-    static char name[] = "settings_fieldeditors_test";
-    static char *argv[] = {name, nullptr};
-    if (!QCoreApplication::instance()) {
-        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-            qputenv("QT_QPA_PLATFORM", "offscreen");
-        new QApplication(argc, argv);
-    }
-}
 
 ParameterSpec spec(ParameterSpec::Type type) {
     ParameterSpec s;

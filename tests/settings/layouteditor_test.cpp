@@ -12,6 +12,7 @@
 #include "quadrobot/settings/layouteditorpage.h"
 #include "quadrobot/settings/mainwindow.h"
 #include "quadrobot/settings/profilestore.h"
+#include "settings_test_support.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -30,14 +31,9 @@
 
 using namespace quadrobot;
 using namespace quadrobot::settings;
+using namespace settings_test;
 
 namespace {
-
-QByteArray readAll(const QString &path) {
-    QFile f(path);
-    f.open(QIODevice::ReadOnly);
-    return f.readAll();
-}
 
 QList<QStringList> labels(const QVariantList &keyRows) {
     QList<QStringList> out;
@@ -66,27 +62,9 @@ QList<QStringList> labels(const KeyboardLayout &layout) {
 class LayoutEditorTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        static int argc = 1;
-        static char name[] = "settings_layouteditor_test";
-        static char *argv[] = {name, nullptr};
-        if (!QCoreApplication::instance()) {
-            if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-                qputenv("QT_QPA_PLATFORM", "offscreen");
-            new QApplication(argc, argv);
-            QFont font = QApplication::font();
-            font.setPointSize(14);
-            QApplication::setFont(font);
-        }
+        ensureWidgetsApp(14);
         ASSERT_TRUE(m_dir.isValid());
-        const QDir src(QStringLiteral(QUADROBOT_SOURCE_DIR "/config"));
-        QDirIterator it(src.path(), QDir::Files, QDirIterator::Subdirectories);
-        m_config = m_dir.filePath(QStringLiteral("edit"));
-        while (it.hasNext()) {
-            const QString f = it.next();
-            const QString target = QDir(m_config).filePath(src.relativeFilePath(f));
-            QDir().mkpath(QFileInfo(target).absolutePath());
-            QFile::copy(f, target);
-        }
+        m_config = copyShippedConfig(m_dir.filePath(QStringLiteral("edit")));
         m_path = QDir(m_config).filePath(QStringLiteral("quadrobot.xml"));
         m_catalog = std::make_unique<PluginCatalog>(QStringList{QStringLiteral(QUADROBOT_PLUGIN_DIR)});
         m_catalog->scan();

@@ -6,6 +6,7 @@
 #include "quadrobot/settings/configmodel.h"
 
 #include "qt_test_env.h"
+#include "settings_test_support.h"
 
 #include <QDir>
 #include <QDirIterator>
@@ -18,21 +19,9 @@
 
 using namespace quadrobot;
 using namespace quadrobot::settings;
+using namespace settings_test;
 
 namespace {
-
-QByteArray readAll(const QString &path) {
-    QFile f(path);
-    f.open(QIODevice::ReadOnly);
-    return f.readAll();
-}
-
-void writeFile(const QString &path, const QByteArray &data) {
-    QDir().mkpath(QFileInfo(path).absolutePath());
-    QFile f(path);
-    ASSERT_TRUE(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
-    f.write(data);
-}
 
 /// Labels row by row, as the patient sees them.
 QList<QStringList> labels(const KeyboardLayout &layout) {
@@ -54,7 +43,7 @@ protected:
     }
     QString copyShipped(const QString &name) {
         const QString to = m_dir.filePath(QStringLiteral("layouts/") + name);
-        writeFile(to, readAll(QStringLiteral(QUADROBOT_SOURCE_DIR "/config/layouts/") + name));
+        writeAll(to, readAll(QStringLiteral(QUADROBOT_SOURCE_DIR "/config/layouts/") + name));
         return to;
     }
     QTemporaryDir m_dir;
@@ -242,7 +231,7 @@ TEST_F(LayoutModelTest, AChangeOnDiskIsNeverOverwrittenSilently) {
     model.setLayoutAttribute(QStringLiteral("name"), QStringLiteral("Mine"));
     QByteArray other = readAll(path);
     other.replace("name=\"QWERTY\"", "name=\"Theirs\"");
-    writeFile(path, other);
+    writeAll(path, other);
     QString message;
     EXPECT_EQ(model.save(false, &message), LayoutModel::SaveResult::ChangedOnDisk);
     EXPECT_EQ(readAll(path), other);
@@ -252,12 +241,7 @@ TEST_F(LayoutModelTest, AChangeOnDiskIsNeverOverwrittenSilently) {
 }
 
 TEST_F(LayoutModelTest, TheConfigurationRefusesATextInputWhoseLayoutDoesNotLoad) {
-    const QDir src(QStringLiteral(QUADROBOT_SOURCE_DIR "/config"));
-    QDirIterator it(src.path(), QDir::Files, QDirIterator::Subdirectories);
-    while (it.hasNext()) {
-        const QString f = it.next();
-        writeFile(m_dir.filePath(src.relativeFilePath(f)), readAll(f));
-    }
+    copyShippedConfig(m_dir.path());
     ConfigModel config;
     ConfigError error;
     ASSERT_TRUE(config.load(m_dir.filePath(QStringLiteral("quadrobot.xml")), &error));
@@ -271,7 +255,7 @@ TEST_F(LayoutModelTest, TheConfigurationRefusesATextInputWhoseLayoutDoesNotLoad)
     config.setScreenAttribute(keyboard, QStringLiteral("layout"), QStringLiteral("layouts/none.xml"));
     ASSERT_EQ(layoutErrors().size(), 1);
     EXPECT_TRUE(layoutErrors().first().message.contains(QStringLiteral("none.xml")));
-    writeFile(m_dir.filePath(QStringLiteral("layouts/none.xml")), "<layout><row/></layout>\n");
+    writeAll(m_dir.filePath(QStringLiteral("layouts/none.xml")), "<layout><row/></layout>\n");
     ASSERT_EQ(layoutErrors().size(), 1);
     EXPECT_TRUE(QRegularExpression(QStringLiteral("none\\.xml:1:\\d+: the layout has no <row>"))
                     .match(layoutErrors().first().message)

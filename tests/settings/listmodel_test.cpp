@@ -4,6 +4,7 @@
 #include "quadrobot/core/config.h"
 #include "quadrobot/settings/configmodel.h"
 #include "qt_test_env.h"
+#include "settings_test_support.h"
 
 #include <QDir>
 #include <QDirIterator>
@@ -15,14 +16,9 @@
 
 using namespace quadrobot;
 using namespace quadrobot::settings;
+using namespace settings_test;
 
 namespace {
-
-void writeAll(const QString &path, const QByteArray &data) {
-    QFile f(path);
-    ASSERT_TRUE(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
-    f.write(data);
-}
 
 QStringList names(const QList<ListItem> &items) {
     QStringList out;
@@ -56,14 +52,7 @@ TEST(ListModel, RoundTripsTheShippedListsUnchanged) {
 TEST(ListModel, RoundTripsEveryShippedList) {
     testing_env::ensureApp();
     QTemporaryDir dir;
-    const QDir src(QStringLiteral(QUADROBOT_SOURCE_DIR "/config"));
-    QDirIterator it(src.path(), QDir::Files, QDirIterator::Subdirectories);
-    while (it.hasNext()) {
-        const QString f = it.next();
-        const QString to = QDir(dir.path()).filePath(src.relativeFilePath(f));
-        QDir().mkpath(QFileInfo(to).absolutePath());
-        QFile::copy(f, to);
-    }
+    copyShippedConfig(dir.path());
     const QDir lists(dir.filePath(QStringLiteral("lists")));
     const QStringList files = lists.entryList({QStringLiteral("*.xml")}, QDir::Files);
     ASSERT_GE(files.size(), 2);

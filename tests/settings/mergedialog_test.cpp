@@ -8,6 +8,7 @@
 #include "quadrobot/settings/mainwindow.h"
 #include "quadrobot/settings/mergedialog.h"
 #include "quadrobot/settings/profilestore.h"
+#include "settings_test_support.h"
 
 #include <QApplication>
 #include <QDir>
@@ -23,35 +24,9 @@
 
 using namespace quadrobot;
 using namespace quadrobot::settings;
+using namespace settings_test;
 
 namespace {
-
-void ensureWidgetsApp() {
-    static int argc = 1;
-    static char name[] = "settings_mergedialog_test";
-    static char *argv[] = {name, nullptr};
-    if (!QCoreApplication::instance()) {
-        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-            qputenv("QT_QPA_PLATFORM", "offscreen");
-        new QApplication(argc, argv);
-        // As the other page tests: used, and photographed, at a large text size.
-        QFont font = QApplication::font();
-        font.setPointSize(14);
-        QApplication::setFont(font);
-    }
-}
-
-QByteArray readAll(const QString &path) {
-    QFile f(path);
-    EXPECT_TRUE(f.open(QIODevice::ReadOnly)) << path.toStdString();
-    return f.readAll();
-}
-
-void writeAll(const QString &path, const QByteArray &data) {
-    QFile f(path);
-    ASSERT_TRUE(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
-    f.write(data);
-}
 
 QByteArray replaced(QByteArray text, const char *from, const char *to) {
     EXPECT_TRUE(text.contains(from)) << from;
@@ -97,7 +72,7 @@ const QByteArray kBase = R"(<?xml version="1.0" encoding="UTF-8"?>
 )";
 
 TEST(MergeDialog, EveryConflictIsChosenByKeyboardBeforeMergeIsPossible) {
-    ensureWidgetsApp();
+    ensureWidgetsApp(14);
     auto mine = replaced(kBase, "fontSize=\"44\"", "fontSize=\"80\"");
     mine = replaced(mine, "theme=\"default\"", "theme=\"high-contrast\"");
     mine = replaced(mine, "value=\"1500\"", "value=\"1200\"");
@@ -161,7 +136,7 @@ TEST(MergeDialog, EveryConflictIsChosenByKeyboardBeforeMergeIsPossible) {
 }
 
 TEST(MergeDialog, EscapeCancels) {
-    ensureWidgetsApp();
+    ensureWidgetsApp(14);
     XmlMerge merge(parse(kBase), parse(replaced(kBase, "\"44\"", "\"50\"")),
                    parse(replaced(kBase, "\"44\"", "\"52\"")));
     MergeDialog dialog(QStringLiteral("quadrobot.xml"), &merge);
@@ -176,17 +151,9 @@ TEST(MergeDialog, EscapeCancels) {
 class MergeWindowTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        ensureWidgetsApp();
+        ensureWidgetsApp(14);
         ASSERT_TRUE(m_dir.isValid());
-        const QDir src(QStringLiteral(QUADROBOT_SOURCE_DIR "/config"));
-        QDirIterator it(src.path(), QDir::Files, QDirIterator::Subdirectories);
-        m_config = m_dir.filePath(QStringLiteral("edit"));
-        while (it.hasNext()) {
-            const QString f = it.next();
-            const QString target = QDir(m_config).filePath(src.relativeFilePath(f));
-            QDir().mkpath(QFileInfo(target).absolutePath());
-            QFile::copy(f, target);
-        }
+        m_config = copyShippedConfig(m_dir.filePath(QStringLiteral("edit")));
         m_path = QDir(m_config).filePath(QStringLiteral("quadrobot.xml"));
         m_list = QDir(m_config).filePath(QStringLiteral("lists/main.xml"));
         m_catalog = std::make_unique<PluginCatalog>(

@@ -13,6 +13,7 @@
 #include "quadrobot/settings/reportpage.h"
 #include "quadrobot/settings/screenspage.h"
 #include "quadrobot/settings/tryitpanel.h"
+#include "settings_test_support.h"
 
 #include <QApplication>
 #include <QComboBox>
@@ -33,45 +34,17 @@
 
 using namespace quadrobot;
 using namespace quadrobot::settings;
+using namespace settings_test;
 
 namespace {
-
-void ensureWidgetsApp() {
-    static int argc = 1;
-    static char name[] = "settings_pages_test";
-    static char *argv[] = {name, nullptr};
-    if (!QCoreApplication::instance()) {
-        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-            qputenv("QT_QPA_PLATFORM", "offscreen");
-        new QApplication(argc, argv);
-        // The pages are used (and their screenshots taken) at a large text size.
-        QFont font = QApplication::font();
-        font.setPointSize(14);
-        QApplication::setFont(font);
-    }
-}
-
-QByteArray readAll(const QString &path) {
-    QFile f(path);
-    f.open(QIODevice::ReadOnly);
-    return f.readAll();
-}
 
 class PagesTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        ensureWidgetsApp();
+        ensureWidgetsApp(14);
         ASSERT_TRUE(m_dir.isValid());
         // A profile folder copied from the shipped configuration: saves never touch the repo.
-        const QDir src(QStringLiteral(QUADROBOT_SOURCE_DIR "/config"));
-        QDirIterator it(src.path(), QDir::Files, QDirIterator::Subdirectories);
-        m_config = m_dir.filePath(QStringLiteral("edit"));
-        while (it.hasNext()) {
-            const QString f = it.next();
-            const QString target = QDir(m_config).filePath(src.relativeFilePath(f));
-            QDir().mkpath(QFileInfo(target).absolutePath());
-            QFile::copy(f, target);
-        }
+        m_config = copyShippedConfig(m_dir.filePath(QStringLiteral("edit")));
         m_path = QDir(m_config).filePath(QStringLiteral("quadrobot.xml"));
         m_catalog = std::make_unique<PluginCatalog>(QStringList{QStringLiteral(QUADROBOT_PLUGIN_DIR)});
         m_catalog->scan();
