@@ -6,6 +6,14 @@ if(QUADROBOT_SANITIZE)
         -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=${QUADROBOT_SANITIZE})
     message(STATUS "sanitizers: ${QUADROBOT_SANITIZE}")
+    if(QUADROBOT_SANITIZE MATCHES "address")
+        # Eigen turns off "glibc malloc is 16-byte aligned" under __SANITIZE_ADDRESS__ and
+        # then allocates through its own handmade_aligned_malloc (pointer offset in front).
+        # Debian's PCL is built without ASan and frees the same Eigen-aligned vectors with
+        # plain free(): a bad-free in OrganizedMultiPlaneSegmentation. One allocator rule for
+        # both sides; Debug's eigen_assert still checks every pointer really is aligned.
+        add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+    endif()
 endif()
 
 # QUADROBOT_FUZZ (fuzz preset, clang only): every library gets libFuzzer's coverage

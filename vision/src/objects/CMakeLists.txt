@@ -19,8 +19,14 @@ foreach(dir IN LISTS PCL_INCLUDE_DIRS)
         list(APPEND _objects_pcl_includes "-isystem${dir}")
     endif()
 endforeach()
+# Debian's PCL is built as C++14, where Eigen gives its aligned types (pcl::PointCloud, via
+# PCL_MAKE_ALIGNED_OPERATOR_NEW) class operators new/delete over malloc/free; in our C++20 the
+# same macro is empty (C++17 aligned new). The files that share PCL's types compile Eigen the
+# way PCL did, so an object PCL allocates is freed the same way (ASan: alloc-dealloc-mismatch).
+set(_objects_pcl_abi EIGEN_HAS_CXX17_OVERALIGN=0)
 set_source_files_properties(pcl_pipeline.cpp pcl_classify.cpp
-    TARGET_DIRECTORY quadrobot_vision PROPERTIES COMPILE_OPTIONS "${_objects_pcl_includes}")
+    TARGET_DIRECTORY quadrobot_vision PROPERTIES COMPILE_OPTIONS "${_objects_pcl_includes}"
+    COMPILE_DEFINITIONS "${_objects_pcl_abi}")
 # The OpenNI2 source (Kinect v1 / Xtion) when PCL's io library has the OpenNI2 grabber (Debian
 # 12's does, with libopenni2-dev); otherwise openni2_source.cpp builds a stub that says so.
 find_file(QUADROBOT_PCL_OPENNI2_GRABBER pcl/io/openni2_grabber.h PATHS ${PCL_INCLUDE_DIRS}
@@ -28,7 +34,7 @@ find_file(QUADROBOT_PCL_OPENNI2_GRABBER pcl/io/openni2_grabber.h PATHS ${PCL_INC
 if(QUADROBOT_PCL_OPENNI2_GRABBER AND OPENNI2_INCLUDE_DIR)
     set_source_files_properties(openni2_source.cpp TARGET_DIRECTORY quadrobot_vision PROPERTIES
         COMPILE_OPTIONS "${_objects_pcl_includes};-isystem${OPENNI2_INCLUDE_DIR}"
-        COMPILE_DEFINITIONS QUADROBOT_HAVE_OPENNI2=1)
+        COMPILE_DEFINITIONS "QUADROBOT_HAVE_OPENNI2=1;${_objects_pcl_abi}")
     message(STATUS "vision/objects: OpenNI2 source with ${QUADROBOT_PCL_OPENNI2_GRABBER}")
 else()
     message(STATUS "vision/objects: no OpenNI2 grabber in PCL; the OpenNI2 source is off")
