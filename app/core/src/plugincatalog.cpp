@@ -100,12 +100,11 @@ QStringList PluginCatalog::defaultDirectories() {
 
 PluginCatalog::PluginCatalog(QStringList directories) : m_directories(std::move(directories)) {}
 
-PluginCatalog::~PluginCatalog() {
-    // Loaders are never unloaded: instances created from them may outlive the catalog in
-    // queued signal deliveries, and unloading code under a live object crashes.
-    for (auto &loader : m_loaders)
-        loader.release();
-}
+// The loaders are destroyed but never unload()ed: destroying a QPluginLoader leaves its
+// library loaded until the process ends (Qt documents this), which matters because instances
+// created from a plugin may outlive the catalog in queued signal deliveries, and unloading
+// code under a live object crashes.
+PluginCatalog::~PluginCatalog() = default;
 
 void PluginCatalog::scan() {
     m_plugins.clear();
