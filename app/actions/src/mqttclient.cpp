@@ -178,6 +178,15 @@ bool MqttClient::start(QString *error) {
         m_link.reset();
         return false;
     }
+    // A start that fails below leaves nothing behind: publish() tries again with a new client
+    // for the next alert, and the failed one must not stay allocated.
+    const auto fail = [this, error](const QString &why) {
+        *error = why;
+        mosquitto_destroy(m_mosq);
+        m_mosq = nullptr;
+        m_link.reset();
+        return false;
+    };
     // The callbacks run on the network thread; each one is queued to the GUI thread, where a
     // client destroyed meanwhile is simply not there any more (QPointer).
     mosquitto_connect_callback_set(m_mosq, [](mosquitto *, void *obj, int rc) {
@@ -219,10 +228,8 @@ bool MqttClient::start(QString *error) {
     }
     if (m_settings.tls) {
         for (const QString &f : {m_settings.caFile, m_settings.certFile, m_settings.keyFile}) {
-            if (!f.isEmpty() && !QFileInfo::exists(f)) {
-                *error = QStringLiteral("MQTT TLS: the file %1 does not exist").arg(f);
-                return false;
-            }
+            if (!f.isEmpty() && !QFileInfo::exists(f))
+                return fail(QStringLiteral("MQTT TLS: the file %1 does not exist").arg(f));
         }
         const QByteArray ca = m_settings.caFile.toLocal8Bit();
         const QByteArray cert = m_settings.certFile.toLocal8Bit();
@@ -232,10 +239,9 @@ bool MqttClient::start(QString *error) {
                                          ca.isEmpty() ? "/etc/ssl/certs" : nullptr,
                                          cert.isEmpty() ? nullptr : cert.constData(),
                                          key.isEmpty() ? nullptr : key.constData(), nullptr);
-        if (rc != MOSQ_ERR_SUCCESS) {
-            *error = QStringLiteral("MQTT TLS: %1").arg(QString::fromUtf8(mosquitto_strerror(rc)));
-            return false;
-        }
+        if (rc != MOSQ_ERR_SUCCESS)
+            return fail(
+                QStringLiteral("MQTT TLS: %1").arg(QString::fromUtf8(mosquitto_strerror(rc))));
         mosquitto_tls_insecure_set(m_mosq, m_settings.insecure);
     }
     // Publishing from the GUI thread while the network thread loops needs libmosquitto's locks.
