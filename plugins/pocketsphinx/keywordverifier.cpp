@@ -8,7 +8,9 @@
 #include <QRegularExpression>
 
 #include <pocketsphinx.h>
+#include <sphinxbase/fsg_model.h>
 #include <sphinxbase/genrand.h>
+#include <sphinxbase/jsgf.h>
 #include <sphinxbase/logmath.h>
 
 #include <cmath>
@@ -18,6 +20,26 @@ namespace quadrobot::speech {
 namespace {
 
 constexpr int kFrameSamples = kSampleRate / 100; // PocketSphinx frames are 10 ms
+
+/// What ps_set_jsgf_string() does, without its leak: Debian 12's PocketSphinx (0.8+5prealpha)
+/// never frees the grammar it parses (LeakSanitizer: the jsgf_t and its rules, ~7 KB each
+/// time a spotter opens, e.g. on every configuration reload). The decoder keeps its own
+/// reference to the finite-state grammar built from it.
+bool setGrammar(ps_decoder_t *ps, const char *name, const QByteArray &jsgfText) {
+    jsgf_t *grammar = jsgf_parse_string(jsgfText.constData(), nullptr);
+    if (!grammar)
+        return false;
+    bool ok = false;
+    if (jsgf_rule_t *rule = jsgf_get_public_rule(grammar)) {
+        const float lw = cmd_ln_float32_r(ps_get_config(ps), "-lw");
+        if (fsg_model_t *fsg = jsgf_build_fsg(grammar, rule, ps_get_logmath(ps), lw)) {
+            ok = ps_set_fsg(ps, name, fsg) >= 0;
+            fsg_model_free(fsg);
+        }
+    }
+    jsgf_grammar_free(grammar);
+    return ok;
+}
 constexpr int kSenscrShift = 10;                 // PocketSphinx 5prealpha hmm.h SENSCR_SHIFT
 constexpr unsigned long kDitherSeed = 1;         // as -seed 1: any fixed value, for reproducibility
 
@@ -128,7 +150,7 @@ bool KeywordVerifier::open(const QString &acousticModel, const QString &dictiona
         QStringLiteral("#JSGF V1.0;\ngrammar keywords;\npublic <keyword> = %1;\n")
             .arg(alternatives.join(QStringLiteral(" | ")))
             .toUtf8();
-    if (ps_set_jsgf_string(m_keywordDecoder, "keywords", jsgf.constData()) < 0 ||
+    if (!setGrammar(m_keywordDecoder, "keywords", jsgf) ||
         ps_set_search(m_keywordDecoder, "keywords") < 0) {
         *error = QStringLiteral("PocketSphinx refused the keyword grammar \"%1\"")
                      .arg(alternatives.join(QStringLiteral(" | ")));
