@@ -10,11 +10,36 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <dlfcn.h>
+#endif
+
 namespace quadrobot::testing {
+
+/// Under AddressSanitizer only. Mesa's GLX loads its software driver (swrast_dri.so, what
+/// renders under Xvfb) with dlopen and dlcloses it when the display connection closes; blocks
+/// the driver keeps in its own globals then look to LeakSanitizer, at exit, like leaks from an
+/// "unknown module" (so no suppression can name them). Loading the driver once more with
+/// RTLD_NODELETE keeps it mapped: those blocks stay reachable, and nothing of ours is hidden.
+inline void keepMesaDriverResident() {
+#if defined(__SANITIZE_ADDRESS__)
+    static const bool kept = [] {
+        for (const char *dir : {"/usr/lib/x86_64-linux-gnu/dri", "/usr/lib/aarch64-linux-gnu/dri",
+                                "/usr/lib64/dri", "/usr/lib/dri"}) {
+            const std::string path = std::string(dir) + "/swrast_dri.so";
+            if (dlopen(path.c_str(), RTLD_NOW | RTLD_NODELETE))
+                return true;
+        }
+        return false;
+    }();
+    (void)kept;
+#endif
+}
 
 class XvfbDisplay {
 public:
     XvfbDisplay() {
+        keepMesaDriverResident();
         if (const char *d = std::getenv("DISPLAY"); d && *d) {
             m_name = d;
             return;

@@ -56,6 +56,10 @@ TEST(StereoEvalTool, ReportsTheBrokenSceneByFileAndEvaluatesTheOthers) {
 // CSV's baseline is the heap right after loading (the scene's images are on it) and the peak
 // adds what the algorithm allocated: BM at least its CV_16S and CV_32F disparity maps.
 TEST(StereoEvalTool, MeasuresTheHeapIncrementWithMassif) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "an AddressSanitizer build cannot run under valgrind (both replace malloc); "
+                    "the dev build runs this test";
+#endif
     if (std::system("valgrind --version > /dev/null 2>&1") != 0)
         GTEST_SKIP() << "valgrind is not installed (scripts/debian-packages.txt lists it)";
     const fs::path root = fs::temp_directory_path() / "quadrobot_stereo_eval_massif_test";
