@@ -6,6 +6,7 @@
 
 #include "quadrobot/plugin/eventlog.h"
 #include "quadrobot/plugin/log.h"
+#include "quadrobot/tsan.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -32,7 +33,11 @@ GoogleSpeechHandler::GoogleSpeechHandler(Params params, QObject *parent)
 
 GoogleSpeechHandler::~GoogleSpeechHandler() {
     m_thread.quit();
-    m_thread.wait();
+    tsan::wait(m_thread);
+    // The worker is deleted here, after its thread has ended, not by deleteLater() in that
+    // thread: the connections to this handler are then released on this thread, after the
+    // acquire that makes the thread's end visible to TSan (quadrobot/tsan.h).
+    delete m_worker;
 }
 
 QByteArray GoogleSpeechHandler::requestBody(const QByteArray &pcm, const QString &languageCode,
@@ -69,7 +74,9 @@ void GoogleSpeechHandler::start() {
     }
     m_worker = new UtteranceWorker(m_params);
     m_worker->moveToThread(&m_thread);
-    connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
+    // The audio source is closed in the worker's thread, where it was opened.
+    connect(&m_thread, &QThread::finished, m_worker, &UtteranceWorker::closeSource,
+            Qt::DirectConnection);
     connect(m_worker, &UtteranceWorker::ready, this, [this](const QString &d) {
         setHealth(DeviceHealth::Connected, d);
     });
@@ -83,8 +90,13 @@ void GoogleSpeechHandler::start() {
         if (!m_inFlight && m_pending.isEmpty())
             emit streamFinished();
     });
+    // run() starts from QThread::started (emitted in the new thread) rather than from a
+    // queued call posted after start(): what the GUI thread set up above then happens before
+    // it through pthread_create, which TSan sees, not through Qt's event queue, which it
+    // cannot (docs/reliability.md "ThreadSanitizer").
+    connect(&m_thread, &QThread::started, m_worker, &UtteranceWorker::run);
+    tsan::releaseOnFinish(m_thread, m_worker);
     m_thread.start();
-    QMetaObject::invokeMethod(m_worker, &UtteranceWorker::run, Qt::QueuedConnection);
 }
 
 void GoogleSpeechHandler::enqueue(const QByteArray &pcm, double endMs) {
@@ -183,6 +195,8 @@ UtteranceWorker::UtteranceWorker(GoogleSpeechHandler::Params params)
     : m_params(std::move(params)), m_segmenter(m_params.segmenter) {}
 
 UtteranceWorker::~UtteranceWorker() = default;
+
+void UtteranceWorker::closeSource() { m_source.reset(); }
 
 void UtteranceWorker::run() { openSource(); }
 

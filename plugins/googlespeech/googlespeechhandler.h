@@ -85,6 +85,8 @@ public:
 
 public slots:
     void run();
+    /// Closes the audio source; called in the worker's thread when its event loop has ended.
+    void closeSource();
 
 signals:
     void ready(const QString &description);

@@ -3,6 +3,7 @@
 
 #include "quadrobot/plugin/eventlog.h"
 #include "quadrobot/plugin/log.h"
+#include "quadrobot/tsan.h"
 
 #include <QDir>
 #include <QJsonObject>
@@ -73,9 +74,12 @@ void ObjectPipelineWorker::begin() {
 }
 
 void ObjectPipelineWorker::halt() {
+    // In the worker's thread, when its loop has ended: the timer and the camera are closed
+    // where they were opened; the owner deletes the rest after QThread::wait().
     m_stopped = true;
-    if (m_timer)
-        m_timer->stop();
+    delete m_timer;
+    m_timer = nullptr;
+    m_source.reset();
 }
 
 void ObjectPipelineWorker::step() {
@@ -198,7 +202,12 @@ void ObjectHandler::openSource() {
                                         m_params.periodMs);
     m_worker->moveToThread(&m_thread);
     connect(&m_thread, &QThread::started, m_worker, &ObjectPipelineWorker::begin);
-    connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
+    // halt() runs in the worker's own thread once its event loop has ended (finished() is
+    // emitted there): no step() follows, and no call has to cross Qt's event queue, whose
+    // ordering TSan cannot see (docs/reliability.md "ThreadSanitizer").
+    connect(&m_thread, &QThread::finished, m_worker, &ObjectPipelineWorker::halt,
+            Qt::DirectConnection);
+    tsan::releaseOnFinish(m_thread, m_worker);
     connect(m_worker, &ObjectPipelineWorker::frameDone, this, &ObjectHandler::onFrame,
             Qt::QueuedConnection);
     m_thread.start();
@@ -209,10 +218,13 @@ void ObjectHandler::stop() {
     m_projector.stop();
     if (!m_worker)
         return;
-    QMetaObject::invokeMethod(m_worker, &ObjectPipelineWorker::halt, Qt::QueuedConnection);
-    m_thread.quit();
-    m_thread.wait();
-    m_worker = nullptr; // deleted by deleteLater on thread finish
+    m_thread.quit(); // the loop ends after the current frame; halt() follows in the thread
+    tsan::wait(m_thread);
+    // Deleted here, after its thread has ended, not by deleteLater() in that thread: the
+    // connections to this handler are then released on this thread, after the acquire that
+    // makes the thread's end visible to TSan (quadrobot/tsan.h).
+    delete m_worker;
+    m_worker = nullptr;
 }
 
 void ObjectHandler::onFrame(const ObjectFrame &frame) {

@@ -44,6 +44,7 @@ public:
 
 public slots:
     void begin();
+    /// Stops for good: closes the timer and the source. Runs in the worker's thread.
     void halt();
 
 signals:

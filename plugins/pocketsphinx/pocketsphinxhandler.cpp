@@ -6,6 +6,7 @@
 
 #include "quadrobot/plugin/eventlog.h"
 #include "quadrobot/plugin/log.h"
+#include "quadrobot/tsan.h"
 
 #include <QTimer>
 
@@ -24,7 +25,11 @@ PocketSphinxHandler::PocketSphinxHandler(Params params, QObject *parent)
 
 PocketSphinxHandler::~PocketSphinxHandler() {
     m_thread.quit();
-    m_thread.wait();
+    tsan::wait(m_thread);
+    // The worker is deleted here, after its thread has ended, not by deleteLater() in that
+    // thread: the connections to this handler are then released on this thread, after the
+    // acquire that makes the thread's end visible to TSan (quadrobot/tsan.h).
+    delete m_worker;
 }
 
 void PocketSphinxHandler::start() {
@@ -34,7 +39,9 @@ void PocketSphinxHandler::start() {
     // the vision pipeline), so it never runs on the GUI thread.
     m_worker = new SpeechWorker(m_params);
     m_worker->moveToThread(&m_thread);
-    connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
+    // The audio source is closed in the worker's thread, where it was opened.
+    connect(&m_thread, &QThread::finished, m_worker, &SpeechWorker::closeSource,
+            Qt::DirectConnection);
     connect(m_worker, &SpeechWorker::ready, this, [this](const QString &description) {
         setHealth(DeviceHealth::Connected, description);
     });
@@ -48,8 +55,13 @@ void PocketSphinxHandler::start() {
                        m_params.audioFile.toStdString(), m_emitted);
         emit streamFinished();
     });
+    // run() starts from QThread::started (emitted in the new thread) rather than from a
+    // queued call posted after start(): what the GUI thread set up above then happens before
+    // it through pthread_create, which TSan sees, not through Qt's event queue, which it
+    // cannot (docs/reliability.md "ThreadSanitizer").
+    connect(&m_thread, &QThread::started, m_worker, &SpeechWorker::run);
+    tsan::releaseOnFinish(m_thread, m_worker);
     m_thread.start();
-    QMetaObject::invokeMethod(m_worker, &SpeechWorker::run, Qt::QueuedConnection);
 }
 
 void PocketSphinxHandler::onDetected(const QString &phrase, double keywordEndMs, double reportedMs) {
@@ -73,6 +85,8 @@ void PocketSphinxHandler::onDetected(const QString &phrase, double keywordEndMs,
 SpeechWorker::SpeechWorker(PocketSphinxHandler::Params params) : m_params(std::move(params)) {}
 
 SpeechWorker::~SpeechWorker() = default;
+
+void SpeechWorker::closeSource() { m_source.reset(); }
 
 void SpeechWorker::run() {
     QString error;
