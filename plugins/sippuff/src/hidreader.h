@@ -6,10 +6,12 @@
 
 #include <QByteArray>
 #include <QObject>
+#include <QStringList>
 #include <QThread>
 
 #include <condition_variable>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <mutex>
 
@@ -19,8 +21,10 @@ namespace quadrobot::sippuff {
 std::int64_t monotonicMs();
 
 /// Finds, opens and reads the HID device on a worker thread, so a blocking hid_read never
-/// stalls the UI. Reopens with back-off when the device goes away. Signals are emitted
-/// from the worker thread; connect them to objects in the UI thread (queued delivery).
+/// stalls the UI. Reopens with back-off when the device goes away. The worker hands what it
+/// saw to the thread this object lives in (the UI thread) through a queue under m_mutex, and
+/// the signals are emitted there, in order: no Qt value is shared between the two threads
+/// (docs/reliability.md "ThreadSanitizer").
 class HidReader : public QObject {
     Q_OBJECT
 public:
@@ -44,9 +48,27 @@ signals:
     void notFound(const QString &wanted, const QStringList &candidates, int retryMs);
     void openFailed(const QString &device, const QString &error, int retryMs);
     void lost(const QString &device, int retryMs);
+    /// Internal: the worker queued events (delivered to deliver() in this object's thread).
+    void eventsQueued(QPrivateSignal);
 
 private:
+    /// What the worker saw, waiting for deliver(); every string and byte array in it is the
+    /// worker's only reference, given up when queued.
+    struct Event {
+        enum class Kind { Report, Opened, NotFound, OpenFailed, Lost } kind;
+        QByteArray report;
+        qint64 timeMs = 0;
+        QString device; ///< the device, or the wanted device for NotFound
+        QString error;
+        QStringList candidates;
+        int retryMs = 0;
+    };
+
     void run();
+    /// Worker thread: queues \a event and wakes deliver() if the queue was empty.
+    void post(Event event);
+    /// This object's thread: emits the queued events' signals, oldest first.
+    void deliver();
     /// Sleeps \a ms unless stop() is called; returns false when stopping.
     bool pause(int ms);
 
@@ -57,6 +79,7 @@ private:
     std::mutex m_mutex;
     std::condition_variable m_wake;
     bool m_stopping = false;
+    std::deque<Event> m_events; ///< under m_mutex
 };
 
 } // namespace quadrobot::sippuff

@@ -20,7 +20,8 @@ SipPuffHandler::SipPuffHandler(Params params, std::shared_ptr<IHidBackend> backe
         issue(m_machine->advance(monotonicMs()));
         armQuietTimer();
     });
-    // Queued: the reader emits from its worker thread, the state machine lives here.
+    // The reader emits on this thread (it queues its worker's events to it); queued all the
+    // same, so a report is handled after the slot that is running now.
     connect(&m_reader, &HidReader::reportReceived, this, &SipPuffHandler::handleReport,
             Qt::QueuedConnection);
     connect(
