@@ -7,6 +7,9 @@
 #include "qtapp.h"
 #include "quadrobot/plugin/log.h"
 
+#include <QCoreApplication>
+#include <QThread>
+
 #include <spdlog/sinks/ringbuffer_sink.h>
 
 #include <gtest/gtest.h>
@@ -182,4 +185,33 @@ TEST_F(SipPuffHandlerTest, StopEndsTheWorkerPromptly) {
     t.start();
     h->stop();
     EXPECT_LT(t.elapsed(), 500);
+}
+
+// The reader's worker hands a burst of reports to the UI thread (a queue under the reader's
+// mutex, docs/reliability.md "ThreadSanitizer"): every report arrives, in the order the
+// device sent it, with its own bytes, and on the UI thread, where the state machine lives.
+TEST_F(SipPuffHandlerTest, ABurstOfReportsArrivesWholeInOrderOnTheUiThread) {
+    // 200 reports with no delay: far faster than a person can sip and puff, so that the
+    // worker queues many while the UI thread is still busy with earlier ones.
+    constexpr int kReports = 200;
+    {
+        std::lock_guard lock(m_shared->mutex);
+        for (int i = 0; i < kReports; ++i)
+            m_shared->pending.push_back({0, QByteArray(1, char(i)).append(3, '\0')});
+    }
+    HidReader reader(std::make_shared<FakeHidBackend>(m_shared), m_params.match, 30, 100);
+    std::vector<int> seen;
+    bool allOnUiThread = true;
+    QObject::connect(&reader, &HidReader::reportReceived,
+                     [&](const QByteArray &report, qint64) {
+                         allOnUiThread = allOnUiThread &&
+                                         QThread::currentThread() == qApp->thread();
+                         seen.push_back(static_cast<unsigned char>(report.at(0)));
+                     });
+    reader.start();
+    ASSERT_TRUE(waitUntil([&] { return int(seen.size()) == kReports; }, 10000)) << seen.size();
+    reader.stop();
+    EXPECT_TRUE(allOnUiThread);
+    for (int i = 0; i < kReports; ++i)
+        ASSERT_EQ(seen[size_t(i)], i) << "report " << i;
 }
