@@ -20,10 +20,11 @@ SipPuffHandler::SipPuffHandler(Params params, std::shared_ptr<IHidBackend> backe
         issue(m_machine->advance(monotonicMs()));
         armQuietTimer();
     });
-    // The reader emits on this thread (it queues its worker's events to it); queued all the
-    // same, so a report is handled after the slot that is running now.
+    // Direct: the reader emits on this thread, from its own queued delivery of its worker's
+    // events, so a second trip through this thread's event queue would only add a posted
+    // event per report (docs/reliability.md "ThreadSanitizer", row 15).
     connect(&m_reader, &HidReader::reportReceived, this, &SipPuffHandler::handleReport,
-            Qt::QueuedConnection);
+            Qt::DirectConnection);
     connect(
         &m_reader, &HidReader::opened, this,
         [this](const QString &device) {
