@@ -21,7 +21,9 @@ tests=(sippuff_handler_test pocketsphinx_test googlespeech_test objecthandler_te
 #   suppressing it would mean suppressing libQt6Network and most of libQt6Core.
 # - actions_mqtt_test: libmosquitto's packet queue (its own mutexes, invisible ordering) and
 #   a report in the test's subscriber helper that is not explained yet.
-report_only=(googlespeech_test actions_mqtt_test)
+# - objecthandler_test: QtGui hands work from the vision worker to Qt's own thread pool
+#   ("Thread (pooled)"), all inside libQt6Gui/libQt6Core; in about half of the runs.
+report_only=(googlespeech_test actions_mqtt_test objecthandler_test)
 mode=all
 strict=0
 for a in "$@"; do
