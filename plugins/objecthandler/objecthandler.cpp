@@ -35,19 +35,11 @@ QImage thumbnail(const vision::RgbdFrame &frame, const vision::DetectedObject &o
         u1 = std::max(u1, u);
         v1 = std::max(v1, v);
     }
-    // The crop is sampled every step-th pixel so that it is at most twice the thumbnail's
-    // side (320 x 320 = 102,400 pixels): the smooth scaling below then stays on this thread.
-    // Qt 6 splits the smooth scaling of a source of 2^17 pixels or more across
-    // QThreadPool, a hand-over inside QtGui that TSan cannot follow (docs/reliability.md),
-    // and the 2x margin keeps the thumbnail as smooth as scaling the full crop.
-    const int w = u1 - u0 + 1, h = v1 - v0 + 1;
-    const int step = std::max(1, (std::max(w, h) + 2 * kThumbnailSide - 1) / (2 * kThumbnailSide));
-    QImage img((w + step - 1) / step, (h + step - 1) / step, QImage::Format_RGB888);
-    for (int y = 0; y < img.height(); ++y)
-        for (int x = 0; x < img.width(); ++x) {
-            const int u = u0 + x * step, v = v0 + y * step;
+    QImage img(u1 - u0 + 1, v1 - v0 + 1, QImage::Format_RGB888);
+    for (int v = v0; v <= v1; ++v)
+        for (int u = u0; u <= u1; ++u) {
             const auto &p = frame.points[std::size_t(v * frame.width + u)];
-            img.setPixelColor(x, y, QColor(p.r, p.g, p.b));
+            img.setPixelColor(u - u0, v - v0, QColor(p.r, p.g, p.b));
         }
     if (img.width() > kThumbnailSide || img.height() > kThumbnailSide)
         img = img.scaled(kThumbnailSide, kThumbnailSide, Qt::KeepAspectRatio,
