@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 add_library(pocketsphinx_core STATIC
     keywordspotter.h keywordspotter.cpp
+    keywordtemplates.h keywordtemplates.cpp
     keywordverifier.h keywordverifier.cpp
     pocketsphinxhandler.h pocketsphinxhandler.cpp
     pocketsphinxparams.h pocketsphinxparams.cpp)

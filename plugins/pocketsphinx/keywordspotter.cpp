@@ -80,6 +80,47 @@ double KeywordSpotter::minConfidence(const QString &phrase) const {
     return m_config.confidence.value(phrase, m_config.defaultConfidence);
 }
 
+double KeywordSpotter::maxDistance(const QString &phrase) const {
+    return m_config.maxDistance.value(phrase, m_config.defaultMaxDistance);
+}
+
+std::vector<KeywordSpotter::Collected> KeywordSpotter::takeCollected() {
+    std::vector<Collected> out;
+    out.swap(m_collected);
+    return out;
+}
+
+bool KeywordSpotter::openEnrolled(QString *error) {
+    m_templates = m_config.templates;
+    if (!m_templates && !m_config.collectOnly) {
+        if (m_config.templatesFile.isEmpty()) {
+            *error = QStringLiteral("method enrolled needs the user's keyword templates "
+                                    "(parameter \"templates\", written by quadrobot-speech-train)");
+            return false;
+        }
+        auto loaded = KeywordTemplates::load(m_config.templatesFile, error);
+        if (!loaded)
+            return false;
+        m_templates = std::make_shared<const KeywordTemplates>(std::move(*loaded));
+    }
+    if (m_templates && !m_config.collectOnly) {
+        // Every keyword needs the user's recordings: a keyword without them could never fire,
+        // and the therapist would not know why.
+        for (const Keyword &k : m_config.keywords.keywords()) {
+            if (!m_templates->byPhrase.contains(k.phrase)) {
+                *error = QStringLiteral("%1: no enrolment recordings of the keyword \"%2\" "
+                                        "(record it with quadrobot-speech-train)")
+                             .arg(m_config.templatesFile.isEmpty() ? QStringLiteral("templates")
+                                                                   : m_config.templatesFile,
+                                  k.phrase);
+                return false;
+            }
+        }
+    }
+    m_mfcc = std::make_unique<MfccExtractor>();
+    return m_mfcc->open(error);
+}
+
 bool KeywordSpotter::open(const Config &config, QString *error) {
     silencePocketSphinxLog();
     if (m_ps) {
@@ -87,7 +128,18 @@ bool KeywordSpotter::open(const Config &config, QString *error) {
         m_ps = nullptr;
     }
     m_verifier.reset();
+    m_mfcc.reset();
+    m_templates.reset();
+    m_collected.clear();
     m_config = config;
+    // Enrolled needs no acoustic model or dictionary: the user's own recordings define each
+    // keyword, so any word of any language can be one.
+    if (config.method == Method::Enrolled) {
+        if (!openEnrolled(error))
+            return false;
+        resetStream();
+        return true;
+    }
     const QString hmm =
         config.acousticModel.isEmpty() ? defaultAcousticModel() : config.acousticModel;
     const QString dict = config.dictionary.isEmpty() ? defaultDictionary() : config.dictionary;
@@ -160,6 +212,11 @@ bool KeywordSpotter::open(const Config &config, QString *error) {
         if (!m_verifier->open(hmm, dict, phones, m_config.pronunciations, m_config.keywords, error))
             return false;
     }
+    resetStream();
+    return true;
+}
+
+void KeywordSpotter::resetStream() {
     m_position = 0;
     m_uttStartSample = 0;
     m_frames = 0;
@@ -172,7 +229,6 @@ bool KeywordSpotter::open(const Config &config, QString *error) {
     m_segOnset = -1;
     m_segLast = -1;
     m_ready.clear();
-    return true;
 }
 
 void KeywordSpotter::restartUtterance() {
@@ -209,7 +265,7 @@ void KeywordSpotter::trackEnergy(const std::int16_t *samples, std::size_t count)
         const bool speech = db > kMinSpeechDb && db > m_floorDb + kAboveFloorDb;
         m_speechFrames[static_cast<std::size_t>(m_frames) % kHistoryFrames] = speech;
         ++m_frames;
-        if (m_verifier)
+        if (m_verifier || m_mfcc)
             segmentFrame(speech);
     }
 }
@@ -270,6 +326,10 @@ void KeywordSpotter::endSegment() {
     const std::int64_t to = std::min(historyEnd, (last + 1) * kFrameSamples + kVerifyTailSamples);
     if (to <= from)
         return;
+    if (m_mfcc) {
+        matchSegment(from, to, onset, last);
+        return;
+    }
     const auto score =
         m_verifier->score(m_history.data() + (from - m_historyStart),
                           static_cast<std::size_t>(to - from), static_cast<int>(speechFrames));
@@ -280,6 +340,36 @@ void KeywordSpotter::endSegment() {
     d.keywordEndSample = from + score->keywordEndSample;
     d.keywordStartSample = onset * kFrameSamples;
     d.confidence = score->confidence;
+    m_ready.push_back(d);
+}
+
+void KeywordSpotter::matchSegment(std::int64_t from, std::int64_t to, std::int64_t onset,
+                                  std::int64_t last) {
+    // The features cover the speech frames only: the silence around a word differs between
+    // enrolment and use (room, noise) and would dominate the distance of a short word. The
+    // audio before the onset still primes the front end's noise estimate.
+    const auto first = static_cast<int>((onset * kFrameSamples - from) / kFrameSamples);
+    const auto end = static_cast<int>((last * kFrameSamples - from) / kFrameSamples);
+    Features f = m_mfcc->compute(m_history.data() + (from - m_historyStart),
+                                 static_cast<std::size_t>(to - from), first, end);
+    if (f.frames() == 0)
+        return;
+    if (m_config.collectOnly) {
+        m_collected.push_back({std::move(f), onset * kFrameSamples, (last + 1) * kFrameSamples});
+        return;
+    }
+    const auto m = TemplateMatcher::match(*m_templates, f);
+    if (!m)
+        return;
+    const Keyword *k = m_config.keywords.find(m->phrase);
+    if (!k || m->distance > maxDistance(m->phrase) || m->second - m->distance < m_config.minMargin)
+        return;
+    Detection d;
+    d.keyword = k;
+    d.keywordEndSample = (last + 1) * kFrameSamples;
+    d.keywordStartSample = onset * kFrameSamples;
+    d.distance = m->distance;
+    d.secondDistance = m->second;
     m_ready.push_back(d);
 }
 
@@ -342,9 +432,9 @@ std::int64_t KeywordSpotter::onsetOf(std::int64_t frame) const {
 
 std::vector<KeywordSpotter::Detection> KeywordSpotter::process(const std::int16_t *samples,
                                                                std::size_t count) {
-    if ((!m_ps && !m_verifier) || count == 0)
+    if ((!m_ps && !m_verifier && !m_mfcc) || count == 0)
         return {};
-    if (m_verifier) {
+    if (m_verifier || m_mfcc) {
         // The audio first: a pause ending inside this block cuts its utterance from it.
         m_history.insert(m_history.end(), samples, samples + count);
         if (m_history.size() > 2 * kHistorySamples) {
@@ -376,7 +466,7 @@ std::vector<KeywordSpotter::Detection> KeywordSpotter::process(const std::int16_
 }
 
 std::vector<KeywordSpotter::Detection> KeywordSpotter::finish() {
-    if (m_verifier) {
+    if (m_verifier || m_mfcc) {
         if (m_segOnset >= 0)
             endSegment();
         std::vector<Detection> out;

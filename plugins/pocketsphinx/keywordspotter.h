@@ -2,6 +2,7 @@
 #pragma once
 
 #include "keywordtable.h"
+#include "keywordtemplates.h"
 #include "keywordverifier.h"
 
 #include <QMap>
@@ -25,13 +26,17 @@ namespace quadrobot::speech {
 ///    free phone loop, per frame) and fires its keyword when that confidence reaches the
 ///    keyword's minimum. Speech inside a conversation is either too long, not preceded by a
 ///    pause, or explained much better by other phones than by the keyword.
+///  - Enrolled: the same utterances, matched by dynamic time warping against this user's own
+///    recordings of each keyword (KeywordTemplates, written by quadrobot-speech-train): fires
+///    the nearest keyword when its distance is under the keyword's maximum and the next
+///    keyword is at least `minMargin` farther away (speaker-dependent; docs/speech.md).
 ///  - Keyphrase: PocketSphinx's continuous keyphrase search with a threshold per keyword
 ///    (the first implementation; fires before the speaker pauses, but cannot tell "next"
 ///    from conversation with the stock en-us model, docs/speech.md).
 /// Not thread-safe; one instance per stream, fed from one thread.
 class KeywordSpotter {
 public:
-    enum class Method { Verify, Keyphrase };
+    enum class Method { Verify, Keyphrase, Enrolled };
     struct Config {
         QString acousticModel; ///< folder of the acoustic model; empty: Debian's en-us
         QString dictionary;    ///< pronunciation dictionary; empty: Debian's cmudict-en-us
@@ -61,6 +66,19 @@ public:
         /// and "ok" last 0.3..0.7 s even spoken slowly.
         int maxUtteranceMs = 1200;
         QString phoneModel; ///< verify: phonetic LM; empty: Debian's en-us-phone.lm.bin
+        /// Enrolled: the template file; ignored when \a templates is set.
+        QString templatesFile;
+        /// Enrolled: templates already in memory (the benchmark, the speech-model tool).
+        std::shared_ptr<const KeywordTemplates> templates;
+        /// Enrolled: maximum DTW distance per keyword (TemplateMatcher units: mean Euclidean
+        /// feature distance per aligned frame); keywords missing here get defaultMaxDistance.
+        QMap<QString, double> maxDistance;
+        double defaultMaxDistance = 0;
+        /// Enrolled: the second-nearest keyword must be at least this much farther away.
+        double minMargin = 0;
+        /// Enrolled: do not match; keep each candidate utterance's features (takeCollected()),
+        /// so that enrolment recordings are cut exactly as the live stream will be.
+        bool collectOnly = false;
     };
     struct Detection {
         const Keyword *keyword = nullptr; ///< points into Config::keywords
@@ -70,6 +88,15 @@ public:
         std::int64_t keywordStartSample = 0; ///< start of the utterance / aligned keyword
         /// Verify: the utterance's confidence (see KeywordVerifier); keyphrase: 0.
         double confidence = 0;
+        /// Enrolled: DTW distance to the keyword, and to the next-nearest keyword.
+        double distance = 0;
+        double secondDistance = 0;
+    };
+    /// Enrolled, collectOnly: one candidate utterance.
+    struct Collected {
+        Features features;
+        std::int64_t onsetSample = 0; ///< stream sample of its energy onset
+        std::int64_t endSample = 0;   ///< end of its last speech frame
     };
 
     KeywordSpotter();
@@ -89,6 +116,10 @@ public:
 
     /// Minimum confidence of \a phrase (Config::confidence or defaultConfidence).
     double minConfidence(const QString &phrase) const;
+    /// Enrolled: maximum distance of \a phrase (Config::maxDistance or defaultMaxDistance).
+    double maxDistance(const QString &phrase) const;
+    /// Enrolled, collectOnly: the candidates cut so far (and forgets them).
+    std::vector<Collected> takeCollected();
 
     static QString defaultAcousticModel();
     static QString defaultDictionary();
@@ -103,6 +134,11 @@ private:
     /// Verify: per frame, grows or ends the current utterance.
     void segmentFrame(bool speech);
     void endSegment();
+    bool openEnrolled(QString *error);
+    void resetStream();
+    /// Enrolled: features of the utterance [onset, last] (10 ms frames), cut from the stream
+    /// samples [from, to), matched against the templates.
+    void matchSegment(std::int64_t from, std::int64_t to, std::int64_t onset, std::int64_t last);
     /// Energy onset (10 ms frame) of the speech run that contains \a frame, bridging pauses
     /// shorter than endSilenceMs.
     std::int64_t onsetOf(std::int64_t frame) const;
@@ -110,6 +146,9 @@ private:
     Config m_config;
     ps_decoder_s *m_ps = nullptr; ///< keyphrase search (Method::Keyphrase)
     std::unique_ptr<KeywordVerifier> m_verifier;
+    std::unique_ptr<MfccExtractor> m_mfcc;            ///< enrolled
+    std::shared_ptr<const KeywordTemplates> m_templates; ///< enrolled
+    std::vector<Collected> m_collected;
     std::int64_t m_position = 0;       ///< samples fed so far
     std::int64_t m_uttStartSample = 0; ///< stream position of the current utterance start
     // Per-10 ms-frame speech flags of the last seconds, for the isolation check.

@@ -42,6 +42,13 @@ void PocketSphinxHandler::start() {
         logger()->warn("{}: {}", instanceId().toStdString(), message.toStdString());
         setHealth(DeviceHealth::Unavailable, message);
     });
+    connect(m_worker, &SpeechWorker::fellBack, this, [this](const QString &message) {
+        logger()->warn("{}: {}; using the speaker-independent method", instanceId().toStdString(),
+                       message.toStdString());
+        EventLog::record(QStringLiteral("speech_enrolment_error"),
+                         {{QStringLiteral("device"), instanceId()},
+                          {QStringLiteral("message"), message}});
+    });
     connect(m_worker, &SpeechWorker::detected, this, &PocketSphinxHandler::onDetected);
     connect(m_worker, &SpeechWorker::finished, this, [this] {
         logger()->info("{}: end of {} ({} commands)", instanceId().toStdString(),
@@ -77,8 +84,21 @@ SpeechWorker::~SpeechWorker() = default;
 void SpeechWorker::run() {
     QString error;
     if (!m_spotter.open(m_params.spotter, &error)) {
-        emit failed(error);
-        return;
+        if (m_params.spotter.method != KeywordSpotter::Method::Enrolled) {
+            emit failed(error);
+            return;
+        }
+        // A missing or damaged enrolment must not leave the user without speech input: the
+        // speaker-independent method still hears most clear keywords (docs/speech.md).
+        auto fallback = m_params.spotter;
+        fallback.method = KeywordSpotter::Method::Verify;
+        QString fallbackError;
+        if (!m_spotter.open(fallback, &fallbackError)) {
+            emit failed(QStringLiteral("%1; %2").arg(error, fallbackError));
+            return;
+        }
+        emit fellBack(error);
+        m_fallbackNote = QStringLiteral(" (speaker-independent: %1)").arg(error);
     }
     openSource();
 }
@@ -93,7 +113,7 @@ void SpeechWorker::openSource() {
         }
         m_source = std::make_unique<speech::BufferAudioSource>(std::move(*samples),
                                                                m_params.realtime);
-        emit ready(QStringLiteral("decoding %1").arg(m_params.audioFile));
+        emit ready(QStringLiteral("decoding %1%2").arg(m_params.audioFile, m_fallbackNote));
     } else {
         QString why;
         const QString device = speech::MicrophoneAudioSource::findDevice(m_params.device, &why);
@@ -109,7 +129,7 @@ void SpeechWorker::openSource() {
             m_source.release()->deleteLater();
             QTimer::singleShot(m_params.retryMs, this, &SpeechWorker::openSource);
         });
-        emit ready(QStringLiteral("listening on %1").arg(device));
+        emit ready(QStringLiteral("listening on %1%2").arg(device, m_fallbackNote));
     }
     connect(m_source.get(), &speech::AudioSource::samplesReady, this, &SpeechWorker::onSamples);
     connect(m_source.get(), &speech::AudioSource::finished, this, [this] {

@@ -68,6 +68,9 @@ public slots:
 
 signals:
     void ready(const QString &description);
+    /// The enrolment templates could not be used: the worker listens with the
+    /// speaker-independent method instead (\a message names the file and the fault).
+    void fellBack(const QString &message);
     void detected(const QString &phrase, double keywordEndMs, double reportedMs);
     void failed(const QString &message);
     void finished();
@@ -80,6 +83,7 @@ private:
     PocketSphinxHandler::Params m_params;
     speech::KeywordSpotter m_spotter;
     std::unique_ptr<speech::AudioSource> m_source;
+    QString m_fallbackNote; ///< appended to the ready description after a fallback
 };
 
 } // namespace quadrobot::plugins

@@ -28,6 +28,52 @@ std::optional<QMap<QString, QString>> parsePronunciations(const QString &text, Q
     return out;
 }
 
+namespace {
+/// "keyword=number" list of parameter \a name, each value in [lo, hi].
+std::optional<QMap<QString, double>> parseKeywordValues(const QString &name, const QString &text,
+                                                        const speech::KeywordTable &table,
+                                                        double lo, double hi, QString *error) {
+    QMap<QString, double> out;
+    static const QRegularExpression kSeparators(QStringLiteral("[,;\\n]"));
+    for (const QString &raw : text.split(kSeparators)) {
+        const QString entry = raw.trimmed();
+        if (entry.isEmpty())
+            continue;
+        const qsizetype eq = entry.indexOf(QLatin1Char('='));
+        const QString phrase = speech::normalizeWords(entry.left(eq));
+        bool ok = false;
+        const double value = entry.mid(eq + 1).trimmed().toDouble(&ok);
+        if (eq <= 0 || !ok) {
+            *error = QStringLiteral("%1: \"%2\" is not KEYWORD=NUMBER").arg(name, entry);
+            return std::nullopt;
+        }
+        if (value < lo || value > hi) {
+            *error = QStringLiteral("%1: \"%2\": the value must be in %3..%4")
+                         .arg(name, entry)
+                         .arg(lo)
+                         .arg(hi);
+            return std::nullopt;
+        }
+        if (!table.find(phrase)) {
+            *error = QStringLiteral("%1: \"%2\" is not one of the keywords").arg(name, phrase);
+            return std::nullopt;
+        }
+        out.insert(phrase, value);
+    }
+    return out;
+}
+} // namespace
+
+std::optional<QMap<QString, double>>
+parseMaxDistance(const QString &text, const speech::KeywordTable &table, QString *error) {
+    // DTW distances of MFCC frames lie around 1..5; 100 is far beyond any utterance.
+    return parseKeywordValues(QStringLiteral("maxDistance"), text, table, 0, 100, error);
+}
+
+QString maxDistanceText(const QMap<QString, double> &maxDistance) {
+    return confidenceText(maxDistance);
+}
+
 std::optional<QMap<QString, double>>
 parseConfidence(const QString &text, const speech::KeywordTable &table, QString *error) {
     QMap<QString, double> out;
@@ -92,8 +138,11 @@ std::optional<PocketSphinxHandler::Params> pocketSphinxParams(const QVariantMap 
         p.spotter.method = speech::KeywordSpotter::Method::Verify;
     } else if (method == QStringLiteral("keyphrase")) {
         p.spotter.method = speech::KeywordSpotter::Method::Keyphrase;
+    } else if (method == QStringLiteral("enrolled")) {
+        p.spotter.method = speech::KeywordSpotter::Method::Enrolled;
     } else {
-        *error = QStringLiteral("method: \"%1\" is not verify or keyphrase").arg(method);
+        *error =
+            QStringLiteral("method: \"%1\" is not verify, enrolled or keyphrase").arg(method);
         return std::nullopt;
     }
     auto confidence =
@@ -106,6 +155,14 @@ std::optional<PocketSphinxHandler::Params> pocketSphinxParams(const QVariantMap 
     p.spotter.maxUtteranceMs = params.value(QStringLiteral("maxUtterance"), 1200).toInt();
     p.spotter.phoneModel =
         params.value(QStringLiteral("phoneModel"), QStringLiteral("none")).toString();
+    p.spotter.templatesFile = params.value(QStringLiteral("templates")).toString();
+    auto maxDistance =
+        parseMaxDistance(params.value(QStringLiteral("maxDistance")).toString(), *table, error);
+    if (!maxDistance)
+        return std::nullopt;
+    p.spotter.maxDistance = *maxDistance;
+    p.spotter.defaultMaxDistance = kDefaultMaxDistance;
+    p.spotter.minMargin = params.value(QStringLiteral("margin"), kDefaultMargin).toDouble();
     p.audioFile = params.value(QStringLiteral("audioFile")).toString();
     p.realtime = params.value(QStringLiteral("realtime"), true).toBool();
     p.device = params.value(QStringLiteral("device")).toString();

@@ -30,6 +30,19 @@ parseConfidence(const QString &text, const speech::KeywordTable &table, QString 
 /// "next=-0.8, ok=-0.6": the form parseConfidence() reads (the speech-model tool writes it).
 QString confidenceText(const QMap<QString, double> &confidence);
 
+/// Enrolled: the maximum DTW distance for keywords "maxDistance" does not name. The speech-model
+/// tool always names every keyword; this is only a starting point for a hand-made template
+/// file: above every non-keyword distance measured on the benchmark voices (docs/speech.md).
+inline constexpr double kDefaultMaxDistance = 2.0;
+/// Enrolled: how much farther (DTW distance) the second-nearest keyword must be: measured on
+/// the benchmark (docs/speech.md, session 4).
+inline constexpr double kDefaultMargin = 0.1;
+/// Parses "next=2.1, ok=2.4" (keyword=maximum DTW distance, 0..100).
+std::optional<QMap<QString, double>>
+parseMaxDistance(const QString &text, const speech::KeywordTable &table, QString *error);
+/// "next=2.10, ok=2.40": the form parseMaxDistance() reads.
+QString maxDistanceText(const QMap<QString, double> &maxDistance);
+
 /// Parses "word=PH O NES; word2=..." pronunciations.
 std::optional<QMap<QString, QString>> parsePronunciations(const QString &text, QString *error);
 

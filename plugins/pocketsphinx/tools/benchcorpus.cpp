@@ -84,7 +84,6 @@ std::optional<BenchCorpus> buildBenchCorpus(const QStringList &phrases,
     return c;
 }
 
-namespace {
 bool saveStream(const Stream &s, const QString &base, QString *error) {
     if (!writeWavFile(base + QStringLiteral(".wav"), s.samples, error))
         return false;
@@ -125,7 +124,6 @@ std::optional<Stream> loadStream(const QString &base, QString *error) {
     }
     return s;
 }
-} // namespace
 
 std::optional<BenchCorpus> cachedBenchCorpus(const QStringList &phrases,
                                              const QString &sharedDataDir, int backgroundVoices,

@@ -38,4 +38,9 @@ std::optional<BenchCorpus> cachedBenchCorpus(const QStringList &phrases,
                                              CorpusSet set, const QString &cacheDir,
                                              QString *error);
 
+/// Writes \a s as BASE.wav + BASE.marks (the benchmark cache).
+bool saveStream(const Stream &s, const QString &base, QString *error);
+/// Reads what saveStream() wrote; nothing when BASE.marks is missing.
+std::optional<Stream> loadStream(const QString &base, QString *error);
+
 } // namespace quadrobot::speech::corpus

@@ -5,6 +5,7 @@
 // non-keyword speech, latency from the end of the keyword to the command (median, p95) and
 // CPU share of one core, on speech synthesised now with espeak-ng plus the real recordings.
 #include "benchcorpus.h"
+#include "enrolment.h"
 #include "pocketsphinxparams.h"
 #include "spottereval.h"
 
@@ -159,6 +160,81 @@ TaskRun runThesisTask(const KeywordSpotter::Config &config, const corpus::Voice 
     return t;
 }
 
+void addScore(SpotterScore &to, const SpotterScore &from) {
+    to.keywords += from.keywords;
+    to.hits += from.hits;
+    to.falseCommands += from.falseCommands;
+    to.latenciesMs.insert(to.latenciesMs.end(), from.latenciesMs.begin(), from.latenciesMs.end());
+    for (auto it = from.hitsPerKeyword.cbegin(); it != from.hitsPerKeyword.cend(); ++it)
+        to.hitsPerKeyword[it.key()] += it.value();
+    for (auto it = from.keywordsPerKeyword.cbegin(); it != from.keywordsPerKeyword.cend(); ++it)
+        to.keywordsPerKeyword[it.key()] += it.value();
+}
+
+/// Measures \a config on one voice's test streams.
+std::optional<Row> measureStreams(const KeywordSpotter::Config &config, const corpus::Stream &kw,
+                                  const corpus::Stream &bg, const QString &label,
+                                  QString *error) {
+    return measure(config, corpus::BenchCorpus{kw, bg}, label, error);
+}
+
+/// Sums per-voice rows (CPU: weighted by audio, i.e. the mean of the shares is close enough
+/// with equal amounts of audio per voice).
+Row total(const std::vector<Row> &rows, const QString &label) {
+    Row t;
+    t.label = label;
+    for (const Row &r : rows) {
+        addScore(t.kw, r.kw);
+        addScore(t.bg, r.bg);
+        t.bgMinutes += r.bgMinutes;
+        t.cpuShare += r.cpuShare / static_cast<double>(rows.size());
+    }
+    return t;
+}
+
+void printRow(const Row &r);
+
+/// Enrols each held-out voice with its own enrolment material and tests it on its test
+/// material (docs/speech.md, session 4), beside the speaker-independent verify method.
+std::optional<std::vector<Row>> enrolledBench(const KeywordSpotter::Config &base,
+                                              const KeywordSpotter::Config &verify,
+                                              const QStringList &phrases, const QString &dataDir,
+                                              const QString &cacheDir, bool withVerify,
+                                              QString *error) {
+    std::vector<Row> enrolledRows;
+    std::vector<Row> verifyRows;
+    for (const auto &v : corpus::heldOutVoices()) {
+        auto m = corpus::enrolmentMaterial(phrases, v, dataDir, cacheDir, error);
+        if (!m)
+            return std::nullopt;
+        auto e = enrol(base, m->enrolKeywords, m->enrolGroups, m->enrolBackground, error);
+        if (!e)
+            return std::nullopt;
+        for (const QString &w : e->warnings)
+            std::fprintf(stderr, "%s: %s\n", qPrintable(v.name), qPrintable(w));
+        auto r = measureStreams(enrolledConfig(base, *e), m->testKeywords, m->testBackground,
+                                QStringLiteral("enrolled %1 (max %2)")
+                                    .arg(v.name, plugins::maxDistanceText(e->maxDistance)),
+                                error);
+        if (!r)
+            return std::nullopt;
+        printRow(*r);
+        enrolledRows.push_back(*r);
+        if (withVerify) {
+            auto vr = measureStreams(verify, m->testKeywords, m->testBackground,
+                                     QStringLiteral("verify %1").arg(v.name), error);
+            if (!vr)
+                return std::nullopt;
+            printRow(*vr);
+            verifyRows.push_back(*vr);
+        }
+    }
+    std::vector<Row> out{total(enrolledRows, QStringLiteral("**enrolled, all 6 voices**"))};
+    if (withVerify)
+        out.push_back(total(verifyRows, QStringLiteral("verify (shipped), all 6 voices")));
+    return out;
+}
+
 void printRow(const Row &r) {
     QStringList perKw;
     for (auto it = r.kw.keywordsPerKeyword.cbegin(); it != r.kw.keywordsPerKeyword.cend(); ++it)
@@ -204,7 +280,8 @@ int main(int argc, char *argv[]) {
     const QCommandLineOption isoOpt(QStringLiteral("isolation"), QStringLiteral("isolation in ms"),
                                     QStringLiteral("MS"), QStringLiteral("250"));
     const QCommandLineOption methodOpt(QStringLiteral("method"),
-                                       QStringLiteral("verify or keyphrase"), QStringLiteral("M"),
+                                       QStringLiteral("verify, enrolled or keyphrase"),
+                                       QStringLiteral("M"),
                                        QStringLiteral("verify"));
     const QCommandLineOption confOpt(QStringLiteral("confidence"),
                                      QStringLiteral("verify: keyword=minimum confidence list"),
@@ -233,11 +310,17 @@ int main(int argc, char *argv[]) {
     const QCommandLineOption endOpt(QStringLiteral("end-silence"),
                                     QStringLiteral("endSilence in ms"), QStringLiteral("MS"),
                                     QStringLiteral("150"));
+    const QCommandLineOption marginOpt(
+        QStringLiteral("margin"), QStringLiteral("enrolled: minimum DTW margin to the next keyword"),
+        QStringLiteral("D"), QString::number(plugins::kDefaultMargin));
+    const QCommandLineOption noVerifyOpt(
+        QStringLiteral("no-verify-row"),
+        QStringLiteral("enrolled: do not also measure the verify method"));
     const QCommandLineOption dumpOpt(QStringLiteral("dump"),
                                      QStringLiteral("print every command of the keyword material"));
     parser.addOptions({kwOpt, thOpt, sweepOpt, bgOpt, delayOpt, dataOpt, dumpOpt, isoOpt, methodOpt,
                        endOpt, confOpt, scoresOpt, setOpt, cacheOpt, taskOpt, taskWavOpt,
-                       phoneOpt});
+                       phoneOpt, marginOpt, noVerifyOpt});
     parser.process(app);
 
     QString error;
@@ -253,19 +336,40 @@ int main(int argc, char *argv[]) {
                        {QStringLiteral("method"), parser.value(methodOpt)},
                        {QStringLiteral("confidence"), parser.value(confOpt)},
                        {QStringLiteral("phoneModel"), parser.value(phoneOpt)},
-                       {QStringLiteral("endSilence"), parser.value(endOpt).toInt()}};
+                       {QStringLiteral("endSilence"), parser.value(endOpt).toInt()},
+                       {QStringLiteral("margin"), parser.value(marginOpt).toDouble()}};
     auto p = plugins::pocketSphinxParams(params, &error);
     if (!p) {
         std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
         return 2;
     }
+    QStringList phrases;
+    for (const auto &k : p->spotter.keywords.keywords())
+        phrases << k.phrase;
+    const bool enrolled = p->spotter.method == KeywordSpotter::Method::Enrolled;
+    auto verifyConfig = p->spotter;
+    verifyConfig.method = KeywordSpotter::Method::Verify;
     if (parser.isSet(taskOpt)) {
         std::printf("| voice | time to select cell 12 | words said | unintended commands "
                     "|\n|---|---|---|---|\n");
         std::vector<double> times;
         bool first = true;
         for (const auto &v : corpus::heldOutVoices()) {
-            TaskRun t = runThesisTask(p->spotter, v, &error);
+            auto config = p->spotter;
+            if (enrolled) {
+                // Each voice enrols first (its own takes, never the words of the task).
+                auto m = corpus::enrolmentMaterial(phrases, v, parser.value(dataOpt),
+                                                   parser.value(cacheOpt), &error);
+                auto e = m ? enrol(p->spotter, m->enrolKeywords, m->enrolGroups,
+                                   m->enrolBackground, &error)
+                           : std::nullopt;
+                if (!e) {
+                    std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
+                    return 1;
+                }
+                config = enrolledConfig(p->spotter, *e);
+            }
+            TaskRun t = runThesisTask(config, v, &error);
             if (t.audio.empty()) {
                 std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
                 return 1;
@@ -287,9 +391,22 @@ int main(int argc, char *argv[]) {
                     percentile(times, 50), times.size());
         return 0;
     }
-    QStringList phrases;
-    for (const auto &k : p->spotter.keywords.keywords())
-        phrases << k.phrase;
+    if (enrolled) {
+        std::printf("material: per held-out voice, enrolment takes vs test takes "
+                    "(docs/speech.md, session 4)\n\n");
+        std::printf("| method | hits | false commands (non-keyword speech) | false (keyword "
+                    "material) | latency median ms | latency p95 ms | CPU of one core |\n");
+        std::printf("|---|---|---|---|---|---|---|\n");
+        auto rows = enrolledBench(p->spotter, verifyConfig, phrases, parser.value(dataOpt),
+                                  parser.value(cacheOpt), !parser.isSet(noVerifyOpt), &error);
+        if (!rows) {
+            std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
+            return 1;
+        }
+        for (const Row &r : *rows)
+            printRow(r);
+        return 0;
+    }
     std::fprintf(stderr, "synthesising the corpus with espeak-ng and sox...\n");
     const QString setName = parser.value(setOpt);
     const corpus::CorpusSet set = setName == QLatin1String("tuning") ? corpus::CorpusSet::Tuning

@@ -72,10 +72,12 @@ std::optional<std::vector<std::int16_t>> synthesize(const QString &text, const V
     QTemporaryDir dir;
     const QString raw = dir.filePath(QStringLiteral("espeak.wav"));
     const QString out = dir.filePath(QStringLiteral("speech16k.wav"));
-    if (!run(QStringLiteral("espeak-ng"),
-             {QStringLiteral("-v"), voice.name, QStringLiteral("-s"), QString::number(voice.wpm),
-              QStringLiteral("-w"), raw, text},
-             error))
+    QStringList args{QStringLiteral("-v"), voice.name, QStringLiteral("-s"),
+                     QString::number(voice.wpm), QStringLiteral("-w"), raw};
+    if (voice.pitch != 50)
+        args << QStringLiteral("-p") << QString::number(voice.pitch);
+    args << text;
+    if (!run(QStringLiteral("espeak-ng"), args, error))
         return std::nullopt;
     // espeak-ng speaks at 22.05 kHz; the recogniser wants 16 kHz.
     if (!run(QStringLiteral("sox"),

@@ -22,6 +22,7 @@ bool toolsAvailable(QString *missing);
 struct Voice {
     QString name;  ///< espeak-ng voice ("en-us", "en-gb", "en-us+f3")
     int wpm = 160; ///< espeak-ng -s
+    int pitch = 50; ///< espeak-ng -p (0..99; 50 is espeak-ng's default)
 };
 /// The speakers the tests and the benchmark use: American, British, Scottish and Caribbean
 /// English, male and female variants, slow to brisk.

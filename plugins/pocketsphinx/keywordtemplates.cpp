@@ -1,0 +1,348 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "keywordtemplates.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+
+#include <pocketsphinx.h>
+#include <sphinxbase/ckd_alloc.h>
+#include <sphinxbase/fe.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace quadrobot::speech {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kCeps = 13;
+// Delta window ±2 frames (the usual regression window of Sphinx and HTK feature sets): long
+// enough to smooth one noisy frame, short enough to follow a 30 ms stop burst.
+constexpr int kDeltaWindow = 2;
+// Sakoe-Chiba adjustment window as a share of the longer utterance: the same word said 25 %
+// faster or slower in one part than the other still aligns, and a path that would need more
+// is not the same word.
+constexpr double kBandShare = 0.25;
+// A keyword's distance is the mean of its this many nearest templates: one template that
+// happens to lie close to a non-keyword (k = 1) no longer decides alone, and with 4..10
+// templates per keyword two still come from the same kind of take.
+constexpr std::size_t kNearest = 2;
+// Floor of a feature's variance over an utterance: a dimension that hardly moves (a held
+// vowel) must not be blown up to unit variance from noise.
+constexpr double kMinVariance = 1e-2;
+constexpr auto kFormat = "quadrobot-speech-templates";
+constexpr int kVersion = 1;
+
+} // namespace
+
+MfccExtractor::MfccExtractor() = default;
+
+MfccExtractor::~MfccExtractor() {
+    if (m_fe)
+        fe_free(m_fe);
+}
+
+bool MfccExtractor::open(QString *error) {
+    if (m_fe)
+        return true;
+    // The filterbank of Debian's en-us model (its feat.params), so that the features are the
+    // ones the recogniser itself is built on. -remove_silence no: every frame comes out, in
+    // stream order (the segmenter has already cut the utterance). -remove_noise yes: sphinxbase's
+    // spectral noise subtraction, estimated from the audio before the word (pink noise at
+    // 10 dB otherwise fills the spectral valleys the templates rely on). Fixed dither seed:
+    // the same recording always gives the same features.
+    cmd_ln_t *cmd = cmd_ln_init(nullptr, fe_get_args(), TRUE, "-samprate", "16000", "-lowerf",
+                                "130", "-upperf", "6800", "-nfilt", "25", "-transform", "dct",
+                                "-lifter", "22", "-remove_silence", "no", "-remove_noise", "yes",
+                                "-dither", "yes", "-seed", "1", nullptr);
+    if (!cmd) {
+        *error = QStringLiteral("sphinxbase refused the MFCC front-end configuration");
+        return false;
+    }
+    m_fe = fe_init_auto_r(cmd); // takes the configuration
+    if (!m_fe) {
+        *error = QStringLiteral("sphinxbase could not create its MFCC front end");
+        return false;
+    }
+    return true;
+}
+
+Features MfccExtractor::compute(const std::int16_t *samples, std::size_t count, int firstFrame,
+                                int lastFrame) {
+    Features out;
+    if (!m_fe || count == 0)
+        return out;
+    fe_start_utt(m_fe);
+    int32 maxFrames = 0;
+    size_t probe = count;
+    fe_process_frames(m_fe, nullptr, &probe, nullptr, &maxFrames, nullptr);
+    auto **cep = static_cast<mfcc_t **>(
+        ckd_calloc_2d(static_cast<size_t>(maxFrames) + 1, kCeps, sizeof(mfcc_t)));
+    const int16 *p = samples;
+    size_t left = count;
+    int32 n = maxFrames;
+    fe_process_frames(m_fe, &p, &left, cep, &n, nullptr);
+    int32 tail = 0;
+    fe_end_utt(m_fe, cep[n], &tail);
+    n += tail;
+    firstFrame = std::max(0, firstFrame);
+    lastFrame = std::min(lastFrame, n - 1);
+    const int frames = lastFrame - firstFrame + 1;
+    if (frames <= 0) {
+        ckd_free_2d(cep);
+        return out;
+    }
+    // Cepstral mean normalisation over the utterance: removes the microphone's and the room's
+    // spectral tilt, which differ between enrolment and use.
+    std::vector<double> mean(kCeps, 0.0);
+    for (int f = firstFrame; f <= lastFrame; ++f)
+        for (int c = 0; c < kCeps; ++c)
+            mean[c] += static_cast<double>(cep[f][c]);
+    for (double &m : mean)
+        m /= frames;
+    auto at = [&](int f, int c) {
+        f = std::clamp(f, firstFrame, lastFrame);
+        return static_cast<double>(cep[f][c]) - mean[c];
+    };
+    double norm = 0;
+    for (int k = 1; k <= kDeltaWindow; ++k)
+        norm += 2.0 * k * k;
+    out.data.reserve(static_cast<std::size_t>(frames) * Features::kDims);
+    for (int f = firstFrame; f <= lastFrame; ++f) {
+        for (int c = 1; c < kCeps; ++c)
+            out.data.push_back(static_cast<float>(at(f, c)));
+        for (int c = 0; c < kCeps; ++c) {
+            double d = 0;
+            for (int k = 1; k <= kDeltaWindow; ++k)
+                d += k * (at(f + k, c) - at(f - k, c));
+            out.data.push_back(static_cast<float>(d / norm));
+        }
+    }
+    // Variance normalisation per dimension over the utterance: sphinxbase's c1 spans tens of
+    // units, the deltas of high cepstra a fraction of one; unnormalised, c1 and c2 alone
+    // would decide the Euclidean distance.
+    for (int k = 0; k < Features::kDims; ++k) {
+        double sum = 0;
+        double sq = 0;
+        for (int f = 0; f < frames; ++f) {
+            const double v = static_cast<double>(out.data[static_cast<std::size_t>(f) * Features::kDims + k]);
+            sum += v;
+            sq += v * v;
+        }
+        const double mu = sum / frames;
+        const double sd = std::sqrt(std::max(sq / frames - mu * mu, kMinVariance));
+        for (int f = 0; f < frames; ++f) {
+            float &v = out.data[static_cast<std::size_t>(f) * Features::kDims + k];
+            v = static_cast<float>((static_cast<double>(v) - (k < Features::kStatic ? 0.0 : mu)) / sd);
+        }
+    }
+    ckd_free_2d(cep);
+    return out;
+}
+
+double dtwDistance(const Features &a, const Features &b) {
+    const int n = a.frames();
+    const int m = b.frames();
+    if (n == 0 || m == 0 || n > 2 * m || m > 2 * n)
+        return kInf; // slope constraint P = 1: no path stretches more than 2:1
+    const double band = std::max(std::abs(n - m) + 1.0, kBandShare * std::max(n, m));
+    auto inBand = [&](int i, int j) {
+        return std::abs(static_cast<double>(i) - static_cast<double>(j) * n / m) <= band;
+    };
+    std::vector<double> d(static_cast<std::size_t>(n) * m, kInf);
+    auto dist = [&](int i, int j) -> double & { return d[static_cast<std::size_t>(i) * m + j]; };
+    for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < m; ++j) {
+            if (!inBand(i, j))
+                continue;
+            const float *x = a.frame(i);
+            const float *y = b.frame(j);
+            double s = 0;
+            for (int k = 0; k < Features::kDims; ++k)
+                s += static_cast<double>((x[k] - y[k]) * (x[k] - y[k]));
+            dist(i, j) = std::sqrt(s);
+        }
+    }
+    std::vector<double> g(static_cast<std::size_t>(n) * m, kInf);
+    auto cum = [&](int i, int j) {
+        return i < 0 || j < 0 ? kInf : g[static_cast<std::size_t>(i) * m + j];
+    };
+    for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < m; ++j) {
+            const double dij = dist(i, j);
+            if (dij == kInf)
+                continue;
+            double best;
+            if (i == 0 && j == 0) {
+                best = 2 * dij;
+            } else {
+                // Sakoe & Chiba's symmetric P = 1 steps, weighted so that every path from
+                // (0,0) to (n-1,m-1) has the weight n + m.
+                best = cum(i - 1, j - 1) + 2 * dij;
+                if (j >= 1)
+                    best = std::min(best, cum(i - 1, j - 2) + 2 * dist(i, j - 1) + dij);
+                if (i >= 1)
+                    best = std::min(best, cum(i - 2, j - 1) + 2 * dist(i - 1, j) + dij);
+            }
+            g[static_cast<std::size_t>(i) * m + j] = best;
+        }
+    }
+    return cum(n - 1, m - 1) / (n + m);
+}
+
+std::optional<TemplateMatcher::Match> TemplateMatcher::match(const KeywordTemplates &templates,
+                                                             const Features &f,
+                                                             int excludeGroup) {
+    std::optional<Match> best;
+    double second = kInf;
+    for (auto it = templates.byPhrase.cbegin(); it != templates.byPhrase.cend(); ++it) {
+        std::vector<double> ds;
+        for (const auto &t : it.value()) {
+            if (excludeGroup >= 0 && t.group == excludeGroup)
+                continue;
+            ds.push_back(dtwDistance(f, t.features));
+        }
+        if (ds.empty())
+            continue;
+        std::sort(ds.begin(), ds.end());
+        const std::size_t k = std::min(kNearest, ds.size());
+        double sum = 0;
+        for (std::size_t i = 0; i < k; ++i)
+            sum += ds[i];
+        const double dk = sum / static_cast<double>(k);
+        if (!best || dk < best->distance) {
+            if (best)
+                second = std::min(second, best->distance);
+            best = Match{it.key(), dk, kInf};
+        } else {
+            second = std::min(second, dk);
+        }
+    }
+    if (!best || best->distance == kInf)
+        return std::nullopt;
+    best->second = second;
+    return best;
+}
+
+std::optional<KeywordTemplates> KeywordTemplates::load(const QString &path, QString *error) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        *error = QStringLiteral("%1: cannot read the enrolment templates: %2")
+                     .arg(path, file.errorString());
+        return std::nullopt;
+    }
+    QJsonParseError pe{};
+    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &pe);
+    if (pe.error != QJsonParseError::NoError) {
+        *error = QStringLiteral("%1: offset %2: not JSON (%3)")
+                     .arg(path)
+                     .arg(pe.offset)
+                     .arg(pe.errorString());
+        return std::nullopt;
+    }
+    const QJsonObject root = doc.object();
+    if (root.value(QLatin1String("format")).toString() != QLatin1String(kFormat) ||
+        root.value(QLatin1String("version")).toInt() != kVersion ||
+        root.value(QLatin1String("featureDims")).toInt() != Features::kDims) {
+        *error = QStringLiteral("%1: not an enrolment template file of version %2 with %3 "
+                                "feature values per frame (write it with quadrobot-speech-train)")
+                     .arg(path)
+                     .arg(kVersion)
+                     .arg(Features::kDims);
+        return std::nullopt;
+    }
+    KeywordTemplates out;
+    const QJsonArray keywords = root.value(QLatin1String("keywords")).toArray();
+    for (qsizetype k = 0; k < keywords.size(); ++k) {
+        const QJsonObject kw = keywords.at(k).toObject();
+        const QString phrase = normalizeWords(kw.value(QLatin1String("phrase")).toString());
+        const QJsonArray list = kw.value(QLatin1String("templates")).toArray();
+        if (phrase.isEmpty() || list.isEmpty()) {
+            *error = QStringLiteral("%1: keywords[%2]: needs a \"phrase\" and at least one "
+                                    "template")
+                         .arg(path)
+                         .arg(k);
+            return std::nullopt;
+        }
+        auto &dest = out.byPhrase[phrase];
+        for (qsizetype t = 0; t < list.size(); ++t) {
+            const QJsonObject o = list.at(t).toObject();
+            Template tpl;
+            tpl.source = o.value(QLatin1String("source")).toString();
+            tpl.group = o.value(QLatin1String("group")).toInt(-1);
+            const QJsonArray frames = o.value(QLatin1String("frames")).toArray();
+            for (qsizetype f = 0; f < frames.size(); ++f) {
+                const QJsonArray values = frames.at(f).toArray();
+                if (values.size() != Features::kDims) {
+                    *error = QStringLiteral("%1: keywords[%2] (\"%3\") template %4 frame %5: "
+                                            "%6 values, expected %7")
+                                 .arg(path)
+                                 .arg(k)
+                                 .arg(phrase)
+                                 .arg(t)
+                                 .arg(f)
+                                 .arg(values.size())
+                                 .arg(Features::kDims);
+                    return std::nullopt;
+                }
+                for (const auto v : values)
+                    tpl.features.data.push_back(static_cast<float>(v.toDouble()));
+            }
+            if (tpl.features.frames() == 0) {
+                *error = QStringLiteral("%1: keywords[%2] (\"%3\") template %4 has no frames")
+                             .arg(path)
+                             .arg(k)
+                             .arg(phrase)
+                             .arg(t);
+                return std::nullopt;
+            }
+            dest.push_back(std::move(tpl));
+        }
+    }
+    if (out.byPhrase.isEmpty()) {
+        *error = QStringLiteral("%1: no keyword templates").arg(path);
+        return std::nullopt;
+    }
+    return out;
+}
+
+bool KeywordTemplates::save(const QString &path, QString *error) const {
+    QJsonArray keywords;
+    for (auto it = byPhrase.cbegin(); it != byPhrase.cend(); ++it) {
+        QJsonArray list;
+        for (const auto &t : it.value()) {
+            QJsonArray frames;
+            for (int f = 0; f < t.features.frames(); ++f) {
+                QJsonArray values;
+                for (int k = 0; k < Features::kDims; ++k)
+                    // Four decimals: far below the frame-to-frame variation (~0.1..1).
+                    values.append(std::round(static_cast<double>(t.features.frame(f)[k]) * 1e4) / 1e4);
+                frames.append(values);
+            }
+            list.append(QJsonObject{{QStringLiteral("source"), t.source},
+                                    {QStringLiteral("group"), t.group},
+                                    {QStringLiteral("frames"), frames}});
+        }
+        keywords.append(
+            QJsonObject{{QStringLiteral("phrase"), it.key()}, {QStringLiteral("templates"), list}});
+    }
+    const QJsonObject root{{QStringLiteral("format"), QString::fromLatin1(kFormat)},
+                           {QStringLiteral("version"), kVersion},
+                           {QStringLiteral("featureDims"), Features::kDims},
+                           {QStringLiteral("keywords"), keywords}};
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) ||
+        file.write(QJsonDocument(root).toJson(QJsonDocument::Compact)) < 0 || !file.commit()) {
+        *error = QStringLiteral("%1: cannot write the enrolment templates: %2")
+                     .arg(path, file.errorString());
+        return false;
+    }
+    return true;
+}
+
+} // namespace quadrobot::speech

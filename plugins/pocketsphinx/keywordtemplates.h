@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "keywordtable.h"
+
+#include <QList>
+#include <QMap>
+#include <QString>
+#include <QStringList>
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+struct fe_s;
+
+namespace quadrobot::speech {
+
+/// The feature frames of one utterance: per 10 ms frame, MFCC c1..c12 after cepstral mean
+/// normalisation over the utterance, then the deltas of c0..c12 (kFeatureDims values).
+struct Features {
+    static constexpr int kStatic = 12; ///< c1..c12 (c0, the loudness, only as a delta)
+    static constexpr int kDims = kStatic + 13;
+    std::vector<float> data; ///< frames * kDims values, frame after frame
+    int frames() const { return static_cast<int>(data.size() / kDims); }
+    const float *frame(int i) const { return data.data() + static_cast<std::size_t>(i) * kDims; }
+};
+
+/// MFCC front end of sphinxbase (the same filterbank as Debian's en-us acoustic model:
+/// 25 filters 130..6800 Hz, DCT-II, lifter 22, spectral noise subtraction), one utterance at a
+/// time. Not thread-safe.
+class MfccExtractor {
+public:
+    MfccExtractor();
+    ~MfccExtractor();
+    MfccExtractor(const MfccExtractor &) = delete;
+    MfccExtractor &operator=(const MfccExtractor &) = delete;
+
+    bool open(QString *error);
+    /// Features of the frames [firstFrame, lastFrame] of \a samples (16 kHz; frame i starts at
+    /// sample 160 i). The audio before firstFrame primes the noise estimate.
+    Features compute(const std::int16_t *samples, std::size_t count, int firstFrame,
+                     int lastFrame);
+
+private:
+    fe_s *m_fe = nullptr;
+};
+
+/// Dynamic time warping distance between two utterances (Sakoe & Chiba 1978: symmetric step
+/// pattern with slope constraint P = 1, so neither utterance may be stretched more than 2:1
+/// locally; adjustment window |i - j·n/m| ≤ band), normalised by the path weight n + m: the
+/// mean Euclidean feature distance along the best alignment. Infinity when the lengths differ
+/// more than 2:1 or the band leaves no path.
+double dtwDistance(const Features &a, const Features &b);
+
+/// This user's enrolment: for each keyword, the feature frames of the utterances the user
+/// recorded (the speech-model tool writes them, the PocketSphinx plugin matches against them).
+/// Stored as JSON: {"format": "quadrobot-speech-templates", "version": 1, "featureDims": 25,
+/// "keywords": [{"phrase": "next", "templates": [{"source": "next-01.wav", "frames": [[...],
+/// ...]}, ...]}, ...]}.
+struct KeywordTemplates {
+    struct Template {
+        QString source; ///< the recording it came from (shown in the tool's tables)
+        Features features;
+        int group = -1; ///< recordings of the same take (e.g. a clean and a noisy copy)
+    };
+    QMap<QString, std::vector<Template>> byPhrase;
+
+    /// Reads a template file; nothing and *error naming the file (and the JSON offset or the
+    /// entry) when it is missing, unreadable or not a template file of this version.
+    static std::optional<KeywordTemplates> load(const QString &path, QString *error);
+    /// Writes atomically (QSaveFile): a crash leaves the previous file.
+    bool save(const QString &path, QString *error) const;
+};
+
+/// Scores an utterance against every keyword's templates.
+class TemplateMatcher {
+public:
+    struct Match {
+        QString phrase;         ///< the nearest keyword
+        double distance = 0;    ///< its distance (mean of its kNearest nearest templates)
+        double second = 0;      ///< the next keyword's distance (infinity with one keyword)
+    };
+    /// \a excludeGroup: templates of this group are skipped (leave-one-out scoring of an
+    /// enrolment take against the others).
+    static std::optional<Match> match(const KeywordTemplates &templates, const Features &f,
+                                      int excludeGroup = -1);
+};
+
+} // namespace quadrobot::speech

@@ -1,0 +1,323 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "enrolment.h"
+
+#include "audiofile.h"
+#include "benchcorpus.h"
+#include "pocketsphinxparams.h"
+#include "spottereval.h"
+
+#include <QDir>
+#include <QFile>
+#include <QTextStream>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace quadrobot::speech {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// With no non-keyword utterance heard as a keyword, the maximum is the farthest
+// leave-one-out hit plus this share: the user's keyword said in other noise lies a little
+// farther from the templates than the takes do from each other.
+constexpr double kNoEvidenceSlack = 0.25;
+// A candidate belongs to a recording when it starts inside it (the recordings are separated
+// by more silence than this in the assembled streams).
+constexpr std::int64_t kMatchSlackSamples = kSampleRate / 2;
+
+struct Scored {
+    QString phrase;
+    double distance = kInf;
+    double second = kInf;
+};
+
+} // namespace
+
+std::optional<Enrolment> enrol(const KeywordSpotter::Config &base, const corpus::Stream &keywords,
+                               const std::vector<int> &groups, const corpus::Stream &background,
+                               QString *error) {
+    KeywordSpotter::Config collect = base;
+    collect.method = KeywordSpotter::Method::Enrolled;
+    collect.collectOnly = true;
+    collect.templates.reset();
+    Enrolment e;
+    e.templates = std::make_shared<KeywordTemplates>();
+    // 1. Cut every recording as the live stream would be cut: one utterance per recording.
+    {
+        KeywordSpotter s;
+        if (!s.open(collect, error))
+            return std::nullopt;
+        runSpotter(s, keywords.samples);
+        auto cut = s.takeCollected();
+        for (std::size_t i = 0; i < keywords.marks.size(); ++i) {
+            const auto &m = keywords.marks[i];
+            if (m.phrase.isEmpty())
+                continue;
+            ++e.perKeyword[m.phrase].samples;
+            // The longest candidate inside the recording: a click before the word is not it.
+            const KeywordSpotter::Collected *best = nullptr;
+            for (const auto &c : cut) {
+                if (c.onsetSample >= m.begin - kMatchSlackSamples &&
+                    c.onsetSample <= m.end + kMatchSlackSamples &&
+                    (!best || c.features.frames() > best->features.frames()))
+                    best = &c;
+            }
+            if (!best) {
+                e.warnings << QStringLiteral("recording %1 of \"%2\": no single utterance found "
+                                             "(too long, too quiet, or no pause before it)")
+                                  .arg(i + 1)
+                                  .arg(m.phrase);
+                continue;
+            }
+            ++e.perKeyword[m.phrase].cut;
+            e.templates->byPhrase[m.phrase].push_back(
+                {QStringLiteral("recording %1").arg(i + 1), best->features,
+                 i < groups.size() ? groups[i] : static_cast<int>(i)});
+        }
+    }
+    for (const Keyword &k : base.keywords.keywords()) {
+        if (e.templates->byPhrase.value(k.phrase).size() < 2) {
+            *error = QStringLiteral("keyword \"%1\": at least 2 usable recordings are needed "
+                                    "(have %2)")
+                         .arg(k.phrase)
+                         .arg(e.templates->byPhrase.value(k.phrase).size());
+            return std::nullopt;
+        }
+    }
+    // 2. Leave one take out: how far each recording is from the other takes.
+    QMap<QString, std::vector<double>> hitDistances;
+    for (auto it = e.templates->byPhrase.cbegin(); it != e.templates->byPhrase.cend(); ++it) {
+        for (const auto &t : it.value()) {
+            const auto m = TemplateMatcher::match(*e.templates, t.features, t.group);
+            if (m && m->phrase == it.key() && m->second - m->distance >= base.minMargin) {
+                hitDistances[it.key()].push_back(m->distance);
+                ++e.perKeyword[it.key()].heard;
+            }
+        }
+    }
+    // 3. The user's other speech against all templates.
+    QMap<QString, double> nearestFalse;
+    {
+        KeywordSpotter s;
+        if (!s.open(collect, error))
+            return std::nullopt;
+        runSpotter(s, background.samples);
+        for (const auto &c : s.takeCollected()) {
+            ++e.backgroundUtterances;
+            const auto m = TemplateMatcher::match(*e.templates, c.features);
+            if (!m || m->second - m->distance < base.minMargin)
+                continue;
+            if (!nearestFalse.contains(m->phrase) || m->distance < nearestFalse[m->phrase])
+                nearestFalse[m->phrase] = m->distance;
+        }
+    }
+    // 4. Per keyword, the most hits with zero false commands, with the widest safety gap: the
+    // maximum sits halfway between the farthest hit under the nearest non-keyword and that
+    // non-keyword.
+    for (const Keyword &k : base.keywords.keywords()) {
+        auto &pk = e.perKeyword[k.phrase];
+        const double falseAt = nearestFalse.value(k.phrase, kInf);
+        pk.nearestFalse = falseAt;
+        double farthest = -1;
+        for (double d : hitDistances.value(k.phrase)) {
+            if (d < falseAt)
+                farthest = std::max(farthest, d);
+        }
+        pk.farthestHit = farthest;
+        double chosen;
+        if (farthest < 0) {
+            chosen = std::isfinite(falseAt) ? falseAt * 0.9 : plugins::kDefaultMaxDistance;
+            e.warnings << QStringLiteral("\"%1\": no recording is nearer to its other takes "
+                                         "than the user's other speech; record more takes or "
+                                         "choose a longer keyword")
+                              .arg(k.phrase);
+        } else if (std::isfinite(falseAt)) {
+            chosen = (farthest + falseAt) / 2;
+        } else {
+            chosen = farthest * (1 + kNoEvidenceSlack);
+        }
+        e.maxDistance[k.phrase] = chosen;
+        for (double d : hitDistances.value(k.phrase))
+            pk.hits += d <= chosen ? 1 : 0;
+    }
+    return e;
+}
+
+KeywordSpotter::Config enrolledConfig(const KeywordSpotter::Config &base, const Enrolment &e) {
+    KeywordSpotter::Config c = base;
+    c.method = KeywordSpotter::Method::Enrolled;
+    c.collectOnly = false;
+    c.templates = e.templates;
+    c.maxDistance = e.maxDistance;
+    return c;
+}
+
+namespace corpus {
+
+namespace {
+
+struct Take {
+    double rate;   ///< share of the voice's own words per minute
+    int pitch;     ///< espeak-ng -p
+};
+// Enrolment takes: a little slower and faster than the voice's habit, lower and higher.
+const QList<Take> kEnrolTakes = {{0.85, 40}, {0.85, 60}, {1.15, 40}, {1.15, 60}};
+// Test takes: the voice's habit (between the enrolment takes), and two outside the enrolment
+// range on both axes, so that the test also asks for extrapolation.
+const QList<Take> kTestTakes = {{1.0, 50}, {0.75, 65}, {1.3, 35}};
+// Enrolment noise: white at 20 dB (a noise colour and level the test never uses).
+constexpr double kEnrolSnrDb = 20.0;
+const QString kEnrolNoise = QStringLiteral("whitenoise");
+// Test noise: pink at 15 dB (a fan) and 10 dB (a television), the benchmark noise.
+const QList<double> kTestSnrDb = {15.0, 10.0};
+const QString kTestNoise = QStringLiteral("pinknoise");
+// Silence before each keyword: more than isolation (250 ms) and the 1 s match window.
+constexpr int kKeywordGapMs = 1500;
+constexpr int kSentenceGapMs = 700;
+
+Voice withTake(const Voice &v, const Take &t) {
+    return {v.name, static_cast<int>(std::lround(v.wpm * t.rate)), t.pitch};
+}
+
+std::vector<std::int16_t> silence(int ms) {
+    return std::vector<std::int16_t>(static_cast<std::size_t>(ms) * kSampleRate / 1000, 0);
+}
+
+/// Appends \a clip clean, then a copy with noise running through the pause before it.
+bool appendWithNoise(Stream &s, const std::vector<std::int16_t> &clip, const QString &phrase,
+                     int gapMs, const QString &colour, const QList<double> &snrs, bool clean,
+                     QString *error) {
+    if (clean)
+        s.append(clip, phrase, gapMs);
+    auto padded = silence(gapMs);
+    padded.insert(padded.end(), clip.begin(), clip.end());
+    for (double snr : snrs) {
+        auto noisy = addNoise(padded, snr, error, colour);
+        if (!noisy)
+            return false;
+        s.append(*noisy, phrase, 0, speechEnd(padded));
+    }
+    return true;
+}
+
+bool build(const QStringList &phrases, const Voice &voice, const QString &sharedDataDir,
+           EnrolmentMaterial &out, QString *error) {
+    for (qsizetype p = 0; p < phrases.size(); ++p) {
+        for (qsizetype t = 0; t < kEnrolTakes.size(); ++t) {
+            auto clip = synthesize(phrases[p], withTake(voice, kEnrolTakes[t]), error);
+            if (!clip ||
+                !appendWithNoise(out.enrolKeywords, *clip, phrases[p], kKeywordGapMs, kEnrolNoise,
+                                 {kEnrolSnrDb}, true, error))
+                return false;
+            const int group = static_cast<int>(p * 100 + t);
+            out.enrolGroups.insert(out.enrolGroups.end(), 2, group);
+        }
+        for (const Take &t : kTestTakes) {
+            auto clip = synthesize(phrases[p], withTake(voice, t), error);
+            if (!clip || !appendWithNoise(out.testKeywords, *clip, phrases[p], kKeywordGapMs,
+                                          kTestNoise, kTestSnrDb, true, error))
+                return false;
+        }
+    }
+    out.enrolKeywords.append(silence(1000), {}, 0);
+    out.testKeywords.append(silence(1000), {}, 0);
+    // The user's other speech at enrolment: the tuning conversation and short replies, in
+    // two enrolment takes (one clean, one in the enrolment noise).
+    const QStringList enrolText = conversationSentences() + enrolmentReplies();
+    for (const QString &s : enrolText) {
+        auto a = synthesize(s, withTake(voice, kEnrolTakes[0]), error);
+        auto b = synthesize(s, withTake(voice, kEnrolTakes[3]), error);
+        if (!a || !b)
+            return false;
+        out.enrolBackground.append(*a, {}, kSentenceGapMs);
+        if (!appendWithNoise(out.enrolBackground, *b, {}, kSentenceGapMs, kEnrolNoise,
+                             {kEnrolSnrDb}, false, error))
+            return false;
+    }
+    // The test conversation: other sentences (near misses, keywords inside sentences) and other
+    // short replies, at the voice's habit, clean and in pink noise at 15 dB.
+    const QStringList testText = heldOutSentences() + testReplies();
+    for (const QString &s : testText) {
+        auto a = synthesize(s, voice, error);
+        if (!a || !appendWithNoise(out.testBackground, *a, {}, kSentenceGapMs, kTestNoise,
+                                   {kTestSnrDb[0]}, true, error))
+            return false;
+    }
+    for (const QString &path : realNonKeywordRecordings(sharedDataDir)) {
+        auto clip = readAudioFile(path, error);
+        if (!clip)
+            return false;
+        out.testBackground.append(*clip, {}, kSentenceGapMs);
+    }
+    return true;
+}
+
+} // namespace
+
+QStringList enrolmentReplies() {
+    return {QStringLiteral("Thank you."), QStringLiteral("Maybe later."),
+            QStringLiteral("Not now."),   QStringLiteral("Water, please."),
+            QStringLiteral("Good night."), QStringLiteral("Wait."),
+            QStringLiteral("Sure."),      QStringLiteral("Fine."),
+            QStringLiteral("Nick."),      QStringLiteral("Oh no."),
+            QStringLiteral("Hey."),       QStringLiteral("Please.")};
+}
+
+QStringList testReplies() {
+    return {QStringLiteral("Yes."),          QStringLiteral("No."),
+            QStringLiteral("No, not yet."),  QStringLiteral("That looks okay."),
+            QStringLiteral("Oh, I see."),    QStringLiteral("Yes, next week.")};
+}
+
+std::optional<EnrolmentMaterial> enrolmentMaterial(const QStringList &phrases, const Voice &voice,
+                                                   const QString &sharedDataDir,
+                                                   const QString &cacheDir, QString *error) {
+    EnrolmentMaterial m;
+    const QString base =
+        cacheDir.isEmpty()
+            ? QString()
+            : QDir(cacheDir).filePath(QStringLiteral("enrol1-%1-%2-%3")
+                                          .arg(voice.name)
+                                          .arg(voice.wpm)
+                                          .arg(QStringList(phrases).join(QLatin1Char('+'))));
+    if (!base.isEmpty()) {
+        QString ignored;
+        auto ek = loadStream(base + QStringLiteral("-enrolkw"), &ignored);
+        auto eb = loadStream(base + QStringLiteral("-enrolbg"), &ignored);
+        auto tk = loadStream(base + QStringLiteral("-testkw"), &ignored);
+        auto tb = loadStream(base + QStringLiteral("-testbg"), &ignored);
+        QFile g(base + QStringLiteral("-groups.txt"));
+        if (ek && eb && tk && tb && g.open(QIODevice::ReadOnly)) {
+            m.enrolKeywords = std::move(*ek);
+            m.enrolBackground = std::move(*eb);
+            m.testKeywords = std::move(*tk);
+            m.testBackground = std::move(*tb);
+            for (const QByteArray &line : g.readAll().split('\n'))
+                if (!line.trimmed().isEmpty())
+                    m.enrolGroups.push_back(line.trimmed().toInt());
+            return m;
+        }
+    }
+    if (!build(phrases, voice, sharedDataDir, m, error))
+        return std::nullopt;
+    if (!base.isEmpty()) {
+        QDir().mkpath(cacheDir);
+        if (!saveStream(m.enrolKeywords, base + QStringLiteral("-enrolkw"), error) ||
+            !saveStream(m.enrolBackground, base + QStringLiteral("-enrolbg"), error) ||
+            !saveStream(m.testKeywords, base + QStringLiteral("-testkw"), error) ||
+            !saveStream(m.testBackground, base + QStringLiteral("-testbg"), error))
+            return std::nullopt;
+        QFile g(base + QStringLiteral("-groups.txt"));
+        if (g.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
+            QTextStream ts(&g);
+            for (int v : m.enrolGroups)
+                ts << v << '\n';
+        }
+    }
+    return m;
+}
+
+} // namespace corpus
+} // namespace quadrobot::speech

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "keywordspotter.h"
+#include "speechcorpus.h"
+
+#include <QMap>
+#include <QStringList>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace quadrobot::speech {
+
+/// Enrolment of one user (method enrolled): the templates cut from the user's keyword
+/// recordings and, per keyword, the maximum DTW distance that keeps the most recordings heard
+/// with no command from the user's non-keyword speech.
+struct Enrolment {
+    std::shared_ptr<KeywordTemplates> templates;
+    QMap<QString, double> maxDistance;
+    struct PerKeyword {
+        int samples = 0;        ///< recordings of the keyword
+        int cut = 0;            ///< of them, cut as one utterance (templates)
+        int heard = 0;          ///< leave-one-out: nearest keyword is this one, margin kept
+        int hits = 0;           ///< ... and under the chosen maximum
+        double nearestFalse = 0; ///< smallest distance of a non-keyword utterance heard as it
+        double farthestHit = 0;  ///< largest leave-one-out distance under nearestFalse
+    };
+    QMap<QString, PerKeyword> perKeyword;
+    int backgroundUtterances = 0; ///< candidate utterances in the non-keyword speech
+    QStringList warnings;
+};
+
+/// \a keywords: one recording per mark (Stream::append), \a groups[i]: the take of mark i
+/// (copies of one take, e.g. clean and noisy, share a group and are never scored against each
+/// other). \a base: the handler's settings (keywords, segmentation, margin). The recordings are
+/// cut by the same segmenter as the live stream (KeywordSpotter collectOnly); each is scored
+/// leave-one-take-out against the others; every utterance of \a background is scored
+/// against all templates.
+std::optional<Enrolment> enrol(const KeywordSpotter::Config &base, const corpus::Stream &keywords,
+                               const std::vector<int> &groups, const corpus::Stream &background,
+                               QString *error);
+
+/// \a base with method enrolled and \a e's templates and maximum distances.
+KeywordSpotter::Config enrolledConfig(const KeywordSpotter::Config &base, const Enrolment &e);
+
+namespace corpus {
+
+/// The honest per-voice enrolment protocol (docs/speech.md, session 4): the voice enrols with
+/// takes (speed, pitch, noise) that the test never uses, and with non-keyword sentences the
+/// test never uses; the test has the voice's keywords at other speeds and pitches, clean and
+/// in pink noise at 15 and 10 dB, and other sentences, short replies and the real recordings.
+/// espeak-ng is deterministic, so no test waveform is ever an enrolment waveform.
+struct EnrolmentMaterial {
+    Stream enrolKeywords;
+    std::vector<int> enrolGroups; ///< take of each enrolKeywords mark
+    Stream enrolBackground;
+    Stream testKeywords;
+    Stream testBackground;
+};
+std::optional<EnrolmentMaterial> enrolmentMaterial(const QStringList &phrases, const Voice &voice,
+                                                   const QString &sharedDataDir,
+                                                   const QString &cacheDir, QString *error);
+/// Short isolated non-keyword replies said during enrolment ("Not now.", "Nick.").
+QStringList enrolmentReplies();
+/// Short isolated non-keyword replies of the test ("Yes.", "No, not yet.", "That looks okay.").
+QStringList testReplies();
+
+} // namespace corpus
+} // namespace quadrobot::speech
