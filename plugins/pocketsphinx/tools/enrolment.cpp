@@ -56,12 +56,14 @@ std::optional<Enrolment> enrol(const KeywordSpotter::Config &base, const corpus:
             if (m.phrase.isEmpty())
                 continue;
             ++e.perKeyword[m.phrase].samples;
-            // The longest candidate inside the recording: a click before the word is not it.
+            // The candidate that ends where the recording's speech ends: a burst of noise
+            // before the word (the noise starting, a click) is not the word.
             const KeywordSpotter::Collected *best = nullptr;
             for (const auto &c : cut) {
-                if (c.onsetSample >= m.begin - kMatchSlackSamples &&
-                    c.onsetSample <= m.end + kMatchSlackSamples &&
-                    (!best || c.features.frames() > best->features.frames()))
+                if (c.onsetSample < m.begin - kMatchSlackSamples || c.onsetSample > m.end ||
+                    std::abs(c.endSample - m.end) > kMatchSlackSamples)
+                    continue;
+                if (!best || std::abs(c.endSample - m.end) < std::abs(best->endSample - m.end))
                     best = &c;
             }
             if (!best) {
@@ -167,12 +169,18 @@ const QList<Take> kEnrolTakes = {{0.85, 40}, {0.85, 60}, {1.15, 40}, {1.15, 60}}
 // Test takes: the voice's habit (between the enrolment takes), and two outside the enrolment
 // range on both axes, so that the test also asks for extrapolation.
 const QList<Take> kTestTakes = {{1.0, 50}, {0.75, 65}, {1.3, 35}};
-// Enrolment noise: white at 20 dB (a noise colour and level the test never uses).
-constexpr double kEnrolSnrDb = 20.0;
+// Enrolment noise: white at 20 and 12 dB (a colour and levels the test never uses): the user
+// records some takes with a fan or the television on, as the keywords will be heard.
+const QList<double> kEnrolSnrDb = {20.0, 12.0};
 const QString kEnrolNoise = QStringLiteral("whitenoise");
 // Test noise: pink at 15 dB (a fan) and 10 dB (a television), the benchmark noise.
 const QList<double> kTestSnrDb = {15.0, 10.0};
 const QString kTestNoise = QStringLiteral("pinknoise");
+// "Clean" is a quiet room heard through a microphone: its own noise 45 dB below the speech. A
+// microphone never delivers digital silence; with it, the segmenter's noise floor (the
+// quietest frame of the last second) would be the quietest frame of the word itself, and the
+// weak "-kst" of "next" would count as a pause (measured: "next" cut into "ne" + "kst").
+constexpr double kQuietSnrDb = 45.0;
 // Silence before each keyword: more than isolation (250 ms) and the 1 s match window.
 constexpr int kKeywordGapMs = 1500;
 constexpr int kSentenceGapMs = 700;
@@ -185,12 +193,13 @@ std::vector<std::int16_t> silence(int ms) {
     return std::vector<std::int16_t>(static_cast<std::size_t>(ms) * kSampleRate / 1000, 0);
 }
 
-/// Appends \a clip clean, then a copy with noise running through the pause before it.
+/// Appends \a clip in a quiet room (\a clean: noise of \a colour at kQuietSnrDb), then a copy
+/// per level of \a snrs; the noise runs through the pause before the word.
 bool appendWithNoise(Stream &s, const std::vector<std::int16_t> &clip, const QString &phrase,
-                     int gapMs, const QString &colour, const QList<double> &snrs, bool clean,
+                     int gapMs, const QString &colour, QList<double> snrs, bool clean,
                      QString *error) {
     if (clean)
-        s.append(clip, phrase, gapMs);
+        snrs.prepend(kQuietSnrDb);
     auto padded = silence(gapMs);
     padded.insert(padded.end(), clip.begin(), clip.end());
     for (double snr : snrs) {
@@ -209,10 +218,10 @@ bool build(const QStringList &phrases, const Voice &voice, const QString &shared
             auto clip = synthesize(phrases[p], withTake(voice, kEnrolTakes[t]), error);
             if (!clip ||
                 !appendWithNoise(out.enrolKeywords, *clip, phrases[p], kKeywordGapMs, kEnrolNoise,
-                                 {kEnrolSnrDb}, true, error))
+                                 kEnrolSnrDb, true, error))
                 return false;
             const int group = static_cast<int>(p * 100 + t);
-            out.enrolGroups.insert(out.enrolGroups.end(), 2, group);
+            out.enrolGroups.insert(out.enrolGroups.end(), 1 + kEnrolSnrDb.size(), group);
         }
         for (const Take &t : kTestTakes) {
             auto clip = synthesize(phrases[p], withTake(voice, t), error);
@@ -231,9 +240,10 @@ bool build(const QStringList &phrases, const Voice &voice, const QString &shared
         auto b = synthesize(s, withTake(voice, kEnrolTakes[3]), error);
         if (!a || !b)
             return false;
-        out.enrolBackground.append(*a, {}, kSentenceGapMs);
-        if (!appendWithNoise(out.enrolBackground, *b, {}, kSentenceGapMs, kEnrolNoise,
-                             {kEnrolSnrDb}, false, error))
+        if (!appendWithNoise(out.enrolBackground, *a, {}, kSentenceGapMs, kEnrolNoise, {}, true,
+                             error) ||
+            !appendWithNoise(out.enrolBackground, *b, {}, kSentenceGapMs, kEnrolNoise,
+                             {kEnrolSnrDb.first()}, false, error))
             return false;
     }
     // The test conversation: other sentences (near misses, keywords inside sentences) and other
@@ -278,7 +288,7 @@ std::optional<EnrolmentMaterial> enrolmentMaterial(const QStringList &phrases, c
     const QString base =
         cacheDir.isEmpty()
             ? QString()
-            : QDir(cacheDir).filePath(QStringLiteral("enrol1-%1-%2-%3")
+            : QDir(cacheDir).filePath(QStringLiteral("enrol3-%1-%2-%3")
                                           .arg(voice.name)
                                           .arg(voice.wpm)
                                           .arg(QStringList(phrases).join(QLatin1Char('+'))));

@@ -200,7 +200,7 @@ std::optional<std::vector<Row>> enrolledBench(const KeywordSpotter::Config &base
                                               const KeywordSpotter::Config &verify,
                                               const QStringList &phrases, const QString &dataDir,
                                               const QString &cacheDir, bool withVerify,
-                                              QString *error) {
+                                              bool scores, QString *error) {
     std::vector<Row> enrolledRows;
     std::vector<Row> verifyRows;
     for (const auto &v : corpus::heldOutVoices()) {
@@ -212,6 +212,43 @@ std::optional<std::vector<Row>> enrolledBench(const KeywordSpotter::Config &base
             return std::nullopt;
         for (const QString &w : e->warnings)
             std::fprintf(stderr, "%s: %s\n", qPrintable(v.name), qPrintable(w));
+        for (auto it = e->perKeyword.cbegin(); it != e->perKeyword.cend(); ++it)
+            std::fprintf(stderr,
+                         "%s enrolment \"%s\": %d takes, %d cut, %d heard leave-one-out, "
+                         "farthest %.3f, nearest non-keyword %.3f (of %d utterances), max %.3f\n",
+                         qPrintable(v.name), qPrintable(it.key()), it->samples, it->cut, it->heard,
+                         it->farthestHit, it->nearestFalse, e->backgroundUtterances,
+                         e->maxDistance.value(it.key()));
+        if (scores) {
+            // Every utterance with its nearest keyword, whatever the maximum: where the
+            // misses and the near misses lie.
+            auto all = enrolledConfig(base, *e);
+            all.maxDistance.clear();
+            all.defaultMaxDistance = 1e9;
+            all.minMargin = -1e9;
+            for (const auto *st : {&m->testKeywords, &m->testBackground}) {
+                KeywordSpotter s;
+                if (!s.open(all, error))
+                    return std::nullopt;
+                const auto run = runSpotter(s, st->samples);
+                for (const auto &f : run.fired) {
+                    QString mark = QStringLiteral("-");
+                    int index = 0;
+                    QMap<QString, int> seen;
+                    for (const auto &mk : st->marks) {
+                        const int i = seen[mk.phrase]++;
+                        if (f.reportedSample >= mk.begin && f.reportedSample <= mk.end + kSampleRate) {
+                            mark = mk.phrase.isEmpty() ? QStringLiteral("(none)") : mk.phrase;
+                            index = i;
+                        }
+                    }
+                    std::printf("score %s %s %-6s #%d heard-as %-5s %6.3f second %6.3f max %6.3f\n",
+                                qPrintable(v.name), st == &m->testKeywords ? "kw" : "bg",
+                                qPrintable(mark), index, qPrintable(f.phrase), f.distance,
+                                f.secondDistance, e->maxDistance.value(f.phrase));
+                }
+            }
+        }
         auto r = measureStreams(enrolledConfig(base, *e), m->testKeywords, m->testBackground,
                                 QStringLiteral("enrolled %1 (max %2)")
                                     .arg(v.name, plugins::maxDistanceText(e->maxDistance)),
@@ -398,7 +435,8 @@ int main(int argc, char *argv[]) {
                     "material) | latency median ms | latency p95 ms | CPU of one core |\n");
         std::printf("|---|---|---|---|---|---|---|\n");
         auto rows = enrolledBench(p->spotter, verifyConfig, phrases, parser.value(dataOpt),
-                                  parser.value(cacheOpt), !parser.isSet(noVerifyOpt), &error);
+                                  parser.value(cacheOpt), !parser.isSet(noVerifyOpt),
+                                  parser.isSet(scoresOpt), &error);
         if (!rows) {
             std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
             return 1;

@@ -31,11 +31,13 @@ SpotterRun runSpotter(KeywordSpotter &spotter, const std::vector<std::int16_t> &
                 .count();
         for (const auto &d : found)
             run.fired.push_back(
-                {d.keyword->phrase, d.reportedSample, d.keywordEndSample, ms, d.confidence});
+                {d.keyword->phrase, d.reportedSample, d.keywordEndSample, ms, d.confidence,
+                                  d.distance, d.secondDistance});
     }
     for (const auto &d : spotter.finish())
         run.fired.push_back(
-            {d.keyword->phrase, d.reportedSample, d.keywordEndSample, 0.0, d.confidence});
+            {d.keyword->phrase, d.reportedSample, d.keywordEndSample, 0.0, d.confidence,
+                                  d.distance, d.secondDistance});
     run.cpuSeconds = threadCpuSeconds() - cpu0;
     run.audioSeconds = static_cast<double>(stream.size()) / kSampleRate;
     return run;

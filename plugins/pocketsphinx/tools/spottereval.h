@@ -20,6 +20,8 @@ struct SpotterRun {
         std::int64_t keywordEndSample = 0; ///< the spotter's keyword end (keyword_end_ms)
         double computeMs = 0;              ///< decoder time spent on the block that fired it
         double confidence = 0;             ///< verify: the utterance's confidence
+        double distance = 0;               ///< enrolled: DTW distance to the keyword
+        double secondDistance = 0;         ///< enrolled: to the next-nearest keyword
     };
     std::vector<Fired> fired;
     double audioSeconds = 0;
