@@ -35,10 +35,62 @@ constexpr std::size_t kNearest = 2;
 // Floor of a feature's variance over an utterance: a dimension that hardly moves (a held
 // vowel) must not be blown up to unit variance from noise.
 constexpr double kMinVariance = 1e-2;
+constexpr std::size_t kShift = 160; // samples per 10 ms frame
+// The weak end of "next" ("-kst") lies 20..25 dB under its vowel in a quiet room (measured on
+// espeak-ng voices); 30 dB keeps it.
+constexpr double kTrimBelowPeakDb = 30.0;
+// A frame less than this above the noise before the word is mostly noise.
+constexpr double kTrimAboveNoiseDb = 6.0;
+constexpr int kMinTrimmedFrames = 12;
 constexpr auto kFormat = "quadrobot-speech-templates";
 constexpr int kVersion = 1;
 
 } // namespace
+
+namespace {
+double frameDb(const std::int16_t *samples, std::size_t count, int frame) {
+    const std::size_t from = static_cast<std::size_t>(frame) * kShift;
+    double e = 0;
+    std::size_t n = 0;
+    for (std::size_t i = from; i < std::min(count, from + kShift); ++i, ++n)
+        e += static_cast<double>(samples[i]) * samples[i];
+    return n ? 10.0 * std::log10(std::max(e / static_cast<double>(n), 1.0) / (32768.0 * 32768.0))
+             : -100.0;
+}
+} // namespace
+
+void MfccExtractor::trimToWord(const std::int16_t *samples, std::size_t count, int *first,
+                               int *last) {
+    // The segmenter's edges move with the noise (its floor is the quietest frame of the last
+    // second): in pink noise at 10 dB a word's segment is up to 20 frames longer than the same
+    // word's in a quiet room (measured). The word is cut again here, the same way at every
+    // noise level: frames within kTrimBelowPeakDb of its loudest frame and kTrimAboveNoiseDb
+    // above the noise heard before it.
+    std::vector<double> pre;
+    for (int f = 0; f < *first; ++f)
+        pre.push_back(frameDb(samples, count, f));
+    double noise = -100.0;
+    if (!pre.empty()) {
+        std::nth_element(pre.begin(), pre.begin() + static_cast<std::ptrdiff_t>(pre.size() / 2),
+                         pre.end());
+        noise = pre[pre.size() / 2];
+    }
+    double peak = -100.0;
+    for (int f = *first; f <= *last; ++f)
+        peak = std::max(peak, frameDb(samples, count, f));
+    const double threshold = std::max(peak - kTrimBelowPeakDb, noise + kTrimAboveNoiseDb);
+    int a = *first;
+    int b = *last;
+    while (a < b && frameDb(samples, count, a) < threshold)
+        ++a;
+    while (b > a && frameDb(samples, count, b) < threshold)
+        --b;
+    // Never shorter than a syllable: a word buried in noise keeps the segmenter's cut.
+    if (b - a + 1 >= kMinTrimmedFrames) {
+        *first = a;
+        *last = b;
+    }
+}
 
 MfccExtractor::MfccExtractor() = default;
 
@@ -92,6 +144,7 @@ Features MfccExtractor::compute(const std::int16_t *samples, std::size_t count, 
     n += tail;
     firstFrame = std::max(0, firstFrame);
     lastFrame = std::min(lastFrame, n - 1);
+    trimToWord(samples, count, &firstFrame, &lastFrame);
     const int frames = lastFrame - firstFrame + 1;
     if (frames <= 0) {
         ckd_free_2d(cep);

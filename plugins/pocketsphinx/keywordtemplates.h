@@ -43,6 +43,8 @@ public:
                      int lastFrame);
 
 private:
+    static void trimToWord(const std::int16_t *samples, std::size_t count, int *first,
+                           int *last);
     fe_s *m_fe = nullptr;
 };
 
