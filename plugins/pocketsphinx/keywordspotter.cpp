@@ -359,14 +359,6 @@ void KeywordSpotter::matchSegment(std::int64_t from, std::int64_t to, std::int64
         return;
     }
     const auto m = TemplateMatcher::match(*m_templates, f);
-    if (qEnvironmentVariableIsSet("DTWDEBUG")) {
-        QStringList lens;
-        for (const auto &t : m_templates->byPhrase.value(QStringLiteral("next")))
-            lens << QString::number(t.features.frames());
-        fprintf(stderr, "seg %.2f s frames %d -> %s %.3f (next templates %s)\n", onset / 100.0,
-                f.frames(), m ? qPrintable(m->phrase) : "none", m ? m->distance : -1.0,
-                qPrintable(lens.join(QLatin1Char(','))));
-    }
     if (!m)
         return;
     const Keyword *k = m_config.keywords.find(m->phrase);

@@ -23,9 +23,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // leave-one-out hit plus this share: the user's keyword said in other noise lies a little
 // farther from the templates than the takes do from each other.
 constexpr double kNoEvidenceSlack = 0.25;
-// A candidate belongs to a recording when it starts inside it (the recordings are separated
-// by more silence than this in the assembled streams).
-constexpr std::int64_t kMatchSlackSamples = kSampleRate / 2;
+
+// The maximum stays at least this far under the nearest non-keyword: one utterance's distance
+// moves by up to ~0.4 between two noise draws of the same take (measured on the held-out
+// voices), so a maximum closer than that to a non-keyword fires on it in other noise.
+constexpr double kMinGapToFalse = 0.5;
 
 struct Scored {
     QString phrase;
@@ -45,39 +47,47 @@ std::optional<Enrolment> enrol(const KeywordSpotter::Config &base, const corpus:
     Enrolment e;
     e.templates = std::make_shared<KeywordTemplates>();
     // 1. Cut every recording as the live stream would be cut: one utterance per recording.
-    {
+    // Each recording is heard alone, from its first sample (a microphone's room noise), so
+    // that the silence placed between recordings in the stream is never taken for a pause
+    // followed by the room's noise "starting".
+    for (std::size_t i = 0; i < keywords.marks.size(); ++i) {
+        const auto &m = keywords.marks[i];
+        if (m.phrase.isEmpty())
+            continue;
+        ++e.perKeyword[m.phrase].samples;
+        const std::int64_t to = i + 1 < keywords.marks.size()
+                                    ? keywords.marks[i + 1].begin
+                                    : static_cast<std::int64_t>(keywords.samples.size());
+        std::vector<std::int16_t> recording(keywords.samples.begin() + m.begin,
+                                            keywords.samples.begin() + to);
+        // A pause after the word, so that its utterance ends inside the recording.
+        recording.insert(recording.end(), kSampleRate / 2, 0);
         KeywordSpotter s;
         if (!s.open(collect, error))
             return std::nullopt;
-        runSpotter(s, keywords.samples);
-        auto cut = s.takeCollected();
-        for (std::size_t i = 0; i < keywords.marks.size(); ++i) {
-            const auto &m = keywords.marks[i];
-            if (m.phrase.isEmpty())
+        runSpotter(s, recording);
+        const auto cut = s.takeCollected();
+        const std::int64_t speechEnd = m.end - m.begin;
+        // The candidate that ends nearest to where the recording's speech ends: a burst of
+        // noise before the word (a click, a door) is not the word.
+        const KeywordSpotter::Collected *best = nullptr;
+        for (const auto &c : cut) {
+            if (c.onsetSample > speechEnd)
                 continue;
-            ++e.perKeyword[m.phrase].samples;
-            // The candidate that ends where the recording's speech ends: a burst of noise
-            // before the word (the noise starting, a click) is not the word.
-            const KeywordSpotter::Collected *best = nullptr;
-            for (const auto &c : cut) {
-                if (c.onsetSample < m.begin - kMatchSlackSamples || c.onsetSample > m.end ||
-                    std::abs(c.endSample - m.end) > kMatchSlackSamples)
-                    continue;
-                if (!best || std::abs(c.endSample - m.end) < std::abs(best->endSample - m.end))
-                    best = &c;
-            }
-            if (!best) {
-                e.warnings << QStringLiteral("recording %1 of \"%2\": no single utterance found "
-                                             "(too long, too quiet, or no pause before it)")
-                                  .arg(i + 1)
-                                  .arg(m.phrase);
-                continue;
-            }
-            ++e.perKeyword[m.phrase].cut;
-            e.templates->byPhrase[m.phrase].push_back(
-                {QStringLiteral("recording %1").arg(i + 1), best->features,
-                 i < groups.size() ? groups[i] : static_cast<int>(i)});
+            if (!best || std::abs(c.endSample - speechEnd) < std::abs(best->endSample - speechEnd))
+                best = &c;
         }
+        if (!best) {
+            e.warnings << QStringLiteral("recording %1 of \"%2\": no single utterance found "
+                                         "(too long, too quiet, or no pause before it)")
+                              .arg(i + 1)
+                              .arg(m.phrase);
+            continue;
+        }
+        ++e.perKeyword[m.phrase].cut;
+        e.templates->byPhrase[m.phrase].push_back(
+            {QStringLiteral("recording %1").arg(i + 1), best->features,
+             i < groups.size() ? groups[i] : static_cast<int>(i)});
     }
     for (const Keyword &k : base.keywords.keywords()) {
         if (e.templates->byPhrase.value(k.phrase).size() < 2) {
@@ -136,7 +146,7 @@ std::optional<Enrolment> enrol(const KeywordSpotter::Config &base, const corpus:
                                          "choose a longer keyword")
                               .arg(k.phrase);
         } else if (std::isfinite(falseAt)) {
-            chosen = (farthest + falseAt) / 2;
+            chosen = std::min((farthest + falseAt) / 2, falseAt - kMinGapToFalse);
         } else {
             chosen = farthest * (1 + kNoEvidenceSlack);
         }
@@ -193,6 +203,29 @@ std::vector<std::int16_t> silence(int ms) {
     return std::vector<std::int16_t>(static_cast<std::size_t>(ms) * kSampleRate / 1000, 0);
 }
 
+// 60 s of each noise colour, generated once per program (sox -R: the same samples every run).
+constexpr double kNoiseBankSeconds = 60.0;
+const std::vector<std::int16_t> *noiseOf(const QString &colour, QString *error) {
+    static QMap<QString, std::vector<std::int16_t>> bank;
+    if (!bank.contains(colour)) {
+        auto n = repeatableNoise(colour, kNoiseBankSeconds, error);
+        if (!n)
+            return nullptr;
+        bank.insert(colour, std::move(*n));
+    }
+    return &bank[colour];
+}
+// Steps through the bank by a prime number of samples (~1.7 s), so that consecutive clips
+// never share their noise.
+// Restarted for every voice's material, so that a voice's material is the same whether it is
+// built alone (the tests) or after other voices (the benchmark). Not thread-safe: one build at
+// a time.
+std::size_t g_noiseOffset = 0;
+std::size_t nextNoiseOffset() {
+    g_noiseOffset += 27449;
+    return g_noiseOffset;
+}
+
 /// Appends \a clip in a quiet room (\a clean: noise of \a colour at kQuietSnrDb), then a copy
 /// per level of \a snrs; the noise runs through the pause before the word.
 bool appendWithNoise(Stream &s, const std::vector<std::int16_t> &clip, const QString &phrase,
@@ -203,16 +236,19 @@ bool appendWithNoise(Stream &s, const std::vector<std::int16_t> &clip, const QSt
     auto padded = silence(gapMs);
     padded.insert(padded.end(), clip.begin(), clip.end());
     for (double snr : snrs) {
-        auto noisy = addNoise(padded, snr, error, colour);
+        auto noisy = noiseOf(colour, error);
         if (!noisy)
             return false;
-        s.append(*noisy, phrase, 0, speechEnd(padded));
+        // Each clip hears another stretch of the same repeatable noise: the material is the
+        // same on every run (sox's own noise is random per call: runs differed by ±2 hits).
+        s.append(mixNoise(padded, *noisy, nextNoiseOffset(), snr), phrase, 0, speechEnd(padded));
     }
     return true;
 }
 
 bool build(const QStringList &phrases, const Voice &voice, const QString &sharedDataDir,
            EnrolmentMaterial &out, QString *error) {
+    g_noiseOffset = 0;
     for (qsizetype p = 0; p < phrases.size(); ++p) {
         for (qsizetype t = 0; t < kEnrolTakes.size(); ++t) {
             auto clip = synthesize(phrases[p], withTake(voice, kEnrolTakes[t]), error);
@@ -288,7 +324,7 @@ std::optional<EnrolmentMaterial> enrolmentMaterial(const QStringList &phrases, c
     const QString base =
         cacheDir.isEmpty()
             ? QString()
-            : QDir(cacheDir).filePath(QStringLiteral("enrol3-%1-%2-%3")
+            : QDir(cacheDir).filePath(QStringLiteral("enrol4-%1-%2-%3")
                                           .arg(voice.name)
                                           .arg(voice.wpm)
                                           .arg(QStringList(phrases).join(QLatin1Char('+'))));

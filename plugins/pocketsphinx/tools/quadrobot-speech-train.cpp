@@ -2,12 +2,17 @@
 // quadrobot-speech-train --config FILE [--handler ID]
 //     (--sample KEYWORD=FILE_OR_FOLDER ... | --synthetic) [--background FILE_OR_FOLDER ...]
 //     [--dry-run]
+// quadrobot-speech-train --config FILE --enrol [--templates FILE]
+//     --sample KEYWORD=FILE_OR_FOLDER ... --background FILE_OR_FOLDER ...
 // The speech-model tool (thesis 3.5.5 "training tool"): takes labelled recordings of each
 // keyword by this user and recordings of the user's ordinary speech, picks per keyword the
 // minimum confidence (method verify) or keyphrase threshold (method keyphrase) with the most
 // hits and zero false commands, and writes it into the PocketSphinx handler of the
-// configuration (atomically, keeping FILE.bak).
+// configuration (atomically, keeping FILE.bak). With --enrol (method enrolled) it keeps the
+// recordings themselves as this user's keyword templates (a JSON file, written atomically),
+// picks each keyword's maximum DTW distance, and points the handler at the file.
 #include "benchcorpus.h"
+#include "enrolment.h"
 #include "pocketsphinxparams.h"
 #include "thresholdtuner.h"
 
@@ -80,10 +85,19 @@ int main(int argc, char *argv[]) {
         QStringLiteral("cache"),
         QStringLiteral("--synthetic: reuse the corpus the bench kept in DIR"),
         QStringLiteral("DIR"));
+    const QCommandLineOption enrolOpt(
+        QStringLiteral("enrol"),
+        QStringLiteral("method enrolled: keep the samples as this user's keyword templates"));
+    const QCommandLineOption templatesOpt(
+        QStringLiteral("templates"),
+        QStringLiteral("--enrol: template file to write (default: beside the configuration, "
+                       "<handler id>-templates.json)"),
+        QStringLiteral("FILE"));
     const QCommandLineOption dryOpt(QStringLiteral("dry-run"),
                                     QStringLiteral("print, do not write"));
     parser.addOptions(
-        {configOpt, handlerOpt, sampleOpt, bgOpt, synthOpt, dataOpt, dryOpt, cacheOpt});
+        {configOpt, handlerOpt, sampleOpt, bgOpt, synthOpt, dataOpt, dryOpt, cacheOpt, enrolOpt,
+         templatesOpt});
     parser.process(app);
     if (!parser.isSet(configOpt))
         return fail(QStringLiteral("give --config FILE"));
@@ -123,6 +137,10 @@ int main(int argc, char *argv[]) {
 
     corpus::Stream keywordStream;
     corpus::Stream background;
+    const bool enrolling = parser.isSet(enrolOpt);
+    if (enrolling && parser.isSet(synthOpt))
+        return fail(QStringLiteral("--enrol needs this user's own recordings (--sample, "
+                                   "--background), not --synthetic"));
     if (parser.isSet(synthOpt)) {
         QStringList phrases;
         for (const auto &k : hp->spotter.keywords.keywords())
@@ -170,7 +188,42 @@ int main(int argc, char *argv[]) {
                 keywordStream.marks.size() - 1, keywordStream.minutes(), background.minutes());
     QString paramName;
     QString paramValue;
-    if (hp->spotter.method == KeywordSpotter::Method::Verify) {
+    QMap<QString, QString> extraParams;
+    if (enrolling) {
+        std::vector<int> groups; // every recording is its own take
+        for (std::size_t i = 0; i < keywordStream.marks.size(); ++i)
+            groups.push_back(static_cast<int>(i));
+        auto e = enrol(hp->spotter, keywordStream, groups, background, &error);
+        if (!e)
+            return fail(error);
+        std::printf("| keyword | recordings | cut as one utterance | heard leave-one-out | "
+                    "farthest of them | nearest non-keyword | chosen maximum | hits at it "
+                    "|\n|---|---|---|---|---|---|---|---|\n");
+        for (auto it = e->perKeyword.cbegin(); it != e->perKeyword.cend(); ++it)
+            std::printf("| %s | %d | %d | %d | %.3f | %.3f | %.3f | %d |\n", qPrintable(it.key()),
+                        it->samples, it->cut, it->heard, it->farthestHit, it->nearestFalse,
+                        e->maxDistance.value(it.key()), it->hits);
+        std::printf("\n%d utterances in the non-keyword speech\n", e->backgroundUtterances);
+        for (const QString &w : e->warnings)
+            std::printf("warning: %s\n", qPrintable(w));
+        const QString id = handler->attribute(QStringLiteral("id"));
+        const QString templatesPath =
+            parser.isSet(templatesOpt)
+                ? QFileInfo(parser.value(templatesOpt)).absoluteFilePath()
+                : QFileInfo(path).absoluteDir().filePath(
+                      QStringLiteral("%1-templates.json")
+                          .arg(id.isEmpty() ? QStringLiteral("speech") : id));
+        paramName = QStringLiteral("maxDistance");
+        paramValue = plugins::maxDistanceText(e->maxDistance);
+        extraParams.insert(QStringLiteral("method"), QStringLiteral("enrolled"));
+        extraParams.insert(QStringLiteral("templates"), templatesPath);
+        std::printf("chosen: %s\n", qPrintable(paramValue));
+        if (parser.isSet(dryOpt))
+            return 0;
+        if (!e->templates->save(templatesPath, &error))
+            return fail(error);
+        std::printf("wrote %s\n", qPrintable(templatesPath));
+    } else if (hp->spotter.method == KeywordSpotter::Method::Verify) {
         auto choice = chooseConfidence(hp->spotter, keywordStream, background, &error);
         if (!choice)
             return fail(error);
@@ -225,16 +278,19 @@ int main(int argc, char *argv[]) {
     if (parser.isSet(dryOpt))
         return 0;
 
-    XmlNode *param = nullptr;
-    for (XmlNode *p : handler->elements(QStringLiteral("param"))) {
-        if (p->attribute(QStringLiteral("name")) == paramName)
-            param = p;
+    extraParams.insert(paramName, paramValue);
+    for (auto it = extraParams.cbegin(); it != extraParams.cend(); ++it) {
+        XmlNode *param = nullptr;
+        for (XmlNode *p : handler->elements(QStringLiteral("param"))) {
+            if (p->attribute(QStringLiteral("name")) == it.key())
+                param = p;
+        }
+        if (!param) {
+            param = handler->appendElement(QStringLiteral("param"));
+            param->setAttribute(QStringLiteral("name"), it.key());
+        }
+        param->setAttribute(QStringLiteral("value"), it.value());
     }
-    if (!param) {
-        param = handler->appendElement(QStringLiteral("param"));
-        param->setAttribute(QStringLiteral("name"), paramName);
-    }
-    param->setAttribute(QStringLiteral("value"), paramValue);
     if (!writeFileAtomically(path, doc->serialize(), true, &error))
         return fail(error);
     std::printf("wrote %s (previous version: %s.bak)\n", qPrintable(path), qPrintable(path));

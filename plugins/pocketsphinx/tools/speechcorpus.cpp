@@ -8,6 +8,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 
+#include <algorithm>
 #include <cmath>
 
 namespace quadrobot::speech::corpus {
@@ -117,6 +118,35 @@ std::optional<std::vector<std::int16_t>> addNoise(const std::vector<std::int16_t
              error))
         return std::nullopt;
     return readAudioFile(out, error);
+}
+
+std::optional<std::vector<std::int16_t>> repeatableNoise(const QString &colour, double seconds,
+                                                         QString *error) {
+    QTemporaryDir dir;
+    const QString noise = dir.filePath(QStringLiteral("noise.wav"));
+    if (!run(QStringLiteral("sox"),
+             {QStringLiteral("-R"), QStringLiteral("-n"), QStringLiteral("-r"),
+              QStringLiteral("16000"), QStringLiteral("-c"), QStringLiteral("1"),
+              QStringLiteral("-b"), QStringLiteral("16"), noise, QStringLiteral("synth"),
+              QString::number(seconds, 'f', 4), colour, QStringLiteral("vol"),
+              QStringLiteral("0.5")},
+             error))
+        return std::nullopt;
+    return readAudioFile(noise, error);
+}
+
+std::vector<std::int16_t> mixNoise(const std::vector<std::int16_t> &speech,
+                                   const std::vector<std::int16_t> &noise, std::size_t offset,
+                                   double snrDb) {
+    std::vector<std::int16_t> out(speech.size());
+    const double noiseRms = speechRms(noise);
+    const double gain =
+        noiseRms > 0 ? speechRms(speech) / noiseRms * std::pow(10.0, -snrDb / 20.0) : 0.0;
+    for (std::size_t i = 0; i < speech.size(); ++i) {
+        const double v = speech[i] + gain * noise[(offset + i) % noise.size()];
+        out[i] = static_cast<std::int16_t>(std::clamp(std::lround(v), -32768L, 32767L));
+    }
+    return out;
 }
 
 std::int64_t speechEnd(const std::vector<std::int16_t> &clip) {

@@ -41,6 +41,16 @@ std::optional<std::vector<std::int16_t>>
 addNoise(const std::vector<std::int16_t> &speech, double snrDb, QString *error,
          const QString &colour = QStringLiteral("pinknoise"));
 
+/// Noise of \a colour (sox synth: whitenoise, pinknoise, brownnoise), \a seconds long, the same
+/// samples on every run (sox -R): material built from it is reproducible.
+std::optional<std::vector<std::int16_t>> repeatableNoise(const QString &colour, double seconds,
+                                                         QString *error);
+/// \a speech plus \a noise[offset...] scaled to \a snrDb below the speech level (as addNoise;
+/// the noise wraps around).
+std::vector<std::int16_t> mixNoise(const std::vector<std::int16_t> &speech,
+                                   const std::vector<std::int16_t> &noise, std::size_t offset,
+                                   double snrDb);
+
 /// Index one past the last sample louder than -40 dBFS in 10 ms frames: where the spoken
 /// word ends inside a synthesised clip (espeak-ng pads with silence).
 std::int64_t speechEnd(const std::vector<std::int16_t> &clip);

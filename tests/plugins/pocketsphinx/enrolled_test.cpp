@@ -1,0 +1,271 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Method enrolled: one synthetic user (an espeak-ng voice never used for tuning) enrols with
+// its own takes; its keywords at a speed and pitch it never enrolled with fire their commands,
+// its conversation fires nothing; bad template files are clear errors and the handler falls
+// back to the speaker-independent method; the speech-model tool writes templates and
+// maxima that the handler then loads.
+#include "speech_test_support.h"
+
+#include "audiofile.h"
+#include "enrolment.h"
+#include "keywordspotter.h"
+#include "pocketsphinxhandler.h"
+#include "spottereval.h"
+
+#include "../../app/core/qt_test_env.h"
+
+#include <QDir>
+#include <QFile>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+using namespace quadrobot;
+using namespace quadrobot::speech;
+using quadrobot::plugins::PocketSphinxHandler;
+
+namespace {
+
+// A held-out voice (West Midlands English, 185 wpm): never used to tune anything.
+corpus::Voice userVoice() { return corpus::heldOutVoices().at(3); }
+
+/// The user's enrolment and test material, synthesised once per test program.
+const corpus::EnrolmentMaterial *material(QString *error) {
+    static std::optional<corpus::EnrolmentMaterial> m;
+    static QString buildError;
+    static bool built = false;
+    if (!built) {
+        built = true;
+        QString missing;
+        if (!corpus::toolsAvailable(&missing))
+            buildError = missing + QStringLiteral(" is not installed (scripts/setup.sh)");
+        else
+            m = corpus::enrolmentMaterial({QStringLiteral("next"), QStringLiteral("ok")},
+                                          userVoice(), QStringLiteral(QUADROBOT_SHARED_DATA_DIR),
+                                          {}, &buildError);
+    }
+    *error = buildError;
+    return m ? &*m : nullptr;
+}
+
+#define NEED_MATERIAL(m)                                                                           \
+    QString materialError;                                                                         \
+    const auto *m = material(&materialError);                                                      \
+    if (!m)                                                                                        \
+        GTEST_SKIP() << "no synthetic speech: " << materialError.toStdString();
+
+KeywordSpotter::Config shippedConfig() {
+    QString error;
+    auto p = plugins::pocketSphinxParams(speechtest::shippedDefaults(), &error);
+    EXPECT_TRUE(p) << error.toStdString();
+    return p ? p->spotter : KeywordSpotter::Config{};
+}
+
+bool writeText(const QString &path, const QByteArray &text) {
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(text) == text.size();
+}
+
+/// The commands of a stream, as "phrase@seconds".
+std::vector<std::string> firedList(const SpotterRun &run) {
+    std::vector<std::string> out;
+    for (const auto &f : run.fired)
+        out.push_back(QStringLiteral("%1@%2")
+                          .arg(f.phrase)
+                          .arg(samplesToMs(f.reportedSample) / 1000.0, 0, 'f', 1)
+                          .toStdString());
+    return out;
+}
+
+void expectUserIsHeard(const KeywordSpotter::Config &config, const corpus::EnrolmentMaterial &m) {
+    KeywordSpotter s;
+    QString error;
+    ASSERT_TRUE(s.open(config, &error)) << error.toStdString();
+    const auto kwRun = runSpotter(s, m.testKeywords.samples);
+    const auto kw = scoreRun(m.testKeywords, kwRun);
+    // 2 keywords x 3 unseen takes x (quiet room, pink noise 15 dB, 10 dB).
+    ASSERT_EQ(kw.keywords, 18);
+    // Measured 16/18 for this voice (docs/speech.md, session 4); every quiet-room take counts.
+    EXPECT_GE(kw.hits, 15) << ::testing::PrintToString(firedList(kwRun));
+    EXPECT_EQ(kw.falseCommands, 0) << "a keyword heard as the other one";
+    KeywordSpotter b;
+    ASSERT_TRUE(b.open(config, &error)) << error.toStdString();
+    const auto bgRun = runSpotter(b, m.testBackground.samples);
+    EXPECT_TRUE(bgRun.fired.empty())
+        << "commands from conversation: " << ::testing::PrintToString(firedList(bgRun));
+}
+
+} // namespace
+
+TEST(EnrolledSpotter, UserIsHeardAtAnUnseenSpeedAndPitchAndTheirConversationFiresNothing) {
+    NEED_MATERIAL(m);
+    QString error;
+    auto e = enrol(shippedConfig(), m->enrolKeywords, m->enrolGroups, m->enrolBackground, &error);
+    ASSERT_TRUE(e) << error.toStdString();
+    EXPECT_EQ(e->templates->byPhrase.value(QStringLiteral("next")).size(), 12u);
+    EXPECT_EQ(e->templates->byPhrase.value(QStringLiteral("ok")).size(), 12u);
+    expectUserIsHeard(enrolledConfig(shippedConfig(), *e), *m);
+}
+
+TEST(EnrolledSpotter, AMissingOrDamagedTemplateFileIsAnErrorNamingIt) {
+    QTemporaryDir dir;
+    auto config = shippedConfig();
+    config.method = KeywordSpotter::Method::Enrolled;
+    QString error;
+    KeywordSpotter s;
+
+    config.templatesFile = dir.filePath(QStringLiteral("missing.json"));
+    EXPECT_FALSE(s.open(config, &error));
+    EXPECT_NE(error.indexOf(config.templatesFile), -1) << error.toStdString();
+
+    config.templatesFile = dir.filePath(QStringLiteral("broken.json"));
+    ASSERT_TRUE(writeText(config.templatesFile, "{\"format\": \"quadrobot-speech-templates\", "));
+    EXPECT_FALSE(s.open(config, &error));
+    EXPECT_NE(error.indexOf(config.templatesFile + QStringLiteral(": offset")), -1)
+        << error.toStdString();
+
+    config.templatesFile = dir.filePath(QStringLiteral("short-frame.json"));
+    ASSERT_TRUE(writeText(config.templatesFile,
+                          "{\"format\": \"quadrobot-speech-templates\", \"version\": 1, "
+                          "\"featureDims\": 25, \"keywords\": [{\"phrase\": \"next\", "
+                          "\"templates\": [{\"frames\": [[1, 2, 3]]}]}]}"));
+    EXPECT_FALSE(s.open(config, &error));
+    EXPECT_NE(error.indexOf(QStringLiteral("short-frame.json: keywords[0] (\"next\") template 0 "
+                                           "frame 0: 3 values, expected 25")),
+              -1)
+        << error.toStdString();
+}
+
+TEST(EnrolledSpotter, TemplatesSurviveTheFileAndAKeywordWithoutRecordingsIsRefused) {
+    NEED_MATERIAL(m);
+    QString error;
+    auto e = enrol(shippedConfig(), m->enrolKeywords, m->enrolGroups, m->enrolBackground, &error);
+    ASSERT_TRUE(e) << error.toStdString();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("user.json"));
+    ASSERT_TRUE(e->templates->save(path, &error)) << error.toStdString();
+    auto config = enrolledConfig(shippedConfig(), *e);
+    config.templates.reset();
+    config.templatesFile = path;
+    expectUserIsHeard(config, *m);
+
+    KeywordTemplates onlyNext = *e->templates;
+    onlyNext.byPhrase.remove(QStringLiteral("ok"));
+    ASSERT_TRUE(onlyNext.save(path, &error)) << error.toStdString();
+    KeywordSpotter s;
+    EXPECT_FALSE(s.open(config, &error));
+    EXPECT_NE(error.indexOf(QStringLiteral("no enrolment recordings of the keyword \"ok\"")), -1)
+        << error.toStdString();
+}
+
+TEST(EnrolledHandler, ABadTemplateFileFallsBackToTheSpeakerIndependentMethod) {
+    testing_env::ensureApp();
+    QString missing;
+    if (!corpus::toolsAvailable(&missing))
+        GTEST_SKIP() << missing.toStdString() << " is not installed";
+    QTemporaryDir dir;
+    QString error;
+    // "next" by a tuning voice, which the speaker-independent method hears (docs/speech.md).
+    corpus::Stream st;
+    for (int i = 0; i < 2; ++i) {
+        auto clip = corpus::synthesize(QStringLiteral("next"), corpus::standardVoices().at(0),
+                                       &error);
+        ASSERT_TRUE(clip) << error.toStdString();
+        st.append(*clip, QStringLiteral("next"), 1000);
+    }
+    st.append(std::vector<std::int16_t>(kSampleRate / 2, 0), {}, 0);
+    const QString wav = dir.filePath(QStringLiteral("next.wav"));
+    ASSERT_TRUE(writeWavFile(wav, st.samples, &error)) << error.toStdString();
+    const QString bad = dir.filePath(QStringLiteral("damaged-templates.json"));
+    ASSERT_TRUE(writeText(bad, "not json"));
+
+    QVariantMap params = speechtest::shippedDefaults();
+    params.insert(QStringLiteral("method"), QStringLiteral("enrolled"));
+    params.insert(QStringLiteral("templates"), bad);
+    params.insert(QStringLiteral("audioFile"), wav);
+    params.insert(QStringLiteral("realtime"), false);
+    // The plumbing, not the recognition rate: any "next" the verifier hears will do.
+    params.insert(QStringLiteral("confidence"), QStringLiteral("next=-5"));
+    auto p = plugins::pocketSphinxParams(params, &error);
+    ASSERT_TRUE(p) << error.toStdString();
+    PocketSphinxHandler h(*p);
+    QSignalSpy health(&h, &IControlHandler::healthChanged);
+    QSignalSpy finished(&h, &PocketSphinxHandler::streamFinished);
+    QSignalSpy forward(&h, &IControlHandler::moveForward);
+    h.start();
+    ASSERT_TRUE(testing_env::waitFor([&] { return !finished.isEmpty(); }, 60000));
+    ASSERT_FALSE(health.isEmpty());
+    const auto last = health.constFirst();
+    EXPECT_EQ(last.at(0).value<DeviceHealth>(), DeviceHealth::Connected);
+    const QString text = last.at(1).toString();
+    EXPECT_NE(text.indexOf(QStringLiteral("speaker-independent")), -1) << text.toStdString();
+    EXPECT_NE(text.indexOf(bad), -1) << text.toStdString();
+    EXPECT_GE(forward.size(), 1) << "the fallback method still gives commands";
+}
+
+TEST(SpeechTrainTool, EnrolWritesTemplatesAndMaximaThatTheHandlerLoads) {
+    NEED_MATERIAL(m);
+    QTemporaryDir dir;
+    QString error;
+    // The user's recordings as files, one take per file, as a microphone would record them:
+    // 0.5 s of the room before the word, 0.4 s after it.
+    for (const QString &kw : {QStringLiteral("next"), QStringLiteral("ok")})
+        QDir(dir.path()).mkpath(kw);
+    int n = 0;
+    for (const auto &mark : m->enrolKeywords.marks) {
+        if (mark.phrase.isEmpty())
+            continue;
+        const auto from = std::max<std::int64_t>(0, mark.begin - kSampleRate / 2);
+        const auto to = std::min<std::int64_t>(static_cast<std::int64_t>(m->enrolKeywords.samples.size()),
+                                               mark.end + kSampleRate * 4 / 10);
+        std::vector<std::int16_t> clip(m->enrolKeywords.samples.begin() + from,
+                                       m->enrolKeywords.samples.begin() + to);
+        ASSERT_TRUE(writeWavFile(
+            dir.filePath(QStringLiteral("%1/take-%2.wav").arg(mark.phrase).arg(++n, 2, 10,
+                                                                             QLatin1Char('0'))),
+            clip, &error))
+            << error.toStdString();
+    }
+    const QString bg = dir.filePath(QStringLiteral("conversation.wav"));
+    ASSERT_TRUE(writeWavFile(bg, m->enrolBackground.samples, &error)) << error.toStdString();
+    const QString cfg = dir.filePath(QStringLiteral("user.xml"));
+    ASSERT_TRUE(writeText(cfg, "<quadrobot version=\"1\">\n  <!-- the therapist's notes -->\n"
+                               "  <handlers><handler plugin=\"PocketSphinx\" id=\"speech\"/>"
+                               "</handlers>\n</quadrobot>\n"));
+    QProcess tool;
+    tool.setProgram(QStringLiteral(QUADROBOT_BINARY_DIR "/bin/quadrobot-speech-train"));
+    tool.setArguments({QStringLiteral("--config"), cfg, QStringLiteral("--enrol"),
+                       QStringLiteral("--sample"), QStringLiteral("next=") + dir.filePath("next"),
+                       QStringLiteral("--sample"), QStringLiteral("ok=") + dir.filePath("ok"),
+                       QStringLiteral("--background"), bg});
+    tool.start();
+    ASSERT_TRUE(tool.waitForFinished(300000));
+    const QString out = QString::fromLocal8Bit(tool.readAllStandardOutput());
+    ASSERT_EQ(tool.exitCode(), 0) << out.toStdString()
+                                  << QString::fromLocal8Bit(tool.readAllStandardError()).toStdString();
+    const QString templates = dir.filePath(QStringLiteral("speech-templates.json"));
+    EXPECT_TRUE(QFileInfo::exists(templates)) << out.toStdString();
+    EXPECT_TRUE(QFileInfo::exists(cfg + QStringLiteral(".bak")));
+
+    // The handler's parameters as the app reads them from the written configuration.
+    QFile f(cfg);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QString xml = QString::fromUtf8(f.readAll());
+    EXPECT_NE(xml.indexOf(QStringLiteral("the therapist's notes")), -1) << "comment kept";
+    QVariantMap params = speechtest::shippedDefaults();
+    static const QRegularExpression kParam(
+        QStringLiteral("<param name=\"([^\"]+)\" value=\"([^\"]*)\""));
+    for (auto it = kParam.globalMatch(xml); it.hasNext();) {
+        const auto match = it.next();
+        params.insert(match.captured(1), match.captured(2));
+    }
+    EXPECT_EQ(params.value(QStringLiteral("method")).toString(), QStringLiteral("enrolled"));
+    EXPECT_EQ(params.value(QStringLiteral("templates")).toString(), templates);
+    auto p = plugins::pocketSphinxParams(params, &error);
+    ASSERT_TRUE(p) << error.toStdString();
+    EXPECT_EQ(p->spotter.maxDistance.size(), 2) << xml.toStdString();
+    expectUserIsHeard(p->spotter, *m);
+}
