@@ -47,6 +47,9 @@ constexpr std::int64_t kVerifyTailSamples = kSampleRate / 10; // 100 ms
 // (measured on the benchmark's clean clips: onset 165, aligned 181..190): more speech
 // than that before it means other words came first.
 constexpr std::int64_t kLeadFrames = 30;
+// Loud frames allowed in the pause before an utterance (quietBefore): up to 20 ms, shorter
+// than any phone.
+constexpr int kBlipFrames = 2;
 
 void silencePocketSphinxLog() {
     // PocketSphinx logs every configuration value and per-utterance statistics to stderr;
@@ -288,8 +291,12 @@ bool KeywordSpotter::quietBefore(std::int64_t onsetFrame) const {
     const std::int64_t from =
         std::max<std::int64_t>({0, onsetFrame - m_config.isolationMs / 10,
                                 m_frames - static_cast<std::int64_t>(kHistoryFrames)});
+    // A few loud frames in the pause are a noise peak or a click, not speech: in pink noise at
+    // 15 dB single frames pass the 8 dB speech margin now and then, and one of them 200 ms
+    // before "ok" made the word "not isolated" (measured, session 4).
+    int loud = 0;
     for (std::int64_t f = from; f < onsetFrame; ++f) {
-        if (m_speechFrames[static_cast<std::size_t>(f) % kHistoryFrames])
+        if (m_speechFrames[static_cast<std::size_t>(f) % kHistoryFrames] && ++loud > kBlipFrames)
             return false;
     }
     return true;
