@@ -31,11 +31,13 @@ parseConfidence(const QString &text, const speech::KeywordTable &table, QString 
 QString confidenceText(const QMap<QString, double> &confidence);
 
 /// Enrolled: the maximum DTW distance for keywords "maxDistance" does not name. The speech-model
-/// tool always names every keyword; this is only a starting point for a hand-made template
-/// file: above every non-keyword distance measured on the benchmark voices (docs/speech.md).
+/// tool always names every keyword; this strict value is for a template file made by hand:
+/// under every keyword distance of a non-keyword on the benchmark voices (3.3..5.4), above the
+/// quiet-room takes (1.4..2.4; docs/speech.md, session 4).
 inline constexpr double kDefaultMaxDistance = 2.0;
-/// Enrolled: how much farther (DTW distance) the second-nearest keyword must be: measured on
-/// the benchmark (docs/speech.md, session 4).
+/// Enrolled: how much farther (DTW distance) the second-nearest keyword must be. It only settles
+/// near ties: on the benchmark the keywords lie 1.5..4 apart, and 0, 0.1 and 0.4 gave the same
+/// commands (docs/speech.md, session 4).
 inline constexpr double kDefaultMargin = 0.1;
 /// Parses "next=2.1, ok=2.4" (keyword=maximum DTW distance, 0..100).
 std::optional<QMap<QString, double>>

@@ -269,3 +269,76 @@ TEST(SpeechTrainTool, EnrolWritesTemplatesAndMaximaThatTheHandlerLoads) {
     EXPECT_EQ(p->spotter.maxDistance.size(), 2) << xml.toStdString();
     expectUserIsHeard(p->spotter, *m);
 }
+
+namespace {
+
+/// The benchmark's protocol (quadrobot-speech-bench --method enrolled): every held-out voice
+/// enrols with its own takes and is tested on its other takes and other sentences. Computed
+/// once for the two target tests.
+struct TargetRun {
+    SpotterScore keywords;
+    int falseOnConversation = 0;
+    double conversationMinutes = 0;
+    std::vector<std::string> falseCommands;
+    QString error;
+};
+const TargetRun &targetRun() {
+    static std::optional<TargetRun> run;
+    if (run)
+        return *run;
+    run.emplace();
+    QString missing;
+    if (!corpus::toolsAvailable(&missing)) {
+        run->error = missing + QStringLiteral(" is not installed");
+        return *run;
+    }
+    const QStringList phrases{QStringLiteral("next"), QStringLiteral("ok")};
+    for (const auto &v : corpus::heldOutVoices()) {
+        QString error;
+        auto m = corpus::enrolmentMaterial(phrases, v, QStringLiteral(QUADROBOT_SHARED_DATA_DIR),
+                                           {}, &error);
+        auto e = m ? enrol(shippedConfig(), m->enrolKeywords, m->enrolGroups, m->enrolBackground,
+                           &error)
+                   : std::nullopt;
+        KeywordSpotter a;
+        KeywordSpotter b;
+        if (!e || !a.open(enrolledConfig(shippedConfig(), *e), &error) ||
+            !b.open(enrolledConfig(shippedConfig(), *e), &error)) {
+            run->error = error;
+            return *run;
+        }
+        const auto kw = scoreRun(m->testKeywords, runSpotter(a, m->testKeywords.samples));
+        run->keywords.keywords += kw.keywords;
+        run->keywords.hits += kw.hits;
+        run->keywords.falseCommands += kw.falseCommands;
+        for (const auto &f : runSpotter(b, m->testBackground.samples).fired)
+            run->falseCommands.push_back(
+                QStringLiteral("%1: \"%2\" at %3 s")
+                    .arg(v.name, f.phrase)
+                    .arg(samplesToMs(f.reportedSample) / 1000.0, 0, 'f', 1)
+                    .toStdString());
+        run->conversationMinutes += m->testBackground.minutes();
+    }
+    return *run;
+}
+
+} // namespace
+
+// The targets, for the enrolled method on the held-out voices (measured 106/108 =
+// 98.1 %, 0 false commands in 15.05 min: docs/speech.md, session 4).
+TEST(EnrolledTargets, HearsAtLeast95PercentOfKeywordsAcrossVoicesSpeedsAndNoise) {
+    const TargetRun &r = targetRun();
+    if (!r.error.isEmpty())
+        GTEST_SKIP() << r.error.toStdString();
+    EXPECT_EQ(r.keywords.keywords, 108); // 6 voices x 2 keywords x 3 takes x 3 noise levels
+    EXPECT_GE(r.keywords.hitRate(), 0.95) << r.keywords.hits << "/" << r.keywords.keywords;
+    EXPECT_EQ(r.keywords.falseCommands, 0) << "a keyword heard as the other one";
+}
+
+TEST(EnrolledTargets, NoCommandFromConversationShortRepliesOrRealRecordings) {
+    const TargetRun &r = targetRun();
+    if (!r.error.isEmpty())
+        GTEST_SKIP() << r.error.toStdString();
+    EXPECT_GT(r.conversationMinutes, 12.0);
+    EXPECT_TRUE(r.falseCommands.empty()) << ::testing::PrintToString(r.falseCommands);
+}

@@ -149,10 +149,11 @@ TEST(KeywordSpotter, ConfidenceErrorsNameTheEntry) {
 }
 
 // The targets (>= 95 % hits, 0 false commands) are NOT met on the held-out material
-// (other voices, other noise, other sentences, the real recordings) by either method with the
-// stock en-us model: keyphrase spotting 41.7 % / 2.67 per min; verification with the
-// speech-model tool's minimums 25.0 % / 1.03 per min (docs/speech.md, session 3). These two
-// stay disabled until a method meets them; run them with --gtest_also_run_disabled_tests.
+// (other voices, other noise, other sentences, the real recordings) by the speaker-independent
+// methods with the stock en-us model: keyphrase spotting 41.7 % / 2.67 per min; verification
+// with the speech-model tool's minimums 25.0 % / 1.03 per min (docs/speech.md, session 3).
+// These two stay disabled for them (run with --gtest_also_run_disabled_tests); the enrolled
+// method meets the targets and has them enabled (enrolled_test.cpp, EnrolledTargets).
 TEST(KeywordSpotter, DISABLED_HearsAtLeast95PercentOfKeywordsAcrossVoicesAndNoise) {
     NEED_CORPUS(c);
     KeywordSpotter s;
