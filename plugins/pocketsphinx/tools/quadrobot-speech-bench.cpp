@@ -108,14 +108,44 @@ struct TaskRun {
     std::vector<std::int16_t> audio; ///< what the user said, for replay in the real app
 };
 
+// --task-room: the room's noise under the task, this far below the words (dB); 0: digital
+// silence between the words (sessions 3's task). A microphone never delivers digital silence.
+constexpr double kTaskRoomSnrDb = 45.0;
+
 TaskRun runThesisTask(const KeywordSpotter::Config &config, const corpus::Voice &voice,
-                      QString *error) {
+                      bool room, QString *error) {
     TaskRun t;
     KeywordSpotter spotter;
     auto next = corpus::synthesize(QStringLiteral("next"), voice, error);
     auto ok = corpus::synthesize(QStringLiteral("ok"), voice, error);
     if (!next || !ok || !spotter.open(config, error))
         return t;
+    // The room: quiet pink noise under everything the user says and between the words.
+    std::vector<std::int16_t> roomTone;
+    std::size_t roomPos = 0;
+    if (room) {
+        auto noise = corpus::repeatableNoise(QStringLiteral("pinknoise"), 30.0, error);
+        if (!noise)
+            return t;
+        // 1 s of room before "next", mixed at the level the words set; its first second is the
+        // room alone.
+        std::vector<std::int16_t> padded(kSampleRate, 0);
+        padded.insert(padded.end(), next->begin(), next->end());
+        const auto mixed = corpus::mixNoise(padded, *noise, 0, kTaskRoomSnrDb);
+        roomTone.assign(mixed.begin(), mixed.begin() + kSampleRate);
+        *next = std::vector<std::int16_t>(mixed.begin() + kSampleRate, mixed.end());
+        std::vector<std::int16_t> paddedOk(kSampleRate, 0);
+        paddedOk.insert(paddedOk.end(), ok->begin(), ok->end());
+        const auto mixedOk = corpus::mixNoise(paddedOk, *noise, 7 * kSampleRate, kTaskRoomSnrDb);
+        *ok = std::vector<std::int16_t>(mixedOk.begin() + kSampleRate, mixedOk.end());
+    }
+    // n samples of silence: the room's tone, or digital silence.
+    auto quiet = [&](std::size_t n) {
+        std::vector<std::int16_t> out(n, 0);
+        for (std::size_t i = 0; i < n && !roomTone.empty(); ++i)
+            out[i] = roomTone[roomPos++ % roomTone.size()];
+        return out;
+    };
     const std::size_t block = kSampleRate / 50; // 20 ms, as the microphone delivers it
     std::int64_t pos = 0;
     QString fired;
@@ -131,8 +161,7 @@ TaskRun runThesisTask(const KeywordSpotter::Config &config, const corpus::Voice 
                 return;
         }
     };
-    const std::vector<std::int16_t> silenceBlock(block, 0);
-    feed(std::vector<std::int16_t>(kSampleRate, 0)); // the app is up, the user is silent
+    feed(quiet(kSampleRate)); // the app is up, the user is silent
     const std::int64_t start = pos;
     int cell = 1;
     while (t.words < 40) {
@@ -142,7 +171,7 @@ TaskRun runThesisTask(const KeywordSpotter::Config &config, const corpus::Voice 
         feed(wantOk ? *ok : *next);
         const std::int64_t wordEnd = pos;
         while (fired.isEmpty() && pos - wordEnd < kGiveUpMs * kSampleRate / 1000)
-            feed(silenceBlock);
+            feed(quiet(block));
         if (fired == QLatin1String("next")) {
             cell = cell % kCells + 1;
             t.wrong += wantOk ? 1 : 0;
@@ -155,7 +184,7 @@ TaskRun runThesisTask(const KeywordSpotter::Config &config, const corpus::Voice 
             ++t.wrong;
         }
         fired.clear();
-        feed(std::vector<std::int16_t>(kReactionMs * kSampleRate / 1000, 0));
+        feed(quiet(kReactionMs * kSampleRate / 1000));
     }
     return t;
 }
@@ -347,6 +376,10 @@ int main(int argc, char *argv[]) {
     const QCommandLineOption endOpt(QStringLiteral("end-silence"),
                                     QStringLiteral("endSilence in ms"), QStringLiteral("MS"),
                                     QStringLiteral("150"));
+    const QCommandLineOption roomOpt(
+        QStringLiteral("task-room"),
+        QStringLiteral("with --thesis-task: quiet room noise (45 dB under the words) instead of "
+                       "digital silence"));
     const QCommandLineOption marginOpt(
         QStringLiteral("margin"), QStringLiteral("enrolled: minimum DTW margin to the next keyword"),
         QStringLiteral("D"), QString::number(plugins::kDefaultMargin));
@@ -357,7 +390,7 @@ int main(int argc, char *argv[]) {
                                      QStringLiteral("print every command of the keyword material"));
     parser.addOptions({kwOpt, thOpt, sweepOpt, bgOpt, delayOpt, dataOpt, dumpOpt, isoOpt, methodOpt,
                        endOpt, confOpt, scoresOpt, setOpt, cacheOpt, taskOpt, taskWavOpt,
-                       phoneOpt, marginOpt, noVerifyOpt});
+                       phoneOpt, marginOpt, noVerifyOpt, roomOpt});
     parser.process(app);
 
     QString error;
@@ -406,7 +439,7 @@ int main(int argc, char *argv[]) {
                 }
                 config = enrolledConfig(p->spotter, *e);
             }
-            TaskRun t = runThesisTask(config, v, &error);
+            TaskRun t = runThesisTask(config, v, parser.isSet(roomOpt), &error);
             if (t.audio.empty()) {
                 std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
                 return 1;
