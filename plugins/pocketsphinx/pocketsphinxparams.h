@@ -32,7 +32,7 @@ QString confidenceText(const QMap<QString, double> &confidence);
 
 /// Enrolled: the maximum DTW distance for keywords "maxDistance" does not name. The speech-model
 /// tool always names every keyword; this strict value is for a template file made by hand:
-/// under every keyword distance of a non-keyword on the benchmark voices (3.3..5.4), above the
+/// well under the maxima the tool chose for the benchmark voices (3.6..4.3), above their
 /// quiet-room takes (1.4..2.4; docs/speech.md, session 4).
 inline constexpr double kDefaultMaxDistance = 2.0;
 /// Enrolled: how much farther (DTW distance) the second-nearest keyword must be. It only settles
