@@ -247,7 +247,7 @@ bool appendWithNoise(Stream &s, const std::vector<std::int16_t> &clip, const QSt
 }
 
 bool build(const QStringList &phrases, const Voice &voice, const QString &sharedDataDir,
-           EnrolmentMaterial &out, QString *error) {
+           TestText text, EnrolmentMaterial &out, QString *error) {
     g_noiseOffset = 0;
     for (qsizetype p = 0; p < phrases.size(); ++p) {
         for (qsizetype t = 0; t < kEnrolTakes.size(); ++t) {
@@ -284,7 +284,8 @@ bool build(const QStringList &phrases, const Voice &voice, const QString &shared
     }
     // The test conversation: other sentences (near misses, keywords inside sentences) and other
     // short replies, at the voice's habit, clean and in pink noise at 15 dB.
-    const QStringList testText = heldOutSentences() + testReplies();
+    const QStringList testText = text == TestText::Fresh ? freshSentences() + freshReplies()
+                                                         : heldOutSentences() + testReplies();
     for (const QString &s : testText) {
         auto a = synthesize(s, voice, error);
         if (!a || !appendWithNoise(out.testBackground, *a, {}, kSentenceGapMs, kTestNoise,
@@ -317,17 +318,27 @@ QStringList testReplies() {
             QStringLiteral("Oh, I see."),    QStringLiteral("Yes, next week.")};
 }
 
+QStringList freshReplies() {
+    return {QStringLiteral("Yes please."),    QStringLiteral("No thanks."),
+            QStringLiteral("Okay then."),     QStringLiteral("Just a minute."),
+            QStringLiteral("Lovely."),        QStringLiteral("I'm tired.")};
+}
+
 std::optional<EnrolmentMaterial> enrolmentMaterial(const QStringList &phrases, const Voice &voice,
                                                    const QString &sharedDataDir,
-                                                   const QString &cacheDir, QString *error) {
+                                                   const QString &cacheDir, QString *error,
+                                                   TestText text) {
     EnrolmentMaterial m;
     const QString base =
         cacheDir.isEmpty()
             ? QString()
-            : QDir(cacheDir).filePath(QStringLiteral("enrol4-%1-%2-%3")
+            : QDir(cacheDir).filePath(QStringLiteral("%4-%1-%2-%3")
                                           .arg(voice.name)
                                           .arg(voice.wpm)
-                                          .arg(QStringList(phrases).join(QLatin1Char('+'))));
+                                          .arg(QStringList(phrases).join(QLatin1Char('+')))
+                                          .arg(text == TestText::Fresh
+                                                   ? QStringLiteral("enrol4fresh")
+                                                   : QStringLiteral("enrol4")));
     if (!base.isEmpty()) {
         QString ignored;
         auto ek = loadStream(base + QStringLiteral("-enrolkw"), &ignored);
@@ -346,7 +357,7 @@ std::optional<EnrolmentMaterial> enrolmentMaterial(const QStringList &phrases, c
             return m;
         }
     }
-    if (!build(phrases, voice, sharedDataDir, m, error))
+    if (!build(phrases, voice, sharedDataDir, text, m, error))
         return std::nullopt;
     if (!base.isEmpty()) {
         QDir().mkpath(cacheDir);

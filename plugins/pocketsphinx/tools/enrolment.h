@@ -59,13 +59,21 @@ struct EnrolmentMaterial {
     Stream testKeywords;
     Stream testBackground;
 };
+/// Which test conversation: HeldOut (heldOutSentences() + testReplies()) or Fresh
+/// (freshSentences() + freshReplies()). The enrolment material is the same for both.
+enum class TestText { HeldOut, Fresh };
 std::optional<EnrolmentMaterial> enrolmentMaterial(const QStringList &phrases, const Voice &voice,
                                                    const QString &sharedDataDir,
-                                                   const QString &cacheDir, QString *error);
+                                                   const QString &cacheDir, QString *error,
+                                                   TestText text = TestText::HeldOut);
 /// Short isolated non-keyword replies said during enrolment ("Not now.", "Nick.").
 QStringList enrolmentReplies();
 /// Short isolated non-keyword replies of the test ("Yes.", "No, not yet.", "That looks okay.").
 QStringList testReplies();
+/// Short isolated non-keyword replies of the fresh set ("Yes please.", "Okay then."). A
+/// standalone "Okay." is the ok keyword and is never among them; "Okay then." is not the
+/// keyword alone, so it must not fire (issue 6: no command for speech that is not a keyword).
+QStringList freshReplies();
 
 } // namespace corpus
 } // namespace quadrobot::speech

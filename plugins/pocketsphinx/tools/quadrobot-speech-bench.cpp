@@ -223,17 +223,19 @@ Row total(const std::vector<Row> &rows, const QString &label) {
 
 void printRow(const Row &r);
 
-/// Enrols each held-out voice with its own enrolment material and tests it on its test
-/// material (docs/speech.md, session 4), beside the speaker-independent verify method.
+/// Enrols each voice of \a voices with its own enrolment material and tests it on its test
+/// material (\a text: docs/speech.md, sessions 4 and 5), beside the speaker-independent verify
+/// method.
 std::optional<std::vector<Row>> enrolledBench(const KeywordSpotter::Config &base,
                                               const KeywordSpotter::Config &verify,
                                               const QStringList &phrases, const QString &dataDir,
                                               const QString &cacheDir, bool withVerify,
-                                              bool scores, QString *error) {
+                                              bool scores, const QList<corpus::Voice> &voices,
+                                              corpus::TestText text, QString *error) {
     std::vector<Row> enrolledRows;
     std::vector<Row> verifyRows;
-    for (const auto &v : corpus::heldOutVoices()) {
-        auto m = corpus::enrolmentMaterial(phrases, v, dataDir, cacheDir, error);
+    for (const auto &v : voices) {
+        auto m = corpus::enrolmentMaterial(phrases, v, dataDir, cacheDir, error, text);
         if (!m)
             return std::nullopt;
         auto e = enrol(base, m->enrolKeywords, m->enrolGroups, m->enrolBackground, error);
@@ -353,7 +355,7 @@ int main(int argc, char *argv[]) {
                                      QStringLiteral("verify: keyword=minimum confidence list"),
                                      QStringLiteral("C"), kShippedConfidence);
     const QCommandLineOption setOpt(QStringLiteral("set"),
-                                    QStringLiteral("material: tuning, heldout or combined"),
+                                    QStringLiteral("material: tuning, heldout, combined; enrolled: heldout or fresh"),
                                     QStringLiteral("SET"), QStringLiteral("heldout"));
     const QCommandLineOption cacheOpt(
         QStringLiteral("cache"), QStringLiteral("keep the synthesised corpus in DIR and reuse it"),
@@ -462,14 +464,26 @@ int main(int argc, char *argv[]) {
         return 0;
     }
     if (enrolled) {
-        std::printf("material: per held-out voice, enrolment takes vs test takes "
-                    "(docs/speech.md, session 4)\n\n");
+        // heldout: the session-4 voices and conversation; fresh: voices and conversation that
+        // no rule or constant was designed on (docs/speech.md, session 5).
+        const bool fresh = parser.value(setOpt) == QLatin1String("fresh");
+        if (!fresh && parser.value(setOpt) != QLatin1String("heldout")) {
+            std::fprintf(stderr, "quadrobot-speech-bench: --method enrolled takes --set heldout "
+                                 "or --set fresh\n");
+            return 2;
+        }
+        std::printf("material: per %s voice, enrolment takes vs test takes "
+                    "(docs/speech.md, sessions 4 and 5)\n\n",
+                    fresh ? "fresh" : "held-out");
         std::printf("| method | hits | false commands (non-keyword speech) | false (keyword "
                     "material) | latency median ms | latency p95 ms | CPU of one core |\n");
         std::printf("|---|---|---|---|---|---|---|\n");
         auto rows = enrolledBench(p->spotter, verifyConfig, phrases, parser.value(dataOpt),
                                   parser.value(cacheOpt), !parser.isSet(noVerifyOpt),
-                                  parser.isSet(scoresOpt), &error);
+                                  parser.isSet(scoresOpt),
+                                  fresh ? corpus::freshVoices() : corpus::heldOutVoices(),
+                                  fresh ? corpus::TestText::Fresh : corpus::TestText::HeldOut,
+                                  &error);
         if (!rows) {
             std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
             return 1;
@@ -480,6 +494,11 @@ int main(int argc, char *argv[]) {
     }
     std::fprintf(stderr, "synthesising the corpus with espeak-ng and sox...\n");
     const QString setName = parser.value(setOpt);
+    if (setName == QLatin1String("fresh")) {
+        std::fprintf(stderr, "quadrobot-speech-bench: --set fresh is for --method enrolled (it "
+                             "measures verify beside it)\n");
+        return 2;
+    }
     const corpus::CorpusSet set = setName == QLatin1String("tuning") ? corpus::CorpusSet::Tuning
                                   : setName == QLatin1String("combined")
                                       ? corpus::CorpusSet::Combined

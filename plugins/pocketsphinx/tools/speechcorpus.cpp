@@ -68,6 +68,14 @@ QList<Voice> heldOutVoices() {
             {QStringLiteral("en-us+klatt"), 155},    {QStringLiteral("en-gb+klatt3"), 125}};
 }
 
+QList<Voice> freshVoices() {
+    // Every base voice is taken by the other sets; these variants (female, Klatt, other male
+    // timbres) are not, nor are these rates.
+    return {{QStringLiteral("en-gb-scotland+f4"), 150}, {QStringLiteral("en-029+klatt2"), 165},
+            {QStringLiteral("en-us-nyc+f2"), 135},      {QStringLiteral("en-gb-x-gbclan+m5"), 175},
+            {QStringLiteral("en-gb-x-rp+klatt4"), 145}, {QStringLiteral("en-us+m7"), 160}};
+}
+
 std::optional<std::vector<std::int16_t>> synthesize(const QString &text, const Voice &voice,
                                                     QString *error) {
     QTemporaryDir dir;
@@ -214,6 +222,23 @@ QStringList heldOutSentences() {
         QStringLiteral("Open your mouth, the medicine tastes of oranges."),
         QStringLiteral("No, not yet, maybe later tonight."),
         QStringLiteral("Hello, how are you feeling today?"),
+    };
+}
+
+QStringList freshSentences() {
+    return {
+        QStringLiteral("Shall I put the kettle on before your programme starts?"),
+        QStringLiteral("The taxi is booked for half past nine on Thursday."),
+        QStringLiteral("Your sister knitted you a scarf, it is blue and grey."),
+        QStringLiteral("I think the soup is still too hot, let it cool down a little."),
+        QStringLiteral("Do you want me to call the dentist and move the appointment?"),
+        QStringLiteral("The birds built a nest above the kitchen door."),
+        QStringLiteral("Your socks are soaking wet from the rain."),
+        QStringLiteral("We played croquet on the lawn when the grandchildren came."),
+        QStringLiteral("Write the date on the next page of your diary."),
+        QStringLiteral("Everything looks okay now, the bandage is clean."),
+        QStringLiteral("Your tablets are in the little box beside the bed."),
+        QStringLiteral("Could you lift your arm a bit higher for me?"),
     };
 }
 

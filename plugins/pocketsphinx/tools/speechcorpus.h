@@ -30,6 +30,10 @@ QList<Voice> standardVoices();
 /// Voices that never take part in tuning: Received Pronunciation, New York, Lancashire, West
 /// Midlands, and the Klatt-synthesiser variants (a different kind of synthetic voice).
 QList<Voice> heldOutVoices();
+/// Voices of the fresh validation set (docs/speech.md, session 5): base voice + variant
+/// combinations used by neither standardVoices() nor heldOutVoices(), chosen after the enrolled
+/// method's rules were fixed and never used to design or tune anything.
+QList<Voice> freshVoices();
 
 /// Speaks \a text as 16 kHz mono samples (espeak-ng, resampled with sox).
 std::optional<std::vector<std::int16_t>> synthesize(const QString &text, const Voice &voice,
@@ -78,6 +82,9 @@ QStringList conversationSentences();
 /// misses ("text", "neck", "oak", "hockey") and the keywords inside running speech ("next
 /// week", "is it okay if"): a keyword in a sentence is conversation, not a command.
 QStringList heldOutSentences();
+/// Conversation of the fresh validation set: sentences in no other set, with near misses
+/// ("nest", "soaking", "croquet") and "next"/"okay" inside running speech.
+QStringList freshSentences();
 
 /// The real recordings in shared/data/speech that contain no keyword (PocketSphinx's
 /// test audio: "go forward ten meters", digits, the cards and "forever" sentences).

@@ -6,3 +6,7 @@ quadrobot_add_gtest(pocketsphinx_test
 # The end-to-end case runs the probe with the built plugin.
 add_dependencies(pocketsphinx_test pocketsphinx naivefuser quadrobot-probe
     quadrobot-speech-train)
+# The thesis task end to end: speech-train --enrol, then the real app hears the user's WAV.
+quadrobot_add_gtest(speech_e2e_test SOURCES speech_e2e_test.cpp ../../app/e2e/apprun.h
+    LIBS speech_eval Quadrobot::speech Qt6::Core)
+add_dependencies(speech_e2e_test quadrobot pocketsphinx naivefuser quadrobot-speech-train)
