@@ -5,6 +5,7 @@
 // non-keyword speech, latency from the end of the keyword to the command (median, p95) and
 // CPU share of one core, on speech synthesised now with espeak-ng plus the real recordings.
 #include "benchcorpus.h"
+#include "enrolment.h"
 #include "pocketsphinxparams.h"
 #include "spottereval.h"
 
@@ -107,14 +108,44 @@ struct TaskRun {
     std::vector<std::int16_t> audio; ///< what the user said, for replay in the real app
 };
 
+// --task-room: the room's noise under the task, this far below the words (dB); 0: digital
+// silence between the words (sessions 3's task). A microphone never delivers digital silence.
+constexpr double kTaskRoomSnrDb = 45.0;
+
 TaskRun runThesisTask(const KeywordSpotter::Config &config, const corpus::Voice &voice,
-                      QString *error) {
+                      bool room, QString *error) {
     TaskRun t;
     KeywordSpotter spotter;
     auto next = corpus::synthesize(QStringLiteral("next"), voice, error);
     auto ok = corpus::synthesize(QStringLiteral("ok"), voice, error);
     if (!next || !ok || !spotter.open(config, error))
         return t;
+    // The room: quiet pink noise under everything the user says and between the words.
+    std::vector<std::int16_t> roomTone;
+    std::size_t roomPos = 0;
+    if (room) {
+        auto noise = corpus::repeatableNoise(QStringLiteral("pinknoise"), 30.0, error);
+        if (!noise)
+            return t;
+        // 1 s of room before "next", mixed at the level the words set; its first second is the
+        // room alone.
+        std::vector<std::int16_t> padded(kSampleRate, 0);
+        padded.insert(padded.end(), next->begin(), next->end());
+        const auto mixed = corpus::mixNoise(padded, *noise, 0, kTaskRoomSnrDb);
+        roomTone.assign(mixed.begin(), mixed.begin() + kSampleRate);
+        *next = std::vector<std::int16_t>(mixed.begin() + kSampleRate, mixed.end());
+        std::vector<std::int16_t> paddedOk(kSampleRate, 0);
+        paddedOk.insert(paddedOk.end(), ok->begin(), ok->end());
+        const auto mixedOk = corpus::mixNoise(paddedOk, *noise, 7 * kSampleRate, kTaskRoomSnrDb);
+        *ok = std::vector<std::int16_t>(mixedOk.begin() + kSampleRate, mixedOk.end());
+    }
+    // n samples of silence: the room's tone, or digital silence.
+    auto quiet = [&](std::size_t n) {
+        std::vector<std::int16_t> out(n, 0);
+        for (std::size_t i = 0; i < n && !roomTone.empty(); ++i)
+            out[i] = roomTone[roomPos++ % roomTone.size()];
+        return out;
+    };
     const std::size_t block = kSampleRate / 50; // 20 ms, as the microphone delivers it
     std::int64_t pos = 0;
     QString fired;
@@ -130,8 +161,7 @@ TaskRun runThesisTask(const KeywordSpotter::Config &config, const corpus::Voice 
                 return;
         }
     };
-    const std::vector<std::int16_t> silenceBlock(block, 0);
-    feed(std::vector<std::int16_t>(kSampleRate, 0)); // the app is up, the user is silent
+    feed(quiet(kSampleRate)); // the app is up, the user is silent
     const std::int64_t start = pos;
     int cell = 1;
     while (t.words < 40) {
@@ -141,7 +171,7 @@ TaskRun runThesisTask(const KeywordSpotter::Config &config, const corpus::Voice 
         feed(wantOk ? *ok : *next);
         const std::int64_t wordEnd = pos;
         while (fired.isEmpty() && pos - wordEnd < kGiveUpMs * kSampleRate / 1000)
-            feed(silenceBlock);
+            feed(quiet(block));
         if (fired == QLatin1String("next")) {
             cell = cell % kCells + 1;
             t.wrong += wantOk ? 1 : 0;
@@ -154,9 +184,123 @@ TaskRun runThesisTask(const KeywordSpotter::Config &config, const corpus::Voice 
             ++t.wrong;
         }
         fired.clear();
-        feed(std::vector<std::int16_t>(kReactionMs * kSampleRate / 1000, 0));
+        feed(quiet(kReactionMs * kSampleRate / 1000));
     }
     return t;
+}
+
+void addScore(SpotterScore &to, const SpotterScore &from) {
+    to.keywords += from.keywords;
+    to.hits += from.hits;
+    to.falseCommands += from.falseCommands;
+    to.latenciesMs.insert(to.latenciesMs.end(), from.latenciesMs.begin(), from.latenciesMs.end());
+    for (auto it = from.hitsPerKeyword.cbegin(); it != from.hitsPerKeyword.cend(); ++it)
+        to.hitsPerKeyword[it.key()] += it.value();
+    for (auto it = from.keywordsPerKeyword.cbegin(); it != from.keywordsPerKeyword.cend(); ++it)
+        to.keywordsPerKeyword[it.key()] += it.value();
+}
+
+/// Measures \a config on one voice's test streams.
+std::optional<Row> measureStreams(const KeywordSpotter::Config &config, const corpus::Stream &kw,
+                                  const corpus::Stream &bg, const QString &label,
+                                  QString *error) {
+    return measure(config, corpus::BenchCorpus{kw, bg}, label, error);
+}
+
+/// Sums per-voice rows (CPU: weighted by audio, i.e. the mean of the shares is close enough
+/// with equal amounts of audio per voice).
+Row total(const std::vector<Row> &rows, const QString &label) {
+    Row t;
+    t.label = label;
+    for (const Row &r : rows) {
+        addScore(t.kw, r.kw);
+        addScore(t.bg, r.bg);
+        t.bgMinutes += r.bgMinutes;
+        t.cpuShare += r.cpuShare / static_cast<double>(rows.size());
+    }
+    return t;
+}
+
+void printRow(const Row &r);
+
+/// Enrols each voice of \a voices with its own enrolment material and tests it on its test
+/// material (\a text: docs/speech.md, sessions 4 and 5), beside the speaker-independent verify
+/// method.
+std::optional<std::vector<Row>> enrolledBench(const KeywordSpotter::Config &base,
+                                              const KeywordSpotter::Config &verify,
+                                              const QStringList &phrases, const QString &dataDir,
+                                              const QString &cacheDir, bool withVerify,
+                                              bool scores, const QList<corpus::Voice> &voices,
+                                              corpus::TestText text, QString *error) {
+    std::vector<Row> enrolledRows;
+    std::vector<Row> verifyRows;
+    for (const auto &v : voices) {
+        auto m = corpus::enrolmentMaterial(phrases, v, dataDir, cacheDir, error, text);
+        if (!m)
+            return std::nullopt;
+        auto e = enrol(base, m->enrolKeywords, m->enrolGroups, m->enrolBackground, error);
+        if (!e)
+            return std::nullopt;
+        for (const QString &w : e->warnings)
+            std::fprintf(stderr, "%s: %s\n", qPrintable(v.name), qPrintable(w));
+        for (auto it = e->perKeyword.cbegin(); it != e->perKeyword.cend(); ++it)
+            std::fprintf(stderr,
+                         "%s enrolment \"%s\": %d takes, %d cut, %d heard leave-one-out, "
+                         "farthest %.3f, nearest non-keyword %.3f (of %d utterances), max %.3f\n",
+                         qPrintable(v.name), qPrintable(it.key()), it->samples, it->cut, it->heard,
+                         it->farthestHit, it->nearestFalse, e->backgroundUtterances,
+                         e->maxDistance.value(it.key()));
+        if (scores) {
+            // Every utterance with its nearest keyword, whatever the maximum: where the
+            // misses and the near misses lie.
+            auto all = enrolledConfig(base, *e);
+            all.maxDistance.clear();
+            all.defaultMaxDistance = 1e9;
+            all.minMargin = -1e9;
+            for (const auto *st : {&m->testKeywords, &m->testBackground}) {
+                KeywordSpotter s;
+                if (!s.open(all, error))
+                    return std::nullopt;
+                const auto run = runSpotter(s, st->samples);
+                for (const auto &f : run.fired) {
+                    QString mark = QStringLiteral("-");
+                    int index = 0;
+                    QMap<QString, int> seen;
+                    for (const auto &mk : st->marks) {
+                        const int i = seen[mk.phrase]++;
+                        if (f.reportedSample >= mk.begin && f.reportedSample <= mk.end + kSampleRate) {
+                            mark = mk.phrase.isEmpty() ? QStringLiteral("(none)") : mk.phrase;
+                            index = i;
+                        }
+                    }
+                    std::printf("score %s %s %-6s #%d heard-as %-5s %6.3f second %6.3f max %6.3f\n",
+                                qPrintable(v.name), st == &m->testKeywords ? "kw" : "bg",
+                                qPrintable(mark), index, qPrintable(f.phrase), f.distance,
+                                f.secondDistance, e->maxDistance.value(f.phrase));
+                }
+            }
+        }
+        auto r = measureStreams(enrolledConfig(base, *e), m->testKeywords, m->testBackground,
+                                QStringLiteral("enrolled %1 (max %2)")
+                                    .arg(v.name, plugins::maxDistanceText(e->maxDistance)),
+                                error);
+        if (!r)
+            return std::nullopt;
+        printRow(*r);
+        enrolledRows.push_back(*r);
+        if (withVerify) {
+            auto vr = measureStreams(verify, m->testKeywords, m->testBackground,
+                                     QStringLiteral("verify %1").arg(v.name), error);
+            if (!vr)
+                return std::nullopt;
+            printRow(*vr);
+            verifyRows.push_back(*vr);
+        }
+    }
+    std::vector<Row> out{total(enrolledRows, QStringLiteral("**enrolled, all 6 voices**"))};
+    if (withVerify)
+        out.push_back(total(verifyRows, QStringLiteral("verify (shipped), all 6 voices")));
+    return out;
 }
 
 void printRow(const Row &r) {
@@ -204,13 +348,14 @@ int main(int argc, char *argv[]) {
     const QCommandLineOption isoOpt(QStringLiteral("isolation"), QStringLiteral("isolation in ms"),
                                     QStringLiteral("MS"), QStringLiteral("250"));
     const QCommandLineOption methodOpt(QStringLiteral("method"),
-                                       QStringLiteral("verify or keyphrase"), QStringLiteral("M"),
+                                       QStringLiteral("verify, enrolled or keyphrase"),
+                                       QStringLiteral("M"),
                                        QStringLiteral("verify"));
     const QCommandLineOption confOpt(QStringLiteral("confidence"),
                                      QStringLiteral("verify: keyword=minimum confidence list"),
                                      QStringLiteral("C"), kShippedConfidence);
     const QCommandLineOption setOpt(QStringLiteral("set"),
-                                    QStringLiteral("material: tuning, heldout or combined"),
+                                    QStringLiteral("material: tuning, heldout, combined; enrolled: heldout or fresh"),
                                     QStringLiteral("SET"), QStringLiteral("heldout"));
     const QCommandLineOption cacheOpt(
         QStringLiteral("cache"), QStringLiteral("keep the synthesised corpus in DIR and reuse it"),
@@ -233,11 +378,21 @@ int main(int argc, char *argv[]) {
     const QCommandLineOption endOpt(QStringLiteral("end-silence"),
                                     QStringLiteral("endSilence in ms"), QStringLiteral("MS"),
                                     QStringLiteral("150"));
+    const QCommandLineOption roomOpt(
+        QStringLiteral("task-room"),
+        QStringLiteral("with --thesis-task: quiet room noise (45 dB under the words) instead of "
+                       "digital silence"));
+    const QCommandLineOption marginOpt(
+        QStringLiteral("margin"), QStringLiteral("enrolled: minimum DTW margin to the next keyword"),
+        QStringLiteral("D"), QString::number(plugins::kDefaultMargin));
+    const QCommandLineOption noVerifyOpt(
+        QStringLiteral("no-verify-row"),
+        QStringLiteral("enrolled: do not also measure the verify method"));
     const QCommandLineOption dumpOpt(QStringLiteral("dump"),
                                      QStringLiteral("print every command of the keyword material"));
     parser.addOptions({kwOpt, thOpt, sweepOpt, bgOpt, delayOpt, dataOpt, dumpOpt, isoOpt, methodOpt,
                        endOpt, confOpt, scoresOpt, setOpt, cacheOpt, taskOpt, taskWavOpt,
-                       phoneOpt});
+                       phoneOpt, marginOpt, noVerifyOpt, roomOpt});
     parser.process(app);
 
     QString error;
@@ -253,19 +408,40 @@ int main(int argc, char *argv[]) {
                        {QStringLiteral("method"), parser.value(methodOpt)},
                        {QStringLiteral("confidence"), parser.value(confOpt)},
                        {QStringLiteral("phoneModel"), parser.value(phoneOpt)},
-                       {QStringLiteral("endSilence"), parser.value(endOpt).toInt()}};
+                       {QStringLiteral("endSilence"), parser.value(endOpt).toInt()},
+                       {QStringLiteral("margin"), parser.value(marginOpt).toDouble()}};
     auto p = plugins::pocketSphinxParams(params, &error);
     if (!p) {
         std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
         return 2;
     }
+    QStringList phrases;
+    for (const auto &k : p->spotter.keywords.keywords())
+        phrases << k.phrase;
+    const bool enrolled = p->spotter.method == KeywordSpotter::Method::Enrolled;
+    auto verifyConfig = p->spotter;
+    verifyConfig.method = KeywordSpotter::Method::Verify;
     if (parser.isSet(taskOpt)) {
         std::printf("| voice | time to select cell 12 | words said | unintended commands "
                     "|\n|---|---|---|---|\n");
         std::vector<double> times;
         bool first = true;
         for (const auto &v : corpus::heldOutVoices()) {
-            TaskRun t = runThesisTask(p->spotter, v, &error);
+            auto config = p->spotter;
+            if (enrolled) {
+                // Each voice enrols first (its own takes, never the words of the task).
+                auto m = corpus::enrolmentMaterial(phrases, v, parser.value(dataOpt),
+                                                   parser.value(cacheOpt), &error);
+                auto e = m ? enrol(p->spotter, m->enrolKeywords, m->enrolGroups,
+                                   m->enrolBackground, &error)
+                           : std::nullopt;
+                if (!e) {
+                    std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
+                    return 1;
+                }
+                config = enrolledConfig(p->spotter, *e);
+            }
+            TaskRun t = runThesisTask(config, v, parser.isSet(roomOpt), &error);
             if (t.audio.empty()) {
                 std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
                 return 1;
@@ -287,11 +463,42 @@ int main(int argc, char *argv[]) {
                     percentile(times, 50), times.size());
         return 0;
     }
-    QStringList phrases;
-    for (const auto &k : p->spotter.keywords.keywords())
-        phrases << k.phrase;
+    if (enrolled) {
+        // heldout: the session-4 voices and conversation; fresh: voices and conversation that
+        // no rule or constant was designed on (docs/speech.md, session 5).
+        const bool fresh = parser.value(setOpt) == QLatin1String("fresh");
+        if (!fresh && parser.value(setOpt) != QLatin1String("heldout")) {
+            std::fprintf(stderr, "quadrobot-speech-bench: --method enrolled takes --set heldout "
+                                 "or --set fresh\n");
+            return 2;
+        }
+        std::printf("material: per %s voice, enrolment takes vs test takes "
+                    "(docs/speech.md, sessions 4 and 5)\n\n",
+                    fresh ? "fresh" : "held-out");
+        std::printf("| method | hits | false commands (non-keyword speech) | false (keyword "
+                    "material) | latency median ms | latency p95 ms | CPU of one core |\n");
+        std::printf("|---|---|---|---|---|---|---|\n");
+        auto rows = enrolledBench(p->spotter, verifyConfig, phrases, parser.value(dataOpt),
+                                  parser.value(cacheOpt), !parser.isSet(noVerifyOpt),
+                                  parser.isSet(scoresOpt),
+                                  fresh ? corpus::freshVoices() : corpus::heldOutVoices(),
+                                  fresh ? corpus::TestText::Fresh : corpus::TestText::HeldOut,
+                                  &error);
+        if (!rows) {
+            std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
+            return 1;
+        }
+        for (const Row &r : *rows)
+            printRow(r);
+        return 0;
+    }
     std::fprintf(stderr, "synthesising the corpus with espeak-ng and sox...\n");
     const QString setName = parser.value(setOpt);
+    if (setName == QLatin1String("fresh")) {
+        std::fprintf(stderr, "quadrobot-speech-bench: --set fresh is for --method enrolled (it "
+                             "measures verify beside it)\n");
+        return 2;
+    }
     const corpus::CorpusSet set = setName == QLatin1String("tuning") ? corpus::CorpusSet::Tuning
                                   : setName == QLatin1String("combined")
                                       ? corpus::CorpusSet::Combined

@@ -8,6 +8,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 
+#include <algorithm>
 #include <cmath>
 
 namespace quadrobot::speech::corpus {
@@ -67,15 +68,25 @@ QList<Voice> heldOutVoices() {
             {QStringLiteral("en-us+klatt"), 155},    {QStringLiteral("en-gb+klatt3"), 125}};
 }
 
+QList<Voice> freshVoices() {
+    // Every base voice is taken by the other sets; these variants (female, Klatt, other male
+    // timbres) are not, nor are these rates.
+    return {{QStringLiteral("en-gb-scotland+f4"), 150}, {QStringLiteral("en-029+klatt2"), 165},
+            {QStringLiteral("en-us-nyc+f2"), 135},      {QStringLiteral("en-gb-x-gbclan+m5"), 175},
+            {QStringLiteral("en-gb-x-rp+klatt4"), 145}, {QStringLiteral("en-us+m7"), 160}};
+}
+
 std::optional<std::vector<std::int16_t>> synthesize(const QString &text, const Voice &voice,
                                                     QString *error) {
     QTemporaryDir dir;
     const QString raw = dir.filePath(QStringLiteral("espeak.wav"));
     const QString out = dir.filePath(QStringLiteral("speech16k.wav"));
-    if (!run(QStringLiteral("espeak-ng"),
-             {QStringLiteral("-v"), voice.name, QStringLiteral("-s"), QString::number(voice.wpm),
-              QStringLiteral("-w"), raw, text},
-             error))
+    QStringList args{QStringLiteral("-v"), voice.name, QStringLiteral("-s"),
+                     QString::number(voice.wpm), QStringLiteral("-w"), raw};
+    if (voice.pitch != 50)
+        args << QStringLiteral("-p") << QString::number(voice.pitch);
+    args << text;
+    if (!run(QStringLiteral("espeak-ng"), args, error))
         return std::nullopt;
     // espeak-ng speaks at 22.05 kHz; the recogniser wants 16 kHz.
     if (!run(QStringLiteral("sox"),
@@ -115,6 +126,35 @@ std::optional<std::vector<std::int16_t>> addNoise(const std::vector<std::int16_t
              error))
         return std::nullopt;
     return readAudioFile(out, error);
+}
+
+std::optional<std::vector<std::int16_t>> repeatableNoise(const QString &colour, double seconds,
+                                                         QString *error) {
+    QTemporaryDir dir;
+    const QString noise = dir.filePath(QStringLiteral("noise.wav"));
+    if (!run(QStringLiteral("sox"),
+             {QStringLiteral("-R"), QStringLiteral("-n"), QStringLiteral("-r"),
+              QStringLiteral("16000"), QStringLiteral("-c"), QStringLiteral("1"),
+              QStringLiteral("-b"), QStringLiteral("16"), noise, QStringLiteral("synth"),
+              QString::number(seconds, 'f', 4), colour, QStringLiteral("vol"),
+              QStringLiteral("0.5")},
+             error))
+        return std::nullopt;
+    return readAudioFile(noise, error);
+}
+
+std::vector<std::int16_t> mixNoise(const std::vector<std::int16_t> &speech,
+                                   const std::vector<std::int16_t> &noise, std::size_t offset,
+                                   double snrDb) {
+    std::vector<std::int16_t> out(speech.size());
+    const double noiseRms = speechRms(noise);
+    const double gain =
+        noiseRms > 0 ? speechRms(speech) / noiseRms * std::pow(10.0, -snrDb / 20.0) : 0.0;
+    for (std::size_t i = 0; i < speech.size(); ++i) {
+        const double v = speech[i] + gain * noise[(offset + i) % noise.size()];
+        out[i] = static_cast<std::int16_t>(std::clamp(std::lround(v), -32768L, 32767L));
+    }
+    return out;
 }
 
 std::int64_t speechEnd(const std::vector<std::int16_t> &clip) {
@@ -182,6 +222,23 @@ QStringList heldOutSentences() {
         QStringLiteral("Open your mouth, the medicine tastes of oranges."),
         QStringLiteral("No, not yet, maybe later tonight."),
         QStringLiteral("Hello, how are you feeling today?"),
+    };
+}
+
+QStringList freshSentences() {
+    return {
+        QStringLiteral("Shall I put the kettle on before your programme starts?"),
+        QStringLiteral("The taxi is booked for half past nine on Thursday."),
+        QStringLiteral("Your sister knitted you a scarf, it is blue and grey."),
+        QStringLiteral("I think the soup is still too hot, let it cool down a little."),
+        QStringLiteral("Do you want me to call the dentist and move the appointment?"),
+        QStringLiteral("The birds built a nest above the kitchen door."),
+        QStringLiteral("Your socks are soaking wet from the rain."),
+        QStringLiteral("We played croquet on the lawn when the grandchildren came."),
+        QStringLiteral("Write the date on the next page of your diary."),
+        QStringLiteral("Everything looks okay now, the bandage is clean."),
+        QStringLiteral("Your tablets are in the little box beside the bed."),
+        QStringLiteral("Could you lift your arm a bit higher for me?"),
     };
 }
 

@@ -22,6 +22,7 @@ bool toolsAvailable(QString *missing);
 struct Voice {
     QString name;  ///< espeak-ng voice ("en-us", "en-gb", "en-us+f3")
     int wpm = 160; ///< espeak-ng -s
+    int pitch = 50; ///< espeak-ng -p (0..99; 50 is espeak-ng's default)
 };
 /// The speakers the tests and the benchmark use: American, British, Scottish and Caribbean
 /// English, male and female variants, slow to brisk.
@@ -29,6 +30,10 @@ QList<Voice> standardVoices();
 /// Voices that never take part in tuning: Received Pronunciation, New York, Lancashire, West
 /// Midlands, and the Klatt-synthesiser variants (a different kind of synthetic voice).
 QList<Voice> heldOutVoices();
+/// Voices of the fresh validation set (docs/speech.md, session 5): base voice + variant
+/// combinations used by neither standardVoices() nor heldOutVoices(), chosen after the enrolled
+/// method's rules were fixed and never used to design or tune anything.
+QList<Voice> freshVoices();
 
 /// Speaks \a text as 16 kHz mono samples (espeak-ng, resampled with sox).
 std::optional<std::vector<std::int16_t>> synthesize(const QString &text, const Voice &voice,
@@ -39,6 +44,16 @@ std::optional<std::vector<std::int16_t>> synthesize(const QString &text, const V
 std::optional<std::vector<std::int16_t>>
 addNoise(const std::vector<std::int16_t> &speech, double snrDb, QString *error,
          const QString &colour = QStringLiteral("pinknoise"));
+
+/// Noise of \a colour (sox synth: whitenoise, pinknoise, brownnoise), \a seconds long, the same
+/// samples on every run (sox -R): material built from it is reproducible.
+std::optional<std::vector<std::int16_t>> repeatableNoise(const QString &colour, double seconds,
+                                                         QString *error);
+/// \a speech plus \a noise[offset...] scaled to \a snrDb below the speech level (as addNoise;
+/// the noise wraps around).
+std::vector<std::int16_t> mixNoise(const std::vector<std::int16_t> &speech,
+                                   const std::vector<std::int16_t> &noise, std::size_t offset,
+                                   double snrDb);
 
 /// Index one past the last sample louder than -40 dBFS in 10 ms frames: where the spoken
 /// word ends inside a synthesised clip (espeak-ng pads with silence).
@@ -67,6 +82,9 @@ QStringList conversationSentences();
 /// misses ("text", "neck", "oak", "hockey") and the keywords inside running speech ("next
 /// week", "is it okay if"): a keyword in a sentence is conversation, not a command.
 QStringList heldOutSentences();
+/// Conversation of the fresh validation set: sentences in no other set, with near misses
+/// ("nest", "soaking", "croquet") and "next"/"okay" inside running speech.
+QStringList freshSentences();
 
 /// The real recordings in shared/data/speech that contain no keyword (PocketSphinx's
 /// test audio: "go forward ten meters", digits, the cards and "forever" sentences).
