@@ -40,6 +40,7 @@ bool setGrammar(ps_decoder_t *ps, const char *name, const QByteArray &jsgfText) 
     jsgf_grammar_free(grammar);
     return ok;
 }
+
 constexpr int kSenscrShift = 10;                 // PocketSphinx 5prealpha hmm.h SENSCR_SHIFT
 constexpr unsigned long kDitherSeed = 1;         // as -seed 1: any fixed value, for reproducibility
 
@@ -118,8 +119,16 @@ KeywordVerifier::KeywordVerifier() = default;
 KeywordVerifier::~KeywordVerifier() {
     if (m_keywordDecoder)
         ps_free(m_keywordDecoder);
-    if (m_phoneDecoder)
+    if (m_phoneDecoder) {
+        // Debian 12's PocketSphinx frees the phone loop's segment list only when the next
+        // utterance is backtraced, never in ps_free(): an empty utterance drops the last one
+        // (LeakSanitizer: ~300 bytes per verifier, e.g. on every configuration reload).
+        if (ps_start_utt(m_phoneDecoder) == 0) {
+            ps_end_utt(m_phoneDecoder);
+            ps_get_hyp(m_phoneDecoder, nullptr);
+        }
         ps_free(m_phoneDecoder);
+    }
 }
 
 bool KeywordVerifier::open(const QString &acousticModel, const QString &dictionary,
