@@ -343,8 +343,21 @@ std::optional<KeywordTemplates> KeywordTemplates::load(const QString &path, QStr
                                  .arg(Features::kDims);
                     return std::nullopt;
                 }
-                for (const auto v : values)
-                    tpl.features.data.push_back(static_cast<float>(v.toDouble()));
+                for (qsizetype d = 0; d < values.size(); ++d) {
+                    // A hand-edited or truncated file must not become silent zeros.
+                    if (!values.at(d).isDouble()) {
+                        *error = QStringLiteral("%1: keywords[%2] (\"%3\") template %4 frame %5 "
+                                                "value %6 is not a number")
+                                     .arg(path)
+                                     .arg(k)
+                                     .arg(phrase)
+                                     .arg(t)
+                                     .arg(f)
+                                     .arg(d);
+                        return std::nullopt;
+                    }
+                    tpl.features.data.push_back(static_cast<float>(values.at(d).toDouble()));
+                }
             }
             if (tpl.features.frames() == 0) {
                 *error = QStringLiteral("%1: keywords[%2] (\"%3\") template %4 has no frames")

@@ -137,6 +137,24 @@ TEST(EnrolledSpotter, AMissingOrDamagedTemplateFileIsAnErrorNamingIt) {
                                            "frame 0: 3 values, expected 25")),
               -1)
         << error.toStdString();
+
+    // A value that is not a number (hand-edited, or written by something else) is named, not
+    // read as 0.
+    QStringList values(25, QStringLiteral("0.5"));
+    values[7] = QStringLiteral("\"x\"");
+    config.templatesFile = dir.filePath(QStringLiteral("text-value.json"));
+    ASSERT_TRUE(writeText(config.templatesFile,
+                          QStringLiteral("{\"format\": \"quadrobot-speech-templates\", "
+                                         "\"version\": 1, \"featureDims\": 25, \"keywords\": "
+                                         "[{\"phrase\": \"next\", \"templates\": "
+                                         "[{\"frames\": [[%1]]}]}]}")
+                              .arg(values.join(QStringLiteral(", ")))
+                              .toUtf8()));
+    EXPECT_FALSE(s.open(config, &error));
+    EXPECT_NE(error.indexOf(QStringLiteral("text-value.json: keywords[0] (\"next\") template 0 "
+                                           "frame 0 value 7 is not a number")),
+              -1)
+        << error.toStdString();
 }
 
 TEST(EnrolledSpotter, TemplatesSurviveTheFileAndAKeywordWithoutRecordingsIsRefused) {
