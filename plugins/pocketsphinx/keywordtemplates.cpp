@@ -116,7 +116,10 @@ bool MfccExtractor::open(QString *error) {
         *error = QStringLiteral("sphinxbase refused the MFCC front-end configuration");
         return false;
     }
-    m_fe = fe_init_auto_r(cmd); // takes the configuration
+    m_fe = fe_init_auto_r(cmd);
+    // fe_init_auto_r() retains its own reference to the configuration (cmd_ln_retain); this
+    // one is released here, as after ps_init() (LeakSanitizer: ~4 KB per extractor otherwise).
+    cmd_ln_free_r(cmd);
     if (!m_fe) {
         *error = QStringLiteral("sphinxbase could not create its MFCC front end");
         return false;
