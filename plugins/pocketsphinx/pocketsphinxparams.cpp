@@ -32,7 +32,8 @@ namespace {
 /// "keyword=number" list of parameter \a name, each value in [lo, hi].
 std::optional<QMap<QString, double>> parseKeywordValues(const QString &name, const QString &text,
                                                         const speech::KeywordTable &table,
-                                                        double lo, double hi, QString *error) {
+                                                        double lo, double hi, QString *error,
+                                                        const QString &example = {}) {
     QMap<QString, double> out;
     static const QRegularExpression kSeparators(QStringLiteral("[,;\\n]"));
     for (const QString &raw : text.split(kSeparators)) {
@@ -44,7 +45,7 @@ std::optional<QMap<QString, double>> parseKeywordValues(const QString &name, con
         bool ok = false;
         const double value = entry.mid(eq + 1).trimmed().toDouble(&ok);
         if (eq <= 0 || !ok) {
-            *error = QStringLiteral("%1: \"%2\" is not KEYWORD=NUMBER").arg(name, entry);
+            *error = QStringLiteral("%1: \"%2\" is not KEYWORD=NUMBER%3").arg(name, entry, example);
             return std::nullopt;
         }
         if (value < lo || value > hi) {
@@ -76,34 +77,10 @@ QString maxDistanceText(const QMap<QString, double> &maxDistance) {
 
 std::optional<QMap<QString, double>>
 parseConfidence(const QString &text, const speech::KeywordTable &table, QString *error) {
-    QMap<QString, double> out;
-    static const QRegularExpression kSeparators(QStringLiteral("[,;\\n]"));
-    for (const QString &raw : text.split(kSeparators)) {
-        const QString entry = raw.trimmed();
-        if (entry.isEmpty())
-            continue;
-        const qsizetype eq = entry.indexOf(QLatin1Char('='));
-        const QString phrase = speech::normalizeWords(entry.left(eq));
-        bool ok = false;
-        const double value = entry.mid(eq + 1).trimmed().toDouble(&ok);
-        if (eq <= 0 || !ok) {
-            *error = QStringLiteral("confidence: \"%1\" is not KEYWORD=NUMBER (e.g. next=-0.8)")
-                         .arg(entry);
-            return std::nullopt;
-        }
-        // A log-likelihood ratio per frame (nats): measured values lie in -7..+3 (the keyword
-        // model has triphones, the phone loop does not, so a keyword can score above it).
-        if (value > 10 || value < -10) {
-            *error = QStringLiteral("confidence: \"%1\": the value must be in -10..10").arg(entry);
-            return std::nullopt;
-        }
-        if (!table.find(phrase)) {
-            *error = QStringLiteral("confidence: \"%1\" is not one of the keywords").arg(phrase);
-            return std::nullopt;
-        }
-        out.insert(phrase, value);
-    }
-    return out;
+    // A log-likelihood ratio per frame (nats): measured values lie in -7..+3 (the keyword
+    // model has triphones, the phone loop does not, so a keyword can score above it).
+    return parseKeywordValues(QStringLiteral("confidence"), text, table, -10, 10, error,
+                              QStringLiteral(" (e.g. next=-0.8)"));
 }
 
 QString confidenceText(const QMap<QString, double> &confidence) {

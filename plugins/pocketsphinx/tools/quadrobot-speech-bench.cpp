@@ -401,6 +401,13 @@ int main(int argc, char *argv[]) {
         std::fprintf(stderr, "quadrobot-speech-bench: %s is not installed\n", qPrintable(missing));
         return 1;
     }
+    bool marginOk = false;
+    const double margin = parser.value(marginOpt).toDouble(&marginOk);
+    if (!marginOk) {
+        std::fprintf(stderr, "quadrobot-speech-bench: --margin %s is not a number\n",
+                     qPrintable(parser.value(marginOpt)));
+        return 2;
+    }
     QVariantMap params{{QStringLiteral("keywords"), parser.value(kwOpt)},
                        {QStringLiteral("thresholds"), parser.value(thOpt)},
                        {QStringLiteral("reportDelay"), parser.value(delayOpt).toInt()},
@@ -409,7 +416,7 @@ int main(int argc, char *argv[]) {
                        {QStringLiteral("confidence"), parser.value(confOpt)},
                        {QStringLiteral("phoneModel"), parser.value(phoneOpt)},
                        {QStringLiteral("endSilence"), parser.value(endOpt).toInt()},
-                       {QStringLiteral("margin"), parser.value(marginOpt).toDouble()}};
+                       {QStringLiteral("margin"), margin}};
     auto p = plugins::pocketSphinxParams(params, &error);
     if (!p) {
         std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
