@@ -198,7 +198,8 @@ public:
                    QString::number(kEventRotateFiles));
         m_app.setProcessEnvironment(env);
         m_app.setProcessChannelMode(QProcess::MergedChannels);
-        m_app.setStandardOutputFile(QDir(root).filePath(QStringLiteral("app-output.txt")));
+        m_appOutput = QDir(root).filePath(QStringLiteral("app-output.txt"));
+        m_app.setStandardOutputFile(m_appOutput);
         const double seconds = m_minutes * 60.0;
         QStringList command{QStringLiteral(QUADROBOT_BINARY_DIR "/bin/quadrobot"),
                             QStringLiteral("--config"),
@@ -525,6 +526,23 @@ private:
         return ok;
     }
 
+    // The app's own last words (a sanitizer report, a fatal log line) say why it failed; the
+    // temporary folder holding them is gone when the soak ends.
+    void printAppOutputTail() const {
+        QFile out(m_appOutput);
+        if (!out.open(QIODevice::ReadOnly)) {
+            std::printf("soak:      (no app output in %s)\n", qPrintable(m_appOutput));
+            return;
+        }
+        const QList<QByteArray> lines = out.readAll().split('\n');
+        constexpr qsizetype kTail = 80;
+        const qsizetype from = std::max<qsizetype>(0, lines.size() - kTail);
+        std::printf("soak:      last %lld lines of the app's output:\n",
+                    static_cast<long long>(lines.size() - from));
+        for (qsizetype i = from; i < lines.size(); ++i)
+            std::printf("soak:      | %s\n", lines[i].constData());
+    }
+
     int report() {
         bool ok = true;
         const auto check = [&ok](bool pass, const QString &what) {
@@ -537,6 +555,8 @@ private:
                   .arg(m_app.exitStatus() == QProcess::NormalExit ? "normal" : "CRASH")
                   .arg(m_app.exitCode())
                   .arg(ranMin, 0, 'f', 2));
+        if (m_app.exitStatus() != QProcess::NormalExit || m_app.exitCode() != 0)
+            printAppOutputTail();
         check(m_longestEventGapMs <= kStallMs,
               QStringLiteral("no stall: longest gap between events %1 ms (limit %2 ms)")
                   .arg(m_longestEventGapMs)
@@ -635,6 +655,7 @@ private:
     QTemporaryDir m_tmp;
     QString m_configDir;
     QString m_logDir;
+    QString m_appOutput;
     quadrobot::testing::PtyPair m_pty;
     quadrobot::testing::FakeTrackerServer m_tracker;
     QProcess m_app;
