@@ -136,7 +136,7 @@ int main(int argc, char *argv[]) {
         };
         QObject::connect(window, &QWindow::widthChanged, geometry);
         QObject::connect(window, &QWindow::heightChanged, geometry);
-        QObject::connect(quadrobot.get(), &quadrobot::Application::reloaded, geometry);
+        QObject::connect(quadrobot.get(), &quadrobot::Application::reloaded, window, geometry);
         geometry();
     }
 
