@@ -11,13 +11,3 @@ foreach(qmltest IN ITEMS tst_itemselector tst_yesnoselector tst_textinput tst_cu
     set_tests_properties(qml.${qmltest} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
         TIMEOUT 120)
 endforeach()
-# Under ASan: Qt 6.4's QQuickPixmap keeps the body map's SVG (decoded by the qsvg image plugin,
-# reloaded whenever its sourceSize follows the view's height) in a cycle of pixmap data,
-# scene-graph texture and raster paint engine that is never freed at exit: 1.6 MB in 29
-# blocks, every frame inside Qt (stack found with fast_unwind_on_malloc=0, docs/reliability.md;
-# Image.cache false does not change it). Only leak checking is off, for this one file; the
-# address and undefined-behaviour checks stay on.
-if(QUADROBOT_SANITIZE MATCHES "address")
-    set_property(TEST qml.tst_customlist APPEND PROPERTY ENVIRONMENT
-        "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:strict_string_checks=1")
-endif()
