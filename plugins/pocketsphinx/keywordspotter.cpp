@@ -377,6 +377,7 @@ void KeywordSpotter::matchSegment(std::int64_t from, std::int64_t to, std::int64
     d.keywordStartSample = onset * kFrameSamples;
     d.distance = m->distance;
     d.secondDistance = m->second;
+    d.frames = f.frames();
     m_ready.push_back(d);
 }
 

@@ -91,6 +91,8 @@ public:
         /// Enrolled: DTW distance to the keyword, and to the next-nearest keyword.
         double distance = 0;
         double secondDistance = 0;
+        /// Enrolled: the word's length (10 ms feature frames, after the word trim).
+        int frames = 0;
     };
     /// Enrolled, collectOnly: one candidate utterance.
     struct Collected {

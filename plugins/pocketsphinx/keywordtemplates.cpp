@@ -258,13 +258,28 @@ std::optional<TemplateMatcher::Match> TemplateMatcher::match(const KeywordTempla
     double second = kInf;
     for (auto it = templates.byPhrase.cbegin(); it != templates.byPhrase.cend(); ++it) {
         std::vector<double> ds;
+        int longest = 0;
+        int shortest = std::numeric_limits<int>::max();
         for (const auto &t : it.value()) {
             if (excludeGroup >= 0 && t.group == excludeGroup)
                 continue;
             ds.push_back(dtwDistance(f, t.features));
+            longest = std::max(longest, t.features.frames());
+            shortest = std::min(shortest, t.features.frames());
         }
         if (ds.empty())
             continue;
+        // A keyword lasts about as long as the user's own takes of it. An utterance more than
+        // kBandShare longer than the slowest take, or shorter than the fastest by as much, is
+        // other speech (the band's tolerance, for the whole word). Without this rule (session
+        // 4) the reply "Okay then." (one run of speech, no pause: 1.2..1.4 times the slowest
+        // "okay") matched "ok" by dwelling on the "-ay": the distance is a mean per aligned
+        // frame, so extra frames cost only their share of it. Per keyword, not per take: in
+        // noise the weak end of a take is lost ("-kst" of "next"), and a long utterance is
+        // still compared with the long takes.
+        if (f.frames() > (1.0 + kBandShare) * longest ||
+            (1.0 + kBandShare) * f.frames() < shortest)
+            ds.assign(1, kInf);
         std::sort(ds.begin(), ds.end());
         const std::size_t k = std::min(kNearest, ds.size());
         double sum = 0;

@@ -84,7 +84,9 @@ public:
         double second = 0;      ///< the next keyword's distance (infinity with one keyword)
     };
     /// \a excludeGroup: templates of this group are skipped (leave-one-out scoring of an
-    /// enrolment take against the others).
+    /// enrolment take against the others). A keyword whose takes are all more than 25 %
+    /// shorter or longer than \a f (in frames) is at distance infinity: other speech, such as
+    /// "Okay then." against "okay". Nothing when no keyword is in reach.
     static std::optional<Match> match(const KeywordTemplates &templates, const Features &f,
                                       int excludeGroup = -1);
 };

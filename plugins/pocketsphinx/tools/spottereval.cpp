@@ -32,12 +32,12 @@ SpotterRun runSpotter(KeywordSpotter &spotter, const std::vector<std::int16_t> &
         for (const auto &d : found)
             run.fired.push_back(
                 {d.keyword->phrase, d.reportedSample, d.keywordEndSample, ms, d.confidence,
-                                  d.distance, d.secondDistance});
+                                  d.distance, d.secondDistance, d.frames});
     }
     for (const auto &d : spotter.finish())
         run.fired.push_back(
             {d.keyword->phrase, d.reportedSample, d.keywordEndSample, 0.0, d.confidence,
-                                  d.distance, d.secondDistance});
+                                  d.distance, d.secondDistance, d.frames});
     run.cpuSeconds = threadCpuSeconds() - cpu0;
     run.audioSeconds = static_cast<double>(stream.size()) / kSampleRate;
     return run;

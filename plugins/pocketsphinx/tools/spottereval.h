@@ -22,6 +22,7 @@ struct SpotterRun {
         double confidence = 0;             ///< verify: the utterance's confidence
         double distance = 0;               ///< enrolled: DTW distance to the keyword
         double secondDistance = 0;         ///< enrolled: to the next-nearest keyword
+        int frames = 0;                    ///< enrolled: the word's feature frames (10 ms)
     };
     std::vector<Fired> fired;
     double audioSeconds = 0;

@@ -23,6 +23,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace quadrobot;
 using namespace quadrobot::speech;
 using quadrobot::plugins::PocketSphinxHandler;
@@ -88,7 +90,7 @@ void expectUserIsHeard(const KeywordSpotter::Config &config, const corpus::Enrol
     const auto kw = scoreRun(m.testKeywords, kwRun);
     // 2 keywords x 3 unseen takes x (quiet room, pink noise 15 dB, 10 dB).
     ASSERT_EQ(kw.keywords, 18);
-    // Measured 16/18 for this voice (docs/speech.md, session 4); every quiet-room take counts.
+    // Measured 16/18 for this voice in session 4, 18/18 in session 5 (docs/speech.md).
     EXPECT_GE(kw.hits, 15) << ::testing::PrintToString(firedList(kwRun));
     EXPECT_EQ(kw.falseCommands, 0) << "a keyword heard as the other one";
     KeywordSpotter b;
@@ -108,6 +110,78 @@ TEST(EnrolledSpotter, UserIsHeardAtAnUnseenSpeedAndPitchAndTheirConversationFire
     EXPECT_EQ(e->templates->byPhrase.value(QStringLiteral("next")).size(), 12u);
     EXPECT_EQ(e->templates->byPhrase.value(QStringLiteral("ok")).size(), 12u);
     expectUserIsHeard(enrolledConfig(shippedConfig(), *e), *m);
+}
+
+namespace {
+/// \a frames feature frames: a rising then falling contour, the same shape at any length.
+Features contour(int frames) {
+    Features f;
+    for (int i = 0; i < frames; ++i)
+        for (int k = 0; k < Features::kDims; ++k)
+            f.data.push_back(static_cast<float>(std::sin(3.0 * i / frames + k)));
+    return f;
+}
+} // namespace
+
+// The duration rule of TemplateMatcher: the same shape said up to 25 % slower than the
+// slowest take (or faster than the fastest) is the keyword; 30 % longer is other speech.
+TEST(TemplateMatcher, AnUtteranceMuchLongerOrShorterThanEveryTakeIsNotTheKeyword) {
+    KeywordTemplates t;
+    t.byPhrase[QStringLiteral("ok")] = {{QStringLiteral("slow"), contour(50), 0},
+                                        {QStringLiteral("fast"), contour(40), 1}};
+    auto within = TemplateMatcher::match(t, contour(62)); // 1.24 x the slowest take
+    ASSERT_TRUE(within);
+    EXPECT_EQ(within->phrase, QStringLiteral("ok"));
+    EXPECT_LT(within->distance, 1.0);
+    EXPECT_TRUE(TemplateMatcher::match(t, contour(33))); // the fastest take 1.21 x faster
+    EXPECT_FALSE(TemplateMatcher::match(t, contour(65))) << "1.3 x the slowest take";
+    EXPECT_FALSE(TemplateMatcher::match(t, contour(31))) << "1.29 x faster than the fastest";
+}
+
+// "Okay then." said as one phrase is a reply, not the command (issue 6: no command for
+// speech that is not a keyword); "ok" alone is the command. The voice is the one of the fresh
+// set (docs/speech.md, session 5) whose "Okay then." fired "ok" at distance 3.59 under its
+// maximum 4.20 before the duration rule (an utterance more than 25 % longer than the user's
+// slowest take of a keyword is not that keyword). Words at the voice's habit (neither an
+// enrolment nor a bench take: pitch 45), in the quiet room, 1.5 s apart.
+TEST(EnrolledSpotter, TheReplyOkayThenGivesNoSelectButOkAloneDoes) {
+    QString missing;
+    if (!corpus::toolsAvailable(&missing))
+        GTEST_SKIP() << missing.toStdString() << " is not installed";
+    corpus::Voice voice = corpus::freshVoices().at(1); // en-029+klatt2, 165 wpm
+    QString error;
+    auto m = corpus::enrolmentMaterial({QStringLiteral("next"), QStringLiteral("ok")}, voice,
+                                       QStringLiteral(QUADROBOT_SHARED_DATA_DIR), {}, &error,
+                                       corpus::TestText::Fresh);
+    ASSERT_TRUE(m) << error.toStdString();
+    auto e = enrol(shippedConfig(), m->enrolKeywords, m->enrolGroups, m->enrolBackground, &error);
+    ASSERT_TRUE(e) << error.toStdString();
+    voice.pitch = 45;
+    auto room = corpus::repeatableNoise(QStringLiteral("pinknoise"), 30.0, &error);
+    ASSERT_TRUE(room) << error.toStdString();
+    auto heard = [&](const QString &text) {
+        auto clip = corpus::synthesize(text, voice, &error);
+        EXPECT_TRUE(clip) << error.toStdString();
+        std::vector<std::int16_t> audio(kSampleRate * 3 / 2, 0);
+        if (clip)
+            audio.insert(audio.end(), clip->begin(), clip->end());
+        audio.insert(audio.end(), kSampleRate * 3 / 2, 0);
+        // The quiet room of the benchmark: its noise 45 dB under the words.
+        audio = corpus::mixNoise(audio, *room, 0, 45.0);
+        KeywordSpotter s;
+        EXPECT_TRUE(s.open(enrolledConfig(shippedConfig(), *e), &error)) << error.toStdString();
+        std::vector<std::string> commands;
+        for (const auto &f : runSpotter(s, audio).fired)
+            commands.push_back(f.phrase.toStdString());
+        return commands;
+    };
+    const KeywordTable &table = shippedConfig().keywords;
+    ASSERT_TRUE(table.find(QStringLiteral("ok")));
+    EXPECT_EQ(table.find(QStringLiteral("ok"))->command, CommandType::SelectCurrent);
+    EXPECT_EQ(heard(QStringLiteral("ok")), std::vector<std::string>{"ok"})
+        << "the keyword alone must select";
+    EXPECT_TRUE(heard(QStringLiteral("Okay then.")).empty())
+        << "the reply \"Okay then.\" must not select";
 }
 
 TEST(EnrolledSpotter, AMissingOrDamagedTemplateFileIsAnErrorNamingIt) {
@@ -343,7 +417,8 @@ const TargetRun &targetRun() {
 } // namespace
 
 // The issue's targets, for the enrolled method on the held-out voices (measured 106/108 =
-// 98.1 %, 0 false commands in 15.05 min: docs/speech.md, session 4).
+// 98.1 %, 0 false commands in 15.05 min in session 4; 105/108 = 97.2 %, 0 in 16.85 min in
+// session 5, with the duration rule and noise after each clip: docs/speech.md).
 TEST(EnrolledTargets, HearsAtLeast95PercentOfKeywordsAcrossVoicesSpeedsAndNoise) {
     const TargetRun &r = targetRun();
     if (!r.error.isEmpty())
