@@ -194,6 +194,9 @@ constexpr double kQuietSnrDb = 45.0;
 // Silence before each keyword: more than isolation (250 ms) and the 1 s match window.
 constexpr int kKeywordGapMs = 1500;
 constexpr int kSentenceGapMs = 700;
+// Noise after each clip's speech (appendWithNoise): more than endSilence (150 ms) and the
+// scoring window's slack, so that every utterance ends in the noise it began in.
+constexpr int kTailMs = 500;
 
 Voice withTake(const Voice &v, const Take &t) {
     return {v.name, static_cast<int>(std::lround(v.wpm * t.rate)), t.pitch};
@@ -235,6 +238,12 @@ bool appendWithNoise(Stream &s, const std::vector<std::int16_t> &clip, const QSt
         snrs.prepend(kQuietSnrDb);
     auto padded = silence(gapMs);
     padded.insert(padded.end(), clip.begin(), clip.end());
+    // The noise also goes on after the word, as a fan or a television does. Before session 5
+    // a clip ended with espeak-ng's own short padding (~100 ms after a fast take), and the
+    // next copy's louder noise began right there: the segmenter heard the noise step as more
+    // speech and the word's utterance never ended (3 of the fresh set's 8 missed "next").
+    const auto tail = silence(kTailMs);
+    padded.insert(padded.end(), tail.begin(), tail.end());
     for (double snr : snrs) {
         auto noisy = noiseOf(colour, error);
         if (!noisy)
@@ -284,8 +293,9 @@ bool build(const QStringList &phrases, const Voice &voice, const QString &shared
     }
     // The test conversation: other sentences (near misses, keywords inside sentences) and other
     // short replies, at the voice's habit, clean and in pink noise at 15 dB.
-    const QStringList testText = text == TestText::Fresh ? freshSentences() + freshReplies()
-                                                         : heldOutSentences() + testReplies();
+    const QStringList testText = text == TestText::Fresh2  ? fresh2Sentences() + fresh2Replies()
+                                 : text == TestText::Fresh ? freshSentences() + freshReplies()
+                                                           : heldOutSentences() + testReplies();
     for (const QString &s : testText) {
         auto a = synthesize(s, voice, error);
         if (!a || !appendWithNoise(out.testBackground, *a, {}, kSentenceGapMs, kTestNoise,
@@ -324,6 +334,29 @@ QStringList freshReplies() {
             QStringLiteral("Lovely."),        QStringLiteral("I'm tired.")};
 }
 
+QStringList fresh2Replies() {
+    return {QStringLiteral("Okay thanks."), QStringLiteral("Next week."),
+            QStringLiteral("That's okay."), QStringLiteral("Not bad."),
+            QStringLiteral("Okay, fine."),  QStringLiteral("Nice."),
+            QStringLiteral("Thank goodness."), QStringLiteral("Text me.")};
+}
+
+namespace {
+// enrol5: the session-5 material (noise after each clip); caches of session 4 (enrol4) were
+// built without it and are not reused.
+QString cachePrefix(TestText text) {
+    switch (text) {
+    case TestText::Fresh2:
+        return QStringLiteral("enrol5fresh2");
+    case TestText::Fresh:
+        return QStringLiteral("enrol5fresh");
+    case TestText::HeldOut:
+        break;
+    }
+    return QStringLiteral("enrol5");
+}
+} // namespace
+
 std::optional<EnrolmentMaterial> enrolmentMaterial(const QStringList &phrases, const Voice &voice,
                                                    const QString &sharedDataDir,
                                                    const QString &cacheDir, QString *error,
@@ -336,9 +369,7 @@ std::optional<EnrolmentMaterial> enrolmentMaterial(const QStringList &phrases, c
                                           .arg(voice.name)
                                           .arg(voice.wpm)
                                           .arg(QStringList(phrases).join(QLatin1Char('+')))
-                                          .arg(text == TestText::Fresh
-                                                   ? QStringLiteral("enrol4fresh")
-                                                   : QStringLiteral("enrol4")));
+                                          .arg(cachePrefix(text)));
     if (!base.isEmpty()) {
         QString ignored;
         auto ek = loadStream(base + QStringLiteral("-enrolkw"), &ignored);

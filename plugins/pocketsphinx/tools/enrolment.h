@@ -59,9 +59,10 @@ struct EnrolmentMaterial {
     Stream testKeywords;
     Stream testBackground;
 };
-/// Which test conversation: HeldOut (heldOutSentences() + testReplies()) or Fresh
-/// (freshSentences() + freshReplies()). The enrolment material is the same for both.
-enum class TestText { HeldOut, Fresh };
+/// Which test conversation: HeldOut (heldOutSentences() + testReplies()), Fresh
+/// (freshSentences() + freshReplies()) or Fresh2 (fresh2Sentences() + fresh2Replies()). The
+/// enrolment material is the same for all.
+enum class TestText { HeldOut, Fresh, Fresh2 };
 std::optional<EnrolmentMaterial> enrolmentMaterial(const QStringList &phrases, const Voice &voice,
                                                    const QString &sharedDataDir,
                                                    const QString &cacheDir, QString *error,
@@ -74,6 +75,10 @@ QStringList testReplies();
 /// standalone "Okay." is the ok keyword and is never among them; "Okay then." is not the
 /// keyword alone, so it must not fire (issue 6: no command for speech that is not a keyword).
 QStringList freshReplies();
+/// Short replies of the second fresh set (session 5), written before it was first run:
+/// everyday replies that start or end with a keyword's sound in one breath ("Okay thanks.",
+/// "Next week.", "That's okay.", "Text me."), with a comma pause ("Okay, fine.") and without.
+QStringList fresh2Replies();
 
 } // namespace corpus
 } // namespace quadrobot::speech

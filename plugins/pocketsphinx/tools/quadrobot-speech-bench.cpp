@@ -251,6 +251,14 @@ std::optional<std::vector<Row>> enrolledBench(const KeywordSpotter::Config &base
                          it->farthestHit, it->nearestFalse, e->backgroundUtterances,
                          e->maxDistance.value(it.key()));
         if (scores) {
+            for (auto it = e->templates->byPhrase.cbegin(); it != e->templates->byPhrase.cend();
+                 ++it) {
+                QStringList lengths;
+                for (const auto &t : it.value())
+                    lengths << QString::number(t.features.frames());
+                std::printf("templates %s %s frames %s\n", qPrintable(v.name),
+                            qPrintable(it.key()), qPrintable(lengths.join(QLatin1Char(' '))));
+            }
             // Every utterance with its nearest keyword, whatever the maximum: where the
             // misses and the near misses lie.
             auto all = enrolledConfig(base, *e);
@@ -273,10 +281,11 @@ std::optional<std::vector<Row>> enrolledBench(const KeywordSpotter::Config &base
                             index = i;
                         }
                     }
-                    std::printf("score %s %s %-6s #%d heard-as %-5s %6.3f second %6.3f max %6.3f\n",
+                    std::printf("score %s %s %-6s #%d heard-as %-5s %6.3f second %6.3f max %6.3f "
+                                "frames %d\n",
                                 qPrintable(v.name), st == &m->testKeywords ? "kw" : "bg",
                                 qPrintable(mark), index, qPrintable(f.phrase), f.distance,
-                                f.secondDistance, e->maxDistance.value(f.phrase));
+                                f.secondDistance, e->maxDistance.value(f.phrase), f.frames);
                 }
             }
         }
@@ -355,7 +364,8 @@ int main(int argc, char *argv[]) {
                                      QStringLiteral("verify: keyword=minimum confidence list"),
                                      QStringLiteral("C"), kShippedConfidence);
     const QCommandLineOption setOpt(QStringLiteral("set"),
-                                    QStringLiteral("material: tuning, heldout, combined; enrolled: heldout or fresh"),
+                                    QStringLiteral("material: tuning, heldout, combined; "
+                                                   "enrolled: heldout, fresh or fresh2"),
                                     QStringLiteral("SET"), QStringLiteral("heldout"));
     const QCommandLineOption cacheOpt(
         QStringLiteral("cache"), QStringLiteral("keep the synthesised corpus in DIR and reuse it"),
@@ -473,23 +483,30 @@ int main(int argc, char *argv[]) {
     if (enrolled) {
         // heldout: the session-4 voices and conversation; fresh: voices and conversation that
         // no rule or constant was designed on (docs/speech.md, session 5).
-        const bool fresh = parser.value(setOpt) == QLatin1String("fresh");
-        if (!fresh && parser.value(setOpt) != QLatin1String("heldout")) {
-            std::fprintf(stderr, "quadrobot-speech-bench: --method enrolled takes --set heldout "
-                                 "or --set fresh\n");
+        // fresh2: the second fresh set of session 5, run once at its end.
+        const QString setName = parser.value(setOpt);
+        const bool fresh = setName == QLatin1String("fresh");
+        const bool fresh2 = setName == QLatin1String("fresh2");
+        if (!fresh && !fresh2 && setName != QLatin1String("heldout")) {
+            std::fprintf(stderr, "quadrobot-speech-bench: --method enrolled takes --set heldout, "
+                                 "--set fresh or --set fresh2\n");
             return 2;
         }
         std::printf("material: per %s voice, enrolment takes vs test takes "
                     "(docs/speech.md, sessions 4 and 5)\n\n",
-                    fresh ? "fresh" : "held-out");
+                    fresh2 ? "fresh2" : fresh ? "fresh" : "held-out");
         std::printf("| method | hits | false commands (non-keyword speech) | false (keyword "
                     "material) | latency median ms | latency p95 ms | CPU of one core |\n");
         std::printf("|---|---|---|---|---|---|---|\n");
         auto rows = enrolledBench(p->spotter, verifyConfig, phrases, parser.value(dataOpt),
                                   parser.value(cacheOpt), !parser.isSet(noVerifyOpt),
                                   parser.isSet(scoresOpt),
-                                  fresh ? corpus::freshVoices() : corpus::heldOutVoices(),
-                                  fresh ? corpus::TestText::Fresh : corpus::TestText::HeldOut,
+                                  fresh2  ? corpus::fresh2Voices()
+                                  : fresh ? corpus::freshVoices()
+                                          : corpus::heldOutVoices(),
+                                  fresh2  ? corpus::TestText::Fresh2
+                                  : fresh ? corpus::TestText::Fresh
+                                          : corpus::TestText::HeldOut,
                                   &error);
         if (!rows) {
             std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
@@ -501,7 +518,7 @@ int main(int argc, char *argv[]) {
     }
     std::fprintf(stderr, "synthesising the corpus with espeak-ng and sox...\n");
     const QString setName = parser.value(setOpt);
-    if (setName == QLatin1String("fresh")) {
+    if (setName == QLatin1String("fresh") || setName == QLatin1String("fresh2")) {
         std::fprintf(stderr, "quadrobot-speech-bench: --set fresh is for --method enrolled (it "
                              "measures verify beside it)\n");
         return 2;

@@ -76,6 +76,13 @@ QList<Voice> freshVoices() {
             {QStringLiteral("en-gb-x-rp+klatt4"), 145}, {QStringLiteral("en-us+m7"), 160}};
 }
 
+QList<Voice> fresh2Voices() {
+    // Neither the base + variant pairs nor (for the same base) the rates of any other set.
+    return {{QStringLiteral("en-gb-x-gbcwmd+f1"), 155}, {QStringLiteral("en-029+m2"), 150},
+            {QStringLiteral("en-gb+f5"), 170},          {QStringLiteral("en-us-nyc+klatt6"), 140},
+            {QStringLiteral("en-gb-scotland+m4"), 145}, {QStringLiteral("en-gb-x-rp+m6"), 180}};
+}
+
 std::optional<std::vector<std::int16_t>> synthesize(const QString &text, const Voice &voice,
                                                     QString *error) {
     QTemporaryDir dir;
@@ -239,6 +246,23 @@ QStringList freshSentences() {
         QStringLiteral("Everything looks okay now, the bandage is clean."),
         QStringLiteral("Your tablets are in the little box beside the bed."),
         QStringLiteral("Could you lift your arm a bit higher for me?"),
+    };
+}
+
+QStringList fresh2Sentences() {
+    return {
+        QStringLiteral("Okay, let me get your jumper from the wardrobe."),
+        QStringLiteral("We will go to the market next Tuesday if it is dry."),
+        QStringLiteral("Your nephew sent a text from the airport this morning."),
+        QStringLiteral("The nurse said your blood pressure is okay today."),
+        QStringLiteral("Is the cushion okay behind your back?"),
+        QStringLiteral("Next to the lamp there is a glass of juice."),
+        QStringLiteral("I have put the crossword on the table for later."),
+        QStringLiteral("The kettle is boiling, I will make some cocoa."),
+        QStringLiteral("Your neighbour asked whether the cat can stay with us."),
+        QStringLiteral("Mind the step, the corridor floor is wet."),
+        QStringLiteral("The choir is singing carols at the church on Friday."),
+        QStringLiteral("Can you hear the rain on the conservatory roof?"),
     };
 }
 

@@ -34,6 +34,9 @@ QList<Voice> heldOutVoices();
 /// combinations used by neither standardVoices() nor heldOutVoices(), chosen after the enrolled
 /// method's rules were fixed and never used to design or tune anything.
 QList<Voice> freshVoices();
+/// Voices of the second fresh set (docs/speech.md, session 5): base + variant combinations in
+/// no other set, chosen before the set was first run; judged once, nothing tuned on it.
+QList<Voice> fresh2Voices();
 
 /// Speaks \a text as 16 kHz mono samples (espeak-ng, resampled with sox).
 std::optional<std::vector<std::int16_t>> synthesize(const QString &text, const Voice &voice,
@@ -85,6 +88,9 @@ QStringList heldOutSentences();
 /// Conversation of the fresh validation set: sentences in no other set, with near misses
 /// ("nest", "soaking", "croquet") and "next"/"okay" inside running speech.
 QStringList freshSentences();
+/// Conversation of the second fresh set: sentences in no other set, with "okay", "next" and
+/// "text" at the start, inside and at the end of running speech.
+QStringList fresh2Sentences();
 
 /// The real recordings in shared/data/speech that contain no keyword (PocketSphinx's
 /// test audio: "go forward ten meters", digits, the cards and "forever" sentences).
