@@ -232,6 +232,7 @@ void KeywordSpotter::resetStream() {
     m_segOnset = -1;
     m_segLast = -1;
     m_ready.clear();
+    m_pending.reset();
 }
 
 void KeywordSpotter::restartUtterance() {
@@ -304,6 +305,16 @@ bool KeywordSpotter::quietBefore(std::int64_t onsetFrame) const {
 
 void KeywordSpotter::segmentFrame(bool speech) {
     const std::int64_t f = m_frames - 1;
+    if (m_pending) {
+        // More speech right after the word: it began a phrase ("let it | cool down"), it was
+        // not said on its own. A noise peak of up to kBlipFrames is not speech.
+        if (speech && ++m_pendingLoud > kBlipFrames) {
+            m_pending.reset();
+        } else if ((f - m_pendingLast) * 10 >= m_config.quietAfterMs) {
+            m_ready.push_back(*m_pending);
+            m_pending.reset();
+        }
+    }
     if (speech) {
         if (m_segOnset < 0) {
             m_segOnset = f;
@@ -378,6 +389,12 @@ void KeywordSpotter::matchSegment(std::int64_t from, std::int64_t to, std::int64
     d.distance = m->distance;
     d.secondDistance = m->second;
     d.frames = f.frames();
+    if (m_config.quietAfterMs > m_config.endSilenceMs) {
+        m_pending = d;
+        m_pendingLast = last;
+        m_pendingLoud = 0;
+        return;
+    }
     m_ready.push_back(d);
 }
 
@@ -475,8 +492,17 @@ std::vector<KeywordSpotter::Detection> KeywordSpotter::process(const std::int16_
 
 std::vector<KeywordSpotter::Detection> KeywordSpotter::finish() {
     if (m_verifier || m_mfcc) {
+        // The end of the stream is silence: a keyword waiting for its pause fires.
+        if (m_pending) {
+            m_ready.push_back(*m_pending);
+            m_pending.reset();
+        }
         if (m_segOnset >= 0)
             endSegment();
+        if (m_pending) {
+            m_ready.push_back(*m_pending);
+            m_pending.reset();
+        }
         std::vector<Detection> out;
         out.swap(m_ready);
         for (Detection &d : out)

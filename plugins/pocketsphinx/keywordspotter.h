@@ -76,6 +76,11 @@ public:
         double defaultMaxDistance = 0;
         /// Enrolled: the second-nearest keyword must be at least this much farther away.
         double minMargin = 0;
+        /// Enrolled: a keyword fires only after this much silence (ms) after its last speech
+        /// frame, and is dropped if speech starts again before (up to 20 ms of noise peaks
+        /// allowed, as before the word): a command is said on its own, with a pause after it
+        /// as before it. At most endSilenceMs: the utterance ends there and fires at once.
+        int quietAfterMs = 250;
         /// Enrolled: do not match; keep each candidate utterance's features (takeCollected()),
         /// so that enrolment recordings are cut exactly as the live stream will be.
         bool collectOnly = false;
@@ -167,6 +172,10 @@ private:
     std::int64_t m_segLast = -1;         ///< last speech frame
     bool m_segIsolated = false;
     std::vector<Detection> m_ready; ///< recognised, reported at the end of the block
+    /// Enrolled: recognised, waiting for quietAfterMs of silence after its last speech frame.
+    std::optional<Detection> m_pending;
+    std::int64_t m_pendingLast = 0; ///< its last speech frame
+    int m_pendingLoud = 0;          ///< speech frames heard since
 };
 
 } // namespace quadrobot::speech

@@ -130,6 +130,8 @@ std::optional<PocketSphinxHandler::Params> pocketSphinxParams(const QVariantMap 
     p.spotter.defaultConfidence = kDefaultConfidence;
     p.spotter.endSilenceMs = params.value(QStringLiteral("endSilence"), 150).toInt();
     p.spotter.maxUtteranceMs = params.value(QStringLiteral("maxUtterance"), 1200).toInt();
+    // 250 ms: the isolation pause, after the word as before it (docs/speech.md, session 5).
+    p.spotter.quietAfterMs = params.value(QStringLiteral("quietAfter"), 250).toInt();
     p.spotter.phoneModel =
         params.value(QStringLiteral("phoneModel"), QStringLiteral("none")).toString();
     p.spotter.templatesFile = params.value(QStringLiteral("templates")).toString();

@@ -395,6 +395,11 @@ int main(int argc, char *argv[]) {
     const QCommandLineOption marginOpt(
         QStringLiteral("margin"), QStringLiteral("enrolled: minimum DTW margin to the next keyword"),
         QStringLiteral("D"), QString::number(plugins::kDefaultMargin));
+    const QCommandLineOption quietAfterOpt(
+        QStringLiteral("quiet-after"),
+        QStringLiteral("enrolled: silence in ms after a keyword before it fires (0: at the "
+                       "end of the utterance; the shipped default is 250)"),
+        QStringLiteral("MS"), QStringLiteral("250"));
     const QCommandLineOption noVerifyOpt(
         QStringLiteral("no-verify-row"),
         QStringLiteral("enrolled: do not also measure the verify method"));
@@ -402,7 +407,7 @@ int main(int argc, char *argv[]) {
                                      QStringLiteral("print every command of the keyword material"));
     parser.addOptions({kwOpt, thOpt, sweepOpt, bgOpt, delayOpt, dataOpt, dumpOpt, isoOpt, methodOpt,
                        endOpt, confOpt, scoresOpt, setOpt, cacheOpt, taskOpt, taskWavOpt,
-                       phoneOpt, marginOpt, noVerifyOpt, roomOpt});
+                       phoneOpt, marginOpt, noVerifyOpt, roomOpt, quietAfterOpt});
     parser.process(app);
 
     QString error;
@@ -426,6 +431,7 @@ int main(int argc, char *argv[]) {
                        {QStringLiteral("confidence"), parser.value(confOpt)},
                        {QStringLiteral("phoneModel"), parser.value(phoneOpt)},
                        {QStringLiteral("endSilence"), parser.value(endOpt).toInt()},
+                       {QStringLiteral("quietAfter"), parser.value(quietAfterOpt).toInt()},
                        {QStringLiteral("margin"), margin}};
     auto p = plugins::pocketSphinxParams(params, &error);
     if (!p) {

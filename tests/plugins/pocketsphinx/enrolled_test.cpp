@@ -144,44 +144,113 @@ TEST(TemplateMatcher, AnUtteranceMuchLongerOrShorterThanEveryTakeIsNotTheKeyword
 // maximum 4.20 before the duration rule (an utterance more than 25 % longer than the user's
 // slowest take of a keyword is not that keyword). Words at the voice's habit (neither an
 // enrolment nor a bench take: pitch 45), in the quiet room, 1.5 s apart.
-TEST(EnrolledSpotter, TheReplyOkayThenGivesNoSelectButOkAloneDoes) {
-    QString missing;
-    if (!corpus::toolsAvailable(&missing))
-        GTEST_SKIP() << missing.toStdString() << " is not installed";
-    corpus::Voice voice = corpus::freshVoices().at(1); // en-029+klatt2, 165 wpm
+namespace {
+/// The fresh set's en-029+klatt2 user, enrolled once per test program (nullptr: no espeak-ng).
+const Enrolment *freshUser(QString *error) {
+    static std::optional<Enrolment> e;
+    static QString buildError;
+    static bool built = false;
+    if (!built) {
+        built = true;
+        QString missing;
+        if (!corpus::toolsAvailable(&missing)) {
+            buildError = missing + QStringLiteral(" is not installed");
+        } else if (auto m = corpus::enrolmentMaterial(
+                       {QStringLiteral("next"), QStringLiteral("ok")}, corpus::freshVoices().at(1),
+                       QStringLiteral(QUADROBOT_SHARED_DATA_DIR), {}, &buildError,
+                       corpus::TestText::Fresh)) {
+            e = enrol(shippedConfig(), m->enrolKeywords, m->enrolGroups, m->enrolBackground,
+                      &buildError);
+        }
+    }
+    *error = buildError;
+    return e ? &*e : nullptr;
+}
+
+/// \a clip without espeak-ng's silence before and after the speech (frames under -40 dBFS).
+std::vector<std::int16_t> speechOnly(const std::vector<std::int16_t> &clip) {
+    const auto end = static_cast<std::size_t>(corpus::speechEnd(clip));
+    std::vector<std::int16_t> reversed(clip.rbegin(), clip.rend());
+    const auto start = clip.size() - static_cast<std::size_t>(corpus::speechEnd(reversed));
+    return start < end ? std::vector<std::int16_t>(clip.begin() + static_cast<std::ptrdiff_t>(start),
+                                                   clip.begin() + static_cast<std::ptrdiff_t>(end))
+                       : clip;
+}
+
+/// The commands \a config gives for \a audio after 1.5 s of room, followed by 1.5 s of room
+/// (the benchmark's quiet room: noise 45 dB under the words).
+std::vector<std::string> commandsFor(const KeywordSpotter::Config &config,
+                                     const std::vector<std::int16_t> &words) {
     QString error;
-    auto m = corpus::enrolmentMaterial({QStringLiteral("next"), QStringLiteral("ok")}, voice,
-                                       QStringLiteral(QUADROBOT_SHARED_DATA_DIR), {}, &error,
-                                       corpus::TestText::Fresh);
-    ASSERT_TRUE(m) << error.toStdString();
-    auto e = enrol(shippedConfig(), m->enrolKeywords, m->enrolGroups, m->enrolBackground, &error);
-    ASSERT_TRUE(e) << error.toStdString();
-    voice.pitch = 45;
     auto room = corpus::repeatableNoise(QStringLiteral("pinknoise"), 30.0, &error);
-    ASSERT_TRUE(room) << error.toStdString();
-    auto heard = [&](const QString &text) {
-        auto clip = corpus::synthesize(text, voice, &error);
-        EXPECT_TRUE(clip) << error.toStdString();
-        std::vector<std::int16_t> audio(kSampleRate * 3 / 2, 0);
-        if (clip)
-            audio.insert(audio.end(), clip->begin(), clip->end());
-        audio.insert(audio.end(), kSampleRate * 3 / 2, 0);
-        // The quiet room of the benchmark: its noise 45 dB under the words.
-        audio = corpus::mixNoise(audio, *room, 0, 45.0);
-        KeywordSpotter s;
-        EXPECT_TRUE(s.open(enrolledConfig(shippedConfig(), *e), &error)) << error.toStdString();
-        std::vector<std::string> commands;
-        for (const auto &f : runSpotter(s, audio).fired)
-            commands.push_back(f.phrase.toStdString());
-        return commands;
-    };
-    const KeywordTable &table = shippedConfig().keywords;
-    ASSERT_TRUE(table.find(QStringLiteral("ok")));
-    EXPECT_EQ(table.find(QStringLiteral("ok"))->command, CommandType::SelectCurrent);
-    EXPECT_EQ(heard(QStringLiteral("ok")), std::vector<std::string>{"ok"})
+    EXPECT_TRUE(room) << error.toStdString();
+    if (!room)
+        return {};
+    std::vector<std::int16_t> audio(kSampleRate * 3 / 2, 0);
+    audio.insert(audio.end(), words.begin(), words.end());
+    audio.insert(audio.end(), kSampleRate * 3 / 2, 0);
+    audio = corpus::mixNoise(audio, *room, 0, 45.0);
+    KeywordSpotter s;
+    EXPECT_TRUE(s.open(config, &error)) << error.toStdString();
+    std::vector<std::string> commands;
+    for (const auto &f : runSpotter(s, audio).fired)
+        commands.push_back(f.phrase.toStdString());
+    return commands;
+}
+} // namespace
+
+// "Okay then." said as one phrase is a reply, not the command (issue 6: no command for
+// speech that is not a keyword); "ok" alone is the command. The voice is the one of the fresh
+// set (docs/speech.md, session 5) whose "Okay then." fired "ok" at distance 3.59 under its
+// maximum 4.20 before the duration rule (an utterance more than 25 % longer than the user's
+// slowest take of a keyword is not that keyword). Words at the voice's habit with pitch 45
+// (neither an enrolment nor a bench take).
+TEST(EnrolledSpotter, TheReplyOkayThenGivesNoSelectButOkAloneDoes) {
+    QString error;
+    const Enrolment *e = freshUser(&error);
+    if (!e)
+        GTEST_SKIP() << error.toStdString();
+    corpus::Voice voice = corpus::freshVoices().at(1);
+    voice.pitch = 45;
+    const auto config = enrolledConfig(shippedConfig(), *e);
+    ASSERT_TRUE(config.keywords.find(QStringLiteral("ok")));
+    EXPECT_EQ(config.keywords.find(QStringLiteral("ok"))->command, CommandType::SelectCurrent);
+    auto ok = corpus::synthesize(QStringLiteral("ok"), voice, &error);
+    auto okayThen = corpus::synthesize(QStringLiteral("Okay then."), voice, &error);
+    ASSERT_TRUE(ok && okayThen) << error.toStdString();
+    EXPECT_EQ(commandsFor(config, *ok), std::vector<std::string>{"ok"})
         << "the keyword alone must select";
-    EXPECT_TRUE(heard(QStringLiteral("Okay then.")).empty())
+    EXPECT_TRUE(commandsFor(config, *okayThen).empty())
         << "the reply \"Okay then.\" must not select";
+}
+
+// A keyword that begins a phrase after a short pause ("ok ... water", 180 ms apart: longer
+// than endSilence, so "ok" is an utterance of its own) gives no command with the shipped
+// quietAfter (250 ms of silence after the word, as before it); with quietAfter off it fired.
+// The fresh set's "let it | cool down" was such a case (heard as "next").
+TEST(EnrolledSpotter, AKeywordFollowedByMoreSpeechWithinAQuarterSecondGivesNoCommand) {
+    QString error;
+    const Enrolment *e = freshUser(&error);
+    if (!e)
+        GTEST_SKIP() << error.toStdString();
+    corpus::Voice voice = corpus::freshVoices().at(1);
+    voice.pitch = 45;
+    auto ok = corpus::synthesize(QStringLiteral("ok"), voice, &error);
+    auto water = corpus::synthesize(QStringLiteral("water"), voice, &error);
+    ASSERT_TRUE(ok && water) << error.toStdString();
+    std::vector<std::int16_t> phrase = speechOnly(*ok);
+    phrase.insert(phrase.end(), kSampleRate * 180 / 1000, 0);
+    const auto w = speechOnly(*water);
+    phrase.insert(phrase.end(), w.begin(), w.end());
+    auto shipped = enrolledConfig(shippedConfig(), *e);
+    ASSERT_EQ(shipped.quietAfterMs, 250);
+    EXPECT_TRUE(commandsFor(shipped, phrase).empty()) << "\"ok\" began a phrase";
+    auto immediate = shipped;
+    immediate.quietAfterMs = 0;
+    EXPECT_EQ(commandsFor(immediate, phrase), std::vector<std::string>{"ok"})
+        << "without the pause after it, the same \"ok\" fires (the test would prove nothing)";
+    // Followed by silence, the same trimmed "ok" selects with the shipped setting.
+    EXPECT_EQ(commandsFor(shipped, speechOnly(*ok)), std::vector<std::string>{"ok"});
 }
 
 TEST(EnrolledSpotter, AMissingOrDamagedTemplateFileIsAnErrorNamingIt) {
