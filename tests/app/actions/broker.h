@@ -8,7 +8,7 @@
 #include <QByteArray>
 #include <QDir>
 #include <QFile>
-#include <QProcess>
+#include <QStringList>
 #include <QStandardPaths>
 #include <QString>
 #include <QTcpServer>
@@ -17,11 +17,94 @@
 
 #include <mosquitto.h>
 
+#include <csignal>
 #include <memory>
 #include <mutex>
 #include <vector>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char **environ;
+
 namespace testing_env {
+
+/// A program run by the tests (the broker, mosquitto_passwd), started with posix_spawn(), its
+/// stdout and stderr in a file. Not QProcess: Qt 6.4 starts children with
+/// clone(CLONE_VM | CLONE_VFORK), and ThreadSanitizer's clone() interceptor then runs its
+/// fork-child bookkeeping inside the child, which shares this process's memory: from then on
+/// TSan takes the test program for a forked child ("starting new threads after multi-threaded
+/// fork is not supported. Dying" at the next thread, e.g. the subscriber's) and its view of
+/// the locks taken so far is wrong. glibc's posix_spawn() clones internally, past the
+/// interceptor (docs/reliability.md "ThreadSanitizer", row 14).
+class SpawnedProcess {
+public:
+    SpawnedProcess(const QString &program, const QStringList &args, const QString &outputFile)
+        : m_outputFile(outputFile) {
+        std::vector<QByteArray> storage{program.toLocal8Bit()};
+        for (const QString &a : args)
+            storage.push_back(a.toLocal8Bit());
+        std::vector<char *> argv;
+        for (QByteArray &a : storage)
+            argv.push_back(a.data());
+        argv.push_back(nullptr);
+        const QByteArray out = outputFile.toLocal8Bit();
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.constData(),
+                                         O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+        if (posix_spawn(&m_pid, argv[0], &actions, nullptr, argv.data(), environ) != 0)
+            m_pid = -1;
+        posix_spawn_file_actions_destroy(&actions);
+    }
+    ~SpawnedProcess() { stop(); }
+    SpawnedProcess(const SpawnedProcess &) = delete;
+    SpawnedProcess &operator=(const SpawnedProcess &) = delete;
+
+    bool started() const { return m_pid > 0; }
+    bool running() {
+        reap(false);
+        return m_pid > 0;
+    }
+    /// Waits up to \a timeoutMs for the program to end; true when it has.
+    bool waitForFinished(int timeoutMs) {
+        return waitFor([this] { return !running(); }, timeoutMs);
+    }
+    /// Exit code once finished (-1 while running or when it did not exit normally).
+    int exitCode() const { return m_exitCode; }
+    /// SIGTERM, up to 3 s for it to end, then SIGKILL.
+    void stop() {
+        if (!running())
+            return;
+        ::kill(m_pid, SIGTERM);
+        if (!waitForFinished(3000)) {
+            ::kill(m_pid, SIGKILL);
+            reap(true);
+        }
+    }
+    QString output() const {
+        QFile f(m_outputFile);
+        return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
+    }
+
+private:
+    void reap(bool block) {
+        if (m_pid <= 0)
+            return;
+        int status = 0;
+        if (::waitpid(m_pid, &status, block ? 0 : WNOHANG) == m_pid) {
+            m_exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+            m_pid = -1;
+        }
+    }
+
+    QString m_outputFile;
+    pid_t m_pid = -1;
+    int m_exitCode = -1;
+};
 
 /// A port that was free a moment ago (the kernel's choice for port 0).
 inline int freeLoopbackPort() {
@@ -55,10 +138,10 @@ public:
         f.write(QStringLiteral("listener %1 127.0.0.1\npersistence false\n%2")
                     .arg(m_port).arg(m_extra).toUtf8());
         f.close();
-        m_process = std::make_unique<QProcess>();
-        m_process->setProcessChannelMode(QProcess::MergedChannels);
-        m_process->start(program(), {QStringLiteral("-c"), conf});
-        if (!m_process->waitForStarted(5000))
+        m_process = std::make_unique<SpawnedProcess>(
+            program(), QStringList{QStringLiteral("-c"), conf},
+            m_dir.filePath(QStringLiteral("mosquitto.log")));
+        if (!m_process->started())
             return false;
         return waitFor([this] {
             QTcpSocket s;
@@ -67,23 +150,15 @@ public:
         }, 5000);
     }
 
-    void stop() {
-        if (m_process && m_process->state() != QProcess::NotRunning) {
-            m_process->terminate();
-            if (!m_process->waitForFinished(3000))
-                m_process->kill();
-            m_process->waitForFinished(1000);
-        }
-        m_process.reset();
-    }
+    void stop() { m_process.reset(); }
 
-    QString output() const { return m_process ? QString::fromUtf8(m_process->readAll()) : QString(); }
+    QString output() const { return m_process ? m_process->output() : QString(); }
 
 private:
     int m_port;
     QString m_extra;
     QTemporaryDir m_dir;
-    std::unique_ptr<QProcess> m_process;
+    std::unique_ptr<SpawnedProcess> m_process;
 };
 
 struct ReceivedMessage {

@@ -129,10 +129,13 @@ TEST_F(MqttActions, BrokerDownGivesAClearErrorThenRetriesWhenItComesBack) {
 TEST_F(MqttActions, UsernameAndPasswordAreUsedAndARefusedLoginSaysSo) {
     QTemporaryDir dir;
     const QString passwords = dir.filePath("passwords");
-    QProcess passwd;
-    passwd.start(QStringLiteral("mosquitto_passwd"), {"-c", "-b", passwords, "bed3", "s3cret"});
-    if (!passwd.waitForFinished(5000) || passwd.exitCode() != 0)
+    const QString tool = QStandardPaths::findExecutable(QStringLiteral("mosquitto_passwd"));
+    if (tool.isEmpty())
         GTEST_SKIP() << "mosquitto_passwd is not available";
+    SpawnedProcess passwd(tool, {"-c", "-b", passwords, "bed3", "s3cret"},
+                          dir.filePath("passwd.log"));
+    ASSERT_TRUE(passwd.waitForFinished(5000));
+    ASSERT_EQ(passwd.exitCode(), 0) << passwd.output().toStdString();
     // Started as root, mosquitto reads the password file after dropping to its own user.
     QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner |
                                           QFile::ReadOther | QFile::ExeOther);
