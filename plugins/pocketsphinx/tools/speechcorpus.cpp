@@ -4,24 +4,78 @@
 #include "audiofile.h"
 
 #include <QDir>
-#include <QProcess>
+#include <QElapsedTimer>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTemporaryFile>
+#include <QThread>
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <cstring>
+#include <vector>
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char **environ;
 
 namespace quadrobot::speech::corpus {
 
 namespace {
 
+// Not QProcess: Qt 6.4 starts a child with clone(CLONE_VM | CLONE_VFORK), and under
+// ThreadSanitizer (the speech tests run there, docs/reliability.md "ThreadSanitizer") that
+// clone() is intercepted and TSan's fork-child bookkeeping then runs in the child on the
+// calling thread's own state, in shared memory: the test program's later reports are garbage
+// (allocations "by the main thread" at this call, raced by Qt's network thread) and its next
+// thread can even make TSan die. glibc's posix_spawn() clones internally, past the
+// interceptor. stderr goes to a temporary file for the error message.
 bool run(const QString &program, const QStringList &args, QString *error) {
-    QProcess p;
-    p.start(program, args);
-    if (!p.waitForFinished(60000) || p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0) {
+    const QString path = QStandardPaths::findExecutable(program);
+    if (path.isEmpty()) {
+        *error = QStringLiteral("%1 is not installed").arg(program);
+        return false;
+    }
+    QTemporaryFile errors;
+    if (!errors.open()) {
+        *error = QStringLiteral("cannot create a temporary file for %1's errors").arg(program);
+        return false;
+    }
+    std::vector<QByteArray> storage{path.toLocal8Bit()};
+    for (const QString &a : args)
+        storage.push_back(a.toLocal8Bit());
+    std::vector<char *> argv;
+    for (QByteArray &a : storage)
+        argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, errors.handle(), STDERR_FILENO);
+    pid_t pid = -1;
+    const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    int status = 0;
+    if (rc == 0) {
+        // The tools take well under a second per clip; 60 s means something hangs.
+        QElapsedTimer t;
+        t.start();
+        while (::waitpid(pid, &status, WNOHANG) == 0) {
+            if (t.elapsed() > 60000) {
+                ::kill(pid, SIGKILL);
+                ::waitpid(pid, &status, 0);
+                break;
+            }
+            QThread::msleep(5);
+        }
+    }
+    if (rc != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
         *error = QStringLiteral("%1 %2 failed: %3")
                      .arg(program, args.join(QLatin1Char(' ')),
-                          QString::fromLocal8Bit(p.readAllStandardError()).trimmed());
+                          rc != 0 ? QString::fromLocal8Bit(strerror(rc))
+                                  : QString::fromLocal8Bit(errors.readAll()).trimmed());
         return false;
     }
     return true;
