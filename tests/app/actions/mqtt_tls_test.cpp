@@ -8,6 +8,8 @@
 
 #include "broker.h"
 
+#include <QProcess>
+
 #include <gtest/gtest.h>
 
 #include <optional>
