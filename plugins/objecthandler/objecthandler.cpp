@@ -8,7 +8,10 @@
 #include <QDir>
 #include <QJsonObject>
 
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
+#include <cmath>
 
 namespace quadrobot::plugins {
 
@@ -35,16 +38,31 @@ QImage thumbnail(const vision::RgbdFrame &frame, const vision::DetectedObject &o
         u1 = std::max(u1, u);
         v1 = std::max(v1, v);
     }
-    QImage img(u1 - u0 + 1, v1 - v0 + 1, QImage::Format_RGB888);
-    for (int v = v0; v <= v1; ++v)
+    cv::Mat crop(v1 - v0 + 1, u1 - u0 + 1, CV_8UC3);
+    for (int v = v0; v <= v1; ++v) {
+        auto *row = crop.ptr<cv::Vec3b>(v - v0);
         for (int u = u0; u <= u1; ++u) {
             const auto &p = frame.points[std::size_t(v * frame.width + u)];
-            img.setPixelColor(u - u0, v - v0, QColor(p.r, p.g, p.b));
+            row[u - u0] = cv::Vec3b(p.r, p.g, p.b);
         }
-    if (img.width() > kThumbnailSide || img.height() > kThumbnailSide)
-        img = img.scaled(kThumbnailSide, kThumbnailSide, Qt::KeepAspectRatio,
-                         Qt::SmoothTransformation);
-    return img;
+    }
+    // Scaled down with OpenCV's area averaging, not QImage::scaled(): on this worker thread
+    // QtGui splits a smooth scale (and its format conversion) of a crop above 2^17 pixels
+    // over QThreadPool, a hand-over inside Qt that ThreadSanitizer cannot follow
+    // (docs/reliability.md "ThreadSanitizer", row 12). cv::resize runs in this thread: it
+    // splits work by destination size, one stripe per 2^16 pixels, and a thumbnail has at most
+    // kThumbnailSide^2 = 25,600.
+    if (crop.cols > kThumbnailSide || crop.rows > kThumbnailSide) {
+        const double scale = double(kThumbnailSide) / std::max(crop.cols, crop.rows);
+        cv::Mat small;
+        cv::resize(crop, small,
+                   cv::Size(std::max(1, int(std::lround(crop.cols * scale))),
+                            std::max(1, int(std::lround(crop.rows * scale)))),
+                   0, 0, cv::INTER_AREA);
+        crop = small;
+    }
+    // copy(): the QImage owns its pixels once the Mat is gone.
+    return QImage(crop.data, crop.cols, crop.rows, int(crop.step), QImage::Format_RGB888).copy();
 }
 
 } // namespace
@@ -82,6 +100,25 @@ void ObjectPipelineWorker::halt() {
     m_source.reset();
 }
 
+void ObjectPipelineWorker::post(ObjectFrame frame) {
+    bool wake = false;
+    {
+        std::lock_guard lock(m_framesMutex);
+        wake = m_frames.empty();
+        m_frames.push_back(std::move(frame));
+    }
+    // One wake-up per batch: the handler takes everything queued until it runs.
+    if (wake)
+        emit framesQueued(QPrivateSignal{});
+}
+
+std::deque<ObjectFrame> ObjectPipelineWorker::takeFrames() {
+    std::deque<ObjectFrame> frames;
+    std::lock_guard lock(m_framesMutex);
+    frames.swap(m_frames);
+    return frames;
+}
+
 void ObjectPipelineWorker::step() {
     if (m_stopped)
         return;
@@ -91,7 +128,7 @@ void ObjectPipelineWorker::step() {
     if (!frame) {
         out.error = QString::fromStdString(error);
         out.endOfSource = error == "end of sequence";
-        emit frameDone(out);
+        post(std::move(out));
         if (!out.endOfSource) // a broken file may be replaced; retry at a slow pace
             m_timer->start(std::max(m_periodMs, 1000));
         return;
@@ -125,7 +162,7 @@ void ObjectPipelineWorker::step() {
         e.object.pointIndices.shrink_to_fit();
         out.objects.push_back(std::move(e));
     }
-    emit frameDone(out);
+    post(std::move(out));
     m_timer->start(m_periodMs);
 }
 
@@ -208,8 +245,13 @@ void ObjectHandler::openSource() {
     connect(&m_thread, &QThread::finished, m_worker, &ObjectPipelineWorker::halt,
             Qt::DirectConnection);
     tsan::releaseOnFinish(m_thread, m_worker);
-    connect(m_worker, &ObjectPipelineWorker::frameDone, this, &ObjectHandler::onFrame,
-            Qt::QueuedConnection);
+    connect(m_worker, &ObjectPipelineWorker::framesQueued, this, [this] {
+        // A wake-up still queued when stop() deleted the worker finds none.
+        if (!m_worker)
+            return;
+        for (const ObjectFrame &f : m_worker->takeFrames())
+            onFrame(f);
+    }, Qt::QueuedConnection);
     m_thread.start();
 }
 

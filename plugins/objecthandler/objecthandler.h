@@ -16,7 +16,9 @@
 #include <QTimer>
 #include <QVariantMap>
 
+#include <deque>
 #include <memory>
+#include <mutex>
 
 namespace quadrobot::plugins {
 
@@ -47,11 +49,24 @@ public slots:
     /// Stops for good: closes the timer and the source. Runs in the worker's thread.
     void halt();
 
+    /// The frames done since the last call, oldest first (any thread; the handler calls it
+    /// on framesQueued()).
+    std::deque<ObjectFrame> takeFrames();
+
 signals:
-    void frameDone(quadrobot::plugins::ObjectFrame frame);
+    /// Frames are waiting in takeFrames() (emitted once per batch, in the worker's thread).
+    void framesQueued(QPrivateSignal);
 
 private:
     void step();
+    /// Hands \a frame to the GUI thread under m_framesMutex, not as a queued signal argument:
+    /// Qt copies such an argument in the emitting thread after anything we could annotate,
+    /// and orders the copy with a futex TSan cannot see (docs/reliability.md
+    /// "ThreadSanitizer", row 16). The same pattern as the SipPuff HidReader.
+    void post(ObjectFrame frame);
+
+    std::mutex m_framesMutex;
+    std::deque<ObjectFrame> m_frames; ///< under m_framesMutex
 
     std::unique_ptr<vision::RgbdSource> m_source;
     vision::TabletopDetector m_detector;

@@ -12,6 +12,8 @@
 #include <QColor>
 #include <QCoreApplication>
 #include <QGuiApplication>
+#include <QImage>
+#include <QSet>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -19,6 +21,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <tuple>
@@ -195,6 +198,18 @@ TEST_F(ObjectHandlerTest, ShippedModelsNameTheMilkCartonRow) {
                      .toString();
     EXPECT_EQ(names.count(QStringLiteral("milk_carton")), 1) << names.join(',').toStdString();
     EXPECT_TRUE(names.contains(QStringLiteral("cylinder"))) << names.join(',').toStdString();
+    // Each row shows its object's picture, scaled down in the worker (OpenCV) to at most the
+    // 160 px a grid cell needs: a picture, not a flat colour box.
+    for (int row = 0; row < handler.model().rowCount(); ++row) {
+        const QImage &thumb = handler.model().entry(row)->thumbnail;
+        ASSERT_FALSE(thumb.isNull()) << names.at(row).toStdString();
+        EXPECT_LE(std::max(thumb.width(), thumb.height()), 160) << names.at(row).toStdString();
+        QSet<QRgb> colours;
+        for (int y = 0; y < thumb.height(); ++y)
+            for (int x = 0; x < thumb.width(); ++x)
+                colours.insert(thumb.pixel(x, y));
+        EXPECT_GT(colours.size(), 10) << names.at(row).toStdString();
+    }
 }
 
 TEST_F(ObjectHandlerTest, MissingSourceIsReportedAndNothingRuns) {
