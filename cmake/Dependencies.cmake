@@ -42,6 +42,8 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common io filters segmentation feature
 # (the headers are under the multiarch folder), so the imported target is built from the
 # include folders that exist.
 pkg_check_modules(PocketSphinx REQUIRED pocketsphinx)
+# GoogleSpeech's HTTP client (libcurl on a thread of its own, plugins/googlespeech/httpposter.h).
+find_package(CURL REQUIRED)
 add_library(PkgConfig::PocketSphinx INTERFACE IMPORTED)
 set(_ps_includes "")
 foreach(dir IN LISTS PocketSphinx_INCLUDE_DIRS)

@@ -11,8 +11,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QNetworkReply>
-#include <QNetworkRequest>
 #include <QTimer>
 #include <QUrlQuery>
 
@@ -29,6 +27,7 @@ constexpr int kRetryMs = 5000;
 GoogleSpeechHandler::GoogleSpeechHandler(Params params, QObject *parent)
     : IControlHandler(parent), m_params(std::move(params)) {
     m_thread.setObjectName(QStringLiteral("googlespeech"));
+    connect(&m_network, &HttpPoster::finished, this, &GoogleSpeechHandler::onReply);
 }
 
 GoogleSpeechHandler::~GoogleSpeechHandler() {
@@ -77,19 +76,30 @@ void GoogleSpeechHandler::start() {
     // The audio source is closed in the worker's thread, where it was opened.
     connect(&m_thread, &QThread::finished, m_worker, &UtteranceWorker::closeSource,
             Qt::DirectConnection);
-    connect(m_worker, &UtteranceWorker::ready, this, [this](const QString &d) {
-        setHealth(DeviceHealth::Connected, d);
-    });
-    connect(m_worker, &UtteranceWorker::failed, this, [this](const QString &m) {
-        logger()->warn("{}: {}", instanceId().toStdString(), m.toStdString());
-        setHealth(DeviceHealth::Unavailable, m);
-    });
-    connect(m_worker, &UtteranceWorker::utterance, this, &GoogleSpeechHandler::enqueue);
-    connect(m_worker, &UtteranceWorker::finished, this, [this] {
-        m_sourceFinished = true;
-        if (!m_inFlight && m_pending.isEmpty())
-            emit streamFinished();
-    });
+    connect(m_worker, &UtteranceWorker::eventsQueued, this, [this] {
+        // A wake-up still queued when the worker was deleted finds none.
+        if (!m_worker)
+            return;
+        for (const UtteranceWorker::Event &e : m_worker->takeEvents()) {
+            switch (e.kind) {
+            case UtteranceWorker::Event::Kind::Ready:
+                setHealth(DeviceHealth::Connected, e.text);
+                break;
+            case UtteranceWorker::Event::Kind::Failed:
+                logger()->warn("{}: {}", instanceId().toStdString(), e.text.toStdString());
+                setHealth(DeviceHealth::Unavailable, e.text);
+                break;
+            case UtteranceWorker::Event::Kind::Utterance:
+                enqueue(e.pcm, e.endMs);
+                break;
+            case UtteranceWorker::Event::Kind::Finished:
+                m_sourceFinished = true;
+                if (!m_inFlight && m_pending.isEmpty())
+                    emit streamFinished();
+                break;
+            }
+        }
+    }, Qt::QueuedConnection);
     // run() starts from QThread::started (emitted in the new thread) rather than from a
     // queued call posted after start(): what the GUI thread set up above then happens before
     // it through pthread_create, which TSan sees, not through Qt's event queue, which it
@@ -122,31 +132,26 @@ void GoogleSpeechHandler::sendNext() {
     QUrlQuery query;
     query.addQueryItem(QStringLiteral("key"), m_params.apiKey);
     url.setQuery(query);
-    QNetworkRequest request(url);
-    request.setHeader(QNetworkRequest::ContentTypeHeader, QStringLiteral("application/json"));
-    request.setTransferTimeout(m_params.timeoutMs);
     QStringList phrases;
     for (const auto &k : m_params.keywords.keywords())
         phrases << k.phrase;
-    m_inFlight = m_network.post(request, requestBody(pcm, m_params.languageCode, phrases));
+    m_network.post(url, QByteArrayLiteral("application/json"),
+                   requestBody(pcm, m_params.languageCode, phrases), m_params.timeoutMs);
+    m_inFlight = true;
     ++m_sent;
-    connect(m_inFlight, &QNetworkReply::finished, this, [this, reply = m_inFlight] { onReply(reply); });
 }
 
-void GoogleSpeechHandler::onReply(QNetworkReply *reply) {
-    reply->deleteLater();
-    m_inFlight = nullptr;
-    const int status = reply->attribute(QNetworkRequest::HttpStatusCodeAttribute).toInt();
-    const QByteArray data = reply->readAll();
-    const QJsonObject json = QJsonDocument::fromJson(data).object();
+void GoogleSpeechHandler::onReply(const HttpPoster::Result &reply) {
+    m_inFlight = false;
+    const int status = reply.status;
+    const QJsonObject json = QJsonDocument::fromJson(reply.body).object();
     const QString host = m_params.endpoint.host();
-    if (reply->error() == QNetworkReply::OperationCanceledError ||
-        reply->error() == QNetworkReply::TimeoutError) {
+    if (reply.timedOut) {
         setHealth(DeviceHealth::Unavailable,
                   QStringLiteral("no answer from %1 within %2 ms").arg(host).arg(m_params.timeoutMs));
     } else if (status == 0) {
         setHealth(DeviceHealth::Unavailable,
-                  QStringLiteral("cannot reach %1: %2").arg(host, reply->errorString()));
+                  QStringLiteral("cannot reach %1: %2").arg(host, reply.error));
     } else if (status != 200) {
         // The documented error body: {"error": {"code": 403, "message": ..., "status": ...}}.
         const QJsonObject err = json.value(QLatin1String("error")).toObject();
@@ -205,42 +210,67 @@ void UtteranceWorker::openSource() {
         QString error;
         auto samples = speech::readAudioFile(m_params.audioFile, &error);
         if (!samples) {
-            emit failed(error);
+            post({Event::Kind::Failed, error, {}, 0});
             return;
         }
         m_source = std::make_unique<speech::BufferAudioSource>(std::move(*samples), m_params.realtime);
-        emit ready(QStringLiteral("sending utterances of %1").arg(m_params.audioFile));
+        post({Event::Kind::Ready, QStringLiteral("sending utterances of %1").arg(m_params.audioFile),
+              {}, 0});
     } else {
         QString why;
         const QString device = speech::MicrophoneAudioSource::findDevice(m_params.device, &why);
         if (device.isEmpty()) {
-            emit failed(why);
+            post({Event::Kind::Failed, why, {}, 0});
             QTimer::singleShot(kRetryMs, this, &UtteranceWorker::openSource);
             return;
         }
         m_source = std::make_unique<speech::MicrophoneAudioSource>(m_params.device);
         connect(m_source.get(), &speech::AudioSource::failed, this, [this](const QString &m) {
-            emit failed(m);
+            post({Event::Kind::Failed, m, {}, 0});
             m_source.release()->deleteLater();
             QTimer::singleShot(kRetryMs, this, &UtteranceWorker::openSource);
         });
-        emit ready(QStringLiteral("listening on %1").arg(device));
+        post({Event::Kind::Ready, QStringLiteral("listening on %1").arg(device), {}, 0});
     }
     connect(m_source.get(), &speech::AudioSource::samplesReady, this,
             [this](const std::vector<std::int16_t> &s) { emitAll(m_segmenter.process(s.data(), s.size())); });
     connect(m_source.get(), &speech::AudioSource::finished, this, [this] {
         emitAll(m_segmenter.flush());
-        emit finished();
+        post({Event::Kind::Finished, {}, {}, 0});
     });
     m_source->start();
 }
 
 void UtteranceWorker::emitAll(const std::vector<speech::UtteranceSegmenter::Utterance> &utterances) {
     for (const auto &u : utterances) {
-        emit utterance(QByteArray(reinterpret_cast<const char *>(u.samples.data()),
-                                  static_cast<qsizetype>(u.samples.size() * 2)),
-                       speech::samplesToMs(u.endSample));
+        post({Event::Kind::Utterance, {},
+              QByteArray(reinterpret_cast<const char *>(u.samples.data()),
+                         static_cast<qsizetype>(u.samples.size() * 2)),
+              speech::samplesToMs(u.endSample)});
     }
+}
+
+void UtteranceWorker::post(Event event) {
+    // Unshared: no reference count of a Qt value is left between this thread and the GUI
+    // thread (the last release of a shared one could free it on either side, unordered).
+    event.text.detach();
+    event.pcm.detach();
+    bool wake = false;
+    {
+        std::lock_guard lock(m_eventsMutex);
+        wake = m_events.empty();
+        m_events.push_back(std::move(event));
+    }
+    // One wake-up per batch: the handler takes everything queued until it runs.
+    if (wake)
+        emit eventsQueued(QPrivateSignal{});
+}
+
+std::deque<UtteranceWorker::Event> UtteranceWorker::takeEvents() {
+    std::deque<Event> events;
+    std::lock_guard lock(m_eventsMutex);
+    events.swap(m_events);
+    return events;
 }
 
 } // namespace quadrobot::plugins

@@ -1,20 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "httpposter.h"
 #include "keywordtable.h"
 #include "utterancesegmenter.h"
 
 #include "quadrobot/plugin/icontrolhandler.h"
 
 #include <QByteArray>
-#include <QNetworkAccessManager>
 #include <QQueue>
 #include <QThread>
 #include <QUrl>
 
+#include <deque>
 #include <memory>
-
-class QNetworkReply;
+#include <mutex>
 
 namespace quadrobot::speech {
 class AudioSource;
@@ -64,14 +64,14 @@ signals:
 private:
     void enqueue(const QByteArray &pcm, double endMs);
     void sendNext();
-    void onReply(QNetworkReply *reply);
+    void onReply(const HttpPoster::Result &reply);
 
     Params m_params;
-    QNetworkAccessManager m_network;
+    HttpPoster m_network;
     QThread m_thread;
     UtteranceWorker *m_worker = nullptr;
     QQueue<QByteArray> m_pending;
-    QNetworkReply *m_inFlight = nullptr;
+    bool m_inFlight = false;
     bool m_sourceFinished = false;
     int m_sent = 0;
 };
@@ -83,21 +83,37 @@ public:
     explicit UtteranceWorker(GoogleSpeechHandler::Params params);
     ~UtteranceWorker() override;
 
+    /// What the worker tells the handler, in order.
+    struct Event {
+        enum class Kind { Ready, Failed, Utterance, Finished } kind;
+        QString text;   ///< Ready: what is listened to; Failed: why not
+        QByteArray pcm; ///< Utterance: 16 kHz LINEAR16 samples
+        double endMs = 0; ///< Utterance: where it ends in the stream, ms
+    };
+    /// The events since the last call, oldest first (any thread; the handler calls it on
+    /// eventsQueued()).
+    std::deque<Event> takeEvents();
+
 public slots:
     void run();
     /// Closes the audio source; called in the worker's thread when its event loop has ended.
     void closeSource();
 
 signals:
-    void ready(const QString &description);
-    void utterance(const QByteArray &pcm, double endMs);
-    void failed(const QString &message);
-    void finished();
+    /// Events are waiting in takeEvents() (emitted once per batch, in the worker's thread).
+    void eventsQueued(QPrivateSignal);
 
 private:
     void openSource();
     void emitAll(const std::vector<speech::UtteranceSegmenter::Utterance> &utterances);
+    /// Hands \a event to the GUI thread under m_eventsMutex rather than as queued signal
+    /// arguments, which Qt copies in this thread after anything we could annotate and orders
+    /// with a futex TSan cannot see (docs/reliability.md "ThreadSanitizer"; as the SipPuff
+    /// HidReader).
+    void post(Event event);
 
+    std::mutex m_eventsMutex;
+    std::deque<Event> m_events; ///< under m_eventsMutex
     GoogleSpeechHandler::Params m_params;
     speech::UtteranceSegmenter m_segmenter;
     std::unique_ptr<speech::AudioSource> m_source;
