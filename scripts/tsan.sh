@@ -5,25 +5,23 @@
 # worker and its projector link (ObjectHandler), the projector's render thread, the actions'
 # MQTT network thread and speech synthesis pool, the session log's cross-thread sinks and the
 # plugin construction watchdog. Only these test programs (and what they link) are built with
-# -fsanitize=thread, which keeps the build small. Zero reports: the first one fails the run,
-# except in the programs listed in report_only below, whose reports are printed and counted
-# but do not fail it (--strict: they fail too). Exit status 1 on any other report or failure.
+# -fsanitize=thread, which keeps the build small. Zero reports: the first one fails the run.
+# Programs listed in report_only below (none at present) would have their reports printed
+# and counted without failing it (--strict: they fail too). Exit status 1 on any report or
+# failure.
 #   scripts/tsan.sh [--build-only | --run-only] [--strict]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 tests=(sippuff_handler_test pocketsphinx_test googlespeech_test objecthandler_test
        objecthandler_projector_test vision_projector_test actions_mqtt_test actions_speech_test
        core_sessionlog_test faults_plugin_test)
-# Report-only, and why (docs/reliability.md "ThreadSanitizer", table of reports):
-# - googlespeech_test: Qt's own "QNetworkAccessManager thread" (QtNetwork's HTTP delegate,
-#   uninstrumented) takes the request over from the GUI thread and hands the reply back, all
-#   inside libQt6Network/libQt6Core; no hand-over point is in our code to annotate, and
-#   suppressing it would mean suppressing libQt6Network and most of libQt6Core.
-# - actions_mqtt_test: libmosquitto's packet queue (its own mutexes, invisible ordering) and
-#   a report in the test's subscriber helper that is not explained yet.
-# - objecthandler_test: QtGui hands work from the vision worker to Qt's own thread pool
-#   ("Thread (pooled)"), all inside libQt6Gui/libQt6Core; in about half of the runs.
-report_only=(googlespeech_test actions_mqtt_test objecthandler_test)
+# Report-only programs, each with the reason (docs/reliability.md "ThreadSanitizer"): none.
+# Session 5 made the last three strict: googlespeech_test (its HTTP now runs on libcurl in a
+# thread of ours instead of QtNetwork's internal thread), actions_mqtt_test and the speech
+# corpus (test processes started with posix_spawn: Qt 6.4's QProcess clone(CLONE_VM) confused
+# TSan's fork bookkeeping), objecthandler_test (thumbnails scaled by OpenCV in the worker
+# thread, not by QtGui's thread pool). A program added here must say why.
+report_only=()
 mode=all
 strict=0
 for a in "$@"; do
@@ -66,7 +64,9 @@ for t in "${tests[@]}"; do
     fi
     if [[ $lenient == 1 ]]; then
         # Every report (halt_on_error=0); TSan then exits 66, which hides gtest's own exit
-        # status, so a failed test is found in the output.
+        # status, so a failed test is found in the output, and so is a program that did not
+        # get to the end (TSan can also exit 66 by dying: before session 5 actions_mqtt_test
+        # died in its second test this way and was still counted "ok").
         log="$(mktemp)"
         set +e
         TSAN_OPTIONS="${TSAN_OPTIONS/halt_on_error=1/halt_on_error=0}" \
@@ -75,8 +75,9 @@ for t in "${tests[@]}"; do
         set -e
         reports=$(grep -c '^WARNING: ThreadSanitizer' "$log" || true)
         failed_tests=$(grep -c '^\[  FAILED  \]' "$log" || true)
+        passed=$(grep -c '^\[  PASSED  \]' "$log" || true)
         rm -f "$log"
-        if [[ ($rc == 0 || $rc == 66) && $failed_tests == 0 ]]; then
+        if [[ ($rc == 0 || $rc == 66) && $failed_tests == 0 && $passed == 1 ]]; then
             summary+=("$(printf '%-30s ok     %4ds  report-only: %d TSan reports' "$t" \
                 $((SECONDS - start)) "$reports")")
         else
