@@ -37,6 +37,7 @@ GoogleSpeechHandler::~GoogleSpeechHandler() {
     // thread: the connections to this handler are then released on this thread, after the
     // acquire that makes the thread's end visible to TSan (quadrobot/tsan.h).
     delete m_worker;
+    m_worker = nullptr;
 }
 
 QByteArray GoogleSpeechHandler::requestBody(const QByteArray &pcm, const QString &languageCode,
@@ -71,35 +72,11 @@ void GoogleSpeechHandler::start() {
                       .arg(QString::fromLatin1(kKeyVariable)));
         return;
     }
-    m_worker = new UtteranceWorker(m_params);
+    m_worker = new UtteranceWorker(m_params, &m_workerEvents);
     m_worker->moveToThread(&m_thread);
     // The audio source is closed in the worker's thread, where it was opened.
     connect(&m_thread, &QThread::finished, m_worker, &UtteranceWorker::closeSource,
             Qt::DirectConnection);
-    connect(m_worker, &UtteranceWorker::eventsQueued, this, [this] {
-        // A wake-up still queued when the worker was deleted finds none.
-        if (!m_worker)
-            return;
-        for (const UtteranceWorker::Event &e : m_worker->takeEvents()) {
-            switch (e.kind) {
-            case UtteranceWorker::Event::Kind::Ready:
-                setHealth(DeviceHealth::Connected, e.text);
-                break;
-            case UtteranceWorker::Event::Kind::Failed:
-                logger()->warn("{}: {}", instanceId().toStdString(), e.text.toStdString());
-                setHealth(DeviceHealth::Unavailable, e.text);
-                break;
-            case UtteranceWorker::Event::Kind::Utterance:
-                enqueue(e.pcm, e.endMs);
-                break;
-            case UtteranceWorker::Event::Kind::Finished:
-                m_sourceFinished = true;
-                if (!m_inFlight && m_pending.isEmpty())
-                    emit streamFinished();
-                break;
-            }
-        }
-    }, Qt::QueuedConnection);
     // run() starts from QThread::started (emitted in the new thread) rather than from a
     // queued call posted after start(): what the GUI thread set up above then happens before
     // it through pthread_create, which TSan sees, not through Qt's event queue, which it
@@ -107,6 +84,31 @@ void GoogleSpeechHandler::start() {
     connect(&m_thread, &QThread::started, m_worker, &UtteranceWorker::run);
     tsan::releaseOnFinish(m_thread, m_worker);
     m_thread.start();
+}
+
+void GoogleSpeechHandler::takeWorkerEvents() {
+    // A wake-up that arrives after the worker was deleted finds none.
+    if (!m_worker)
+        return;
+    for (const UtteranceWorker::Event &e : m_worker->takeEvents()) {
+        switch (e.kind) {
+        case UtteranceWorker::Event::Kind::Ready:
+            setHealth(DeviceHealth::Connected, e.text);
+            break;
+        case UtteranceWorker::Event::Kind::Failed:
+            logger()->warn("{}: {}", instanceId().toStdString(), e.text.toStdString());
+            setHealth(DeviceHealth::Unavailable, e.text);
+            break;
+        case UtteranceWorker::Event::Kind::Utterance:
+            enqueue(e.pcm, e.endMs);
+            break;
+        case UtteranceWorker::Event::Kind::Finished:
+            m_sourceFinished = true;
+            if (!m_inFlight && m_pending.isEmpty())
+                emit streamFinished();
+            break;
+        }
+    }
 }
 
 void GoogleSpeechHandler::enqueue(const QByteArray &pcm, double endMs) {
@@ -196,8 +198,8 @@ void GoogleSpeechHandler::onReply(const HttpPoster::Result &reply) {
     sendNext();
 }
 
-UtteranceWorker::UtteranceWorker(GoogleSpeechHandler::Params params)
-    : m_params(std::move(params)), m_segmenter(m_params.segmenter) {}
+UtteranceWorker::UtteranceWorker(GoogleSpeechHandler::Params params, ThreadWakeup *wakeup)
+    : m_wakeup(wakeup), m_params(std::move(params)), m_segmenter(m_params.segmenter) {}
 
 UtteranceWorker::~UtteranceWorker() = default;
 
@@ -263,7 +265,7 @@ void UtteranceWorker::post(Event event) {
     }
     // One wake-up per batch: the handler takes everything queued until it runs.
     if (wake)
-        emit eventsQueued(QPrivateSignal{});
+        m_wakeup->wake();
 }
 
 std::deque<UtteranceWorker::Event> UtteranceWorker::takeEvents() {

@@ -6,6 +6,7 @@
 #include "utterancesegmenter.h"
 
 #include "quadrobot/plugin/icontrolhandler.h"
+#include "quadrobot/threadwakeup.h"
 
 #include <QByteArray>
 #include <QQueue>
@@ -67,7 +68,11 @@ private:
     void onReply(const HttpPoster::Result &reply);
 
     Params m_params;
+    void takeWorkerEvents();
+
     HttpPoster m_network;
+    /// The worker's events are waiting (declared before m_thread: it outlives the thread).
+    ThreadWakeup m_workerEvents{[this] { takeWorkerEvents(); }};
     QThread m_thread;
     UtteranceWorker *m_worker = nullptr;
     QQueue<QByteArray> m_pending;
@@ -80,7 +85,8 @@ private:
 class UtteranceWorker : public QObject {
     Q_OBJECT
 public:
-    explicit UtteranceWorker(GoogleSpeechHandler::Params params);
+    /// \a wakeup: woken (from this worker's thread) when events are waiting.
+    UtteranceWorker(GoogleSpeechHandler::Params params, ThreadWakeup *wakeup);
     ~UtteranceWorker() override;
 
     /// What the worker tells the handler, in order.
@@ -90,8 +96,8 @@ public:
         QByteArray pcm; ///< Utterance: 16 kHz LINEAR16 samples
         double endMs = 0; ///< Utterance: where it ends in the stream, ms
     };
-    /// The events since the last call, oldest first (any thread; the handler calls it on
-    /// eventsQueued()).
+    /// The events since the last call, oldest first (any thread; the handler calls it when
+    /// its wakeup fires).
     std::deque<Event> takeEvents();
 
 public slots:
@@ -99,19 +105,16 @@ public slots:
     /// Closes the audio source; called in the worker's thread when its event loop has ended.
     void closeSource();
 
-signals:
-    /// Events are waiting in takeEvents() (emitted once per batch, in the worker's thread).
-    void eventsQueued(QPrivateSignal);
-
 private:
     void openSource();
     void emitAll(const std::vector<speech::UtteranceSegmenter::Utterance> &utterances);
-    /// Hands \a event to the GUI thread under m_eventsMutex rather than as queued signal
-    /// arguments, which Qt copies in this thread after anything we could annotate and orders
-    /// with a futex TSan cannot see (docs/reliability.md "ThreadSanitizer"; as the SipPuff
-    /// HidReader).
+    /// Hands \a event to the GUI thread under m_eventsMutex and an eventfd wake-up rather than
+    /// as queued signal arguments, which Qt copies in this thread after anything we could
+    /// annotate and orders with a futex TSan cannot see (docs/reliability.md
+    /// "ThreadSanitizer", rows 11, 18).
     void post(Event event);
 
+    ThreadWakeup *m_wakeup;
     std::mutex m_eventsMutex;
     std::deque<Event> m_events; ///< under m_eventsMutex
     GoogleSpeechHandler::Params m_params;

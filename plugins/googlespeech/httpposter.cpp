@@ -24,11 +24,11 @@ size_t appendBody(char *data, size_t size, size_t count, void *userdata) {
 
 HttpPoster::HttpPoster(QObject *parent) : QObject(parent) {
     initCurl();
-    connect(this, &HttpPoster::resultsQueued, this, &HttpPoster::deliver, Qt::QueuedConnection);
-    m_thread = std::thread([this] { run(); });
 }
 
 HttpPoster::~HttpPoster() {
+    if (!m_thread.joinable())
+        return;
     {
         std::lock_guard lock(m_mutex);
         m_stopping = true;
@@ -49,6 +49,9 @@ void HttpPoster::post(const QUrl &url, const QByteArray &contentType, const QByt
         r.body.detach();
         m_requests.push_back(std::move(r));
     }
+    // The thread starts with the first request: a handler without an API key never sends.
+    if (!m_thread.joinable())
+        m_thread = std::thread([this] { run(); });
     m_wake.notify_one();
 }
 
@@ -67,13 +70,9 @@ void HttpPoster::run() {
             return;
         const bool wake = m_results.empty();
         m_results.push_back(std::move(result));
-        // One wake-up per batch: deliver() takes everything queued until it runs. Emitted
-        // outside the lock, so that Qt's event queue is never locked inside ours.
-        if (wake) {
-            lock.unlock();
-            emit resultsQueued(QPrivateSignal{});
-            lock.lock();
-        }
+        // One wake-up per batch: deliver() takes everything queued until it runs.
+        if (wake)
+            m_wakeup.wake();
     }
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "quadrobot/threadwakeup.h"
+
 #include <QByteArray>
 #include <QObject>
 #include <QString>
@@ -19,7 +21,7 @@ namespace quadrobot::plugins {
 /// Not QNetworkAccessManager: QtNetwork runs every HTTP request in its own internal thread
 /// and hands requests and replies over inside libQt6Network/libQt6Core, which ThreadSanitizer
 /// cannot follow (docs/reliability.md "ThreadSanitizer", row 10). Here every hand-over is a
-/// std::mutex / std::condition_variable of this class, which it can.
+/// std::mutex / std::condition_variable of this class or an eventfd, which it can.
 class HttpPoster : public QObject {
     Q_OBJECT
 public:
@@ -36,15 +38,13 @@ public:
     ~HttpPoster() override;
 
     /// Queues a POST of \a body to \a url; \a timeoutMs bounds the whole request (connect,
-    /// send, answer).
+    /// send, answer). Call from the owner's thread; the first call starts the HTTP thread.
     void post(const QUrl &url, const QByteArray &contentType, const QByteArray &body,
               int timeoutMs);
 
 signals:
     /// One queued POST has an answer or has failed (\a result), in the order of post().
     void finished(const quadrobot::plugins::HttpPoster::Result &result);
-    /// Internal: results are waiting (emitted on the HTTP thread, delivered queued).
-    void resultsQueued(QPrivateSignal);
 
 private:
     struct Request {
@@ -62,6 +62,7 @@ private:
     std::deque<Request> m_requests; ///< under m_mutex
     std::deque<Result> m_results;   ///< under m_mutex
     bool m_stopping = false;        ///< under m_mutex
+    ThreadWakeup m_wakeup{[this] { deliver(); }}; ///< results are waiting (quadrobot/threadwakeup.h)
     std::thread m_thread;
 };
 

@@ -72,9 +72,9 @@ QImage thumbnail(const vision::RgbdFrame &frame, const vision::DetectedObject &o
 ObjectPipelineWorker::ObjectPipelineWorker(std::unique_ptr<vision::RgbdSource> source,
                                            vision::TabletopDetector::Params detectorParams,
                                            std::vector<vision::ObjectModel> models,
-                                           int periodMs)
-    : m_source(std::move(source)), m_detector(detectorParams), m_models(std::move(models)),
-      m_periodMs(periodMs) {}
+                                           int periodMs, ThreadWakeup *wakeup)
+    : m_wakeup(wakeup), m_source(std::move(source)), m_detector(detectorParams),
+      m_models(std::move(models)), m_periodMs(periodMs) {}
 
 ObjectPipelineWorker::~ObjectPipelineWorker() = default;
 
@@ -109,7 +109,7 @@ void ObjectPipelineWorker::post(ObjectFrame frame) {
     }
     // One wake-up per batch: the handler takes everything queued until it runs.
     if (wake)
-        emit framesQueued(QPrivateSignal{});
+        m_wakeup->wake();
 }
 
 std::deque<ObjectFrame> ObjectPipelineWorker::takeFrames() {
@@ -236,7 +236,7 @@ void ObjectHandler::openSource() {
     logger()->info("{}: {} with {} models", instanceId().toStdString(), source->describe(),
                    models.size());
     m_worker = new ObjectPipelineWorker(std::move(source), m_params.detector, std::move(models),
-                                        m_params.periodMs);
+                                        m_params.periodMs, &m_workerFrames);
     m_worker->moveToThread(&m_thread);
     connect(&m_thread, &QThread::started, m_worker, &ObjectPipelineWorker::begin);
     // halt() runs in the worker's own thread once its event loop has ended (finished() is
@@ -245,13 +245,6 @@ void ObjectHandler::openSource() {
     connect(&m_thread, &QThread::finished, m_worker, &ObjectPipelineWorker::halt,
             Qt::DirectConnection);
     tsan::releaseOnFinish(m_thread, m_worker);
-    connect(m_worker, &ObjectPipelineWorker::framesQueued, this, [this] {
-        // A wake-up still queued when stop() deleted the worker finds none.
-        if (!m_worker)
-            return;
-        for (const ObjectFrame &f : m_worker->takeFrames())
-            onFrame(f);
-    }, Qt::QueuedConnection);
     m_thread.start();
 }
 
@@ -267,6 +260,14 @@ void ObjectHandler::stop() {
     // makes the thread's end visible to TSan (quadrobot/tsan.h).
     delete m_worker;
     m_worker = nullptr;
+}
+
+void ObjectHandler::takeWorkerFrames() {
+    // A wake-up that arrives after stop() deleted the worker finds none.
+    if (!m_worker)
+        return;
+    for (const ObjectFrame &f : m_worker->takeFrames())
+        onFrame(f);
 }
 
 void ObjectHandler::onFrame(const ObjectFrame &frame) {

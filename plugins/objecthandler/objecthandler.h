@@ -6,6 +6,7 @@
 #include "projectorlink.h"
 
 #include "quadrobot/plugin/icontrolhandler.h"
+#include "quadrobot/threadwakeup.h"
 #include "quadrobot/vision/object_tracker.h"
 #include "quadrobot/vision/rgbd_source.h"
 #include "quadrobot/vision/rgbd_source_factory.h"
@@ -39,9 +40,11 @@ struct ObjectFrame {
 class ObjectPipelineWorker : public QObject {
     Q_OBJECT
 public:
+    /// \a wakeup: woken (from the worker's thread) when frames are waiting in takeFrames().
     ObjectPipelineWorker(std::unique_ptr<vision::RgbdSource> source,
                          vision::TabletopDetector::Params detectorParams,
-                         std::vector<vision::ObjectModel> models, int periodMs);
+                         std::vector<vision::ObjectModel> models, int periodMs,
+                         ThreadWakeup *wakeup);
     ~ObjectPipelineWorker() override;
 
 public slots:
@@ -50,21 +53,18 @@ public slots:
     void halt();
 
     /// The frames done since the last call, oldest first (any thread; the handler calls it
-    /// on framesQueued()).
+    /// when its wakeup fires).
     std::deque<ObjectFrame> takeFrames();
-
-signals:
-    /// Frames are waiting in takeFrames() (emitted once per batch, in the worker's thread).
-    void framesQueued(QPrivateSignal);
 
 private:
     void step();
-    /// Hands \a frame to the GUI thread under m_framesMutex, not as a queued signal argument:
-    /// Qt copies such an argument in the emitting thread after anything we could annotate,
-    /// and orders the copy with a futex TSan cannot see (docs/reliability.md
-    /// "ThreadSanitizer", row 16). The same pattern as the SipPuff HidReader.
+    /// Hands \a frame to the GUI thread under m_framesMutex and an eventfd wake-up, not as a
+    /// queued signal argument: Qt copies such an argument in the emitting thread after
+    /// anything we could annotate, and orders the copy (and its posted event) with a futex
+    /// TSan cannot see (docs/reliability.md "ThreadSanitizer", rows 16, 18).
     void post(ObjectFrame frame);
 
+    ThreadWakeup *m_wakeup;
     std::mutex m_framesMutex;
     std::deque<ObjectFrame> m_frames; ///< under m_framesMutex
 
@@ -140,6 +140,10 @@ private:
     Params m_params;
     ObjectListModel m_model;
     ProjectorLink m_projector;
+    void takeWorkerFrames();
+
+    /// The worker's frames are waiting (declared before m_thread: it outlives the thread).
+    ThreadWakeup m_workerFrames{[this] { takeWorkerFrames(); }};
     QThread m_thread;
     ObjectPipelineWorker *m_worker = nullptr;
     QTimer m_reopen; ///< retries a camera that was not there at start (plugged in later)

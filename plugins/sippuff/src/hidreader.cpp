@@ -29,9 +29,7 @@ HidReader::HidReader(std::shared_ptr<IHidBackend> backend, HidDeviceMatch match,
                      int backoffInitialMs, int backoffMaximumMs)
     : m_backend(std::move(backend))
     , m_match(std::move(match))
-    , m_backoff(backoffInitialMs, backoffMaximumMs) {
-    connect(this, &HidReader::eventsQueued, this, &HidReader::deliver, Qt::QueuedConnection);
-}
+    , m_backoff(backoffInitialMs, backoffMaximumMs) {}
 
 HidReader::~HidReader() {
     stop();
@@ -76,7 +74,7 @@ void HidReader::post(Event event) {
     }
     // One wake-up per batch: deliver() takes everything queued until it runs.
     if (wake)
-        emit eventsQueued(QPrivateSignal{});
+        m_wakeup.wake();
 }
 
 void HidReader::deliver() {

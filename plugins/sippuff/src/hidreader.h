@@ -3,6 +3,7 @@
 
 #include "hidtransport.h"
 #include "quadrobot/devicekit/backoff.h"
+#include "quadrobot/threadwakeup.h"
 
 #include <QByteArray>
 #include <QObject>
@@ -48,8 +49,6 @@ signals:
     void notFound(const QString &wanted, const QStringList &candidates, int retryMs);
     void openFailed(const QString &device, const QString &error, int retryMs);
     void lost(const QString &device, int retryMs);
-    /// Internal: the worker queued events (delivered to deliver() in this object's thread).
-    void eventsQueued(QPrivateSignal);
 
 private:
     /// What the worker saw, waiting for deliver(); every string and byte array in it is the
@@ -75,6 +74,10 @@ private:
     std::shared_ptr<IHidBackend> m_backend;
     HidDeviceMatch m_match;
     devicekit::Backoff m_backoff;
+    /// The worker queued events: deliver() runs in this object's thread. An eventfd, not a
+    /// queued signal, so that the reader thread never posts into this thread's Qt event list
+    /// (docs/reliability.md "ThreadSanitizer", row 15). Outlives m_thread.
+    ThreadWakeup m_wakeup{[this] { deliver(); }};
     std::unique_ptr<QThread> m_thread;
     std::mutex m_mutex;
     std::condition_variable m_wake;
