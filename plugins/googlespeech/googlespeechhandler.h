@@ -1,20 +1,21 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "httpposter.h"
 #include "keywordtable.h"
 #include "utterancesegmenter.h"
 
 #include "quadrobot/plugin/icontrolhandler.h"
+#include "quadrobot/threadwakeup.h"
 
 #include <QByteArray>
-#include <QNetworkAccessManager>
 #include <QQueue>
 #include <QThread>
 #include <QUrl>
 
+#include <deque>
 #include <memory>
-
-class QNetworkReply;
+#include <mutex>
 
 namespace quadrobot::speech {
 class AudioSource;
@@ -64,14 +65,18 @@ signals:
 private:
     void enqueue(const QByteArray &pcm, double endMs);
     void sendNext();
-    void onReply(QNetworkReply *reply);
+    void onReply(const HttpPoster::Result &reply);
 
     Params m_params;
-    QNetworkAccessManager m_network;
+    void takeWorkerEvents();
+
+    HttpPoster m_network;
+    /// The worker's events are waiting (declared before m_thread: it outlives the thread).
+    ThreadWakeup m_workerEvents{[this] { takeWorkerEvents(); }};
     QThread m_thread;
     UtteranceWorker *m_worker = nullptr;
     QQueue<QByteArray> m_pending;
-    QNetworkReply *m_inFlight = nullptr;
+    bool m_inFlight = false;
     bool m_sourceFinished = false;
     int m_sent = 0;
 };
@@ -80,24 +85,38 @@ private:
 class UtteranceWorker : public QObject {
     Q_OBJECT
 public:
-    explicit UtteranceWorker(GoogleSpeechHandler::Params params);
+    /// \a wakeup: woken (from this worker's thread) when events are waiting.
+    UtteranceWorker(GoogleSpeechHandler::Params params, ThreadWakeup *wakeup);
     ~UtteranceWorker() override;
+
+    /// What the worker tells the handler, in order.
+    struct Event {
+        enum class Kind { Ready, Failed, Utterance, Finished } kind;
+        QString text;   ///< Ready: what is listened to; Failed: why not
+        QByteArray pcm; ///< Utterance: 16 kHz LINEAR16 samples
+        double endMs = 0; ///< Utterance: where it ends in the stream, ms
+    };
+    /// The events since the last call, oldest first (any thread; the handler calls it when
+    /// its wakeup fires).
+    std::deque<Event> takeEvents();
 
 public slots:
     void run();
     /// Closes the audio source; called in the worker's thread when its event loop has ended.
     void closeSource();
 
-signals:
-    void ready(const QString &description);
-    void utterance(const QByteArray &pcm, double endMs);
-    void failed(const QString &message);
-    void finished();
-
 private:
     void openSource();
     void emitAll(const std::vector<speech::UtteranceSegmenter::Utterance> &utterances);
+    /// Hands \a event to the GUI thread under m_eventsMutex and an eventfd wake-up rather than
+    /// as queued signal arguments, which Qt copies in this thread after anything we could
+    /// annotate and orders with a futex TSan cannot see (docs/reliability.md
+    /// "ThreadSanitizer", rows 11, 18).
+    void post(Event event);
 
+    ThreadWakeup *m_wakeup;
+    std::mutex m_eventsMutex;
+    std::deque<Event> m_events; ///< under m_eventsMutex
     GoogleSpeechHandler::Params m_params;
     speech::UtteranceSegmenter m_segmenter;
     std::unique_ptr<speech::AudioSource> m_source;
