@@ -15,6 +15,7 @@
 #include <QCoreApplication>
 
 #include <cstdio>
+#include <utility>
 
 using namespace quadrobot;
 using namespace quadrobot::speech;
@@ -423,16 +424,29 @@ int main(int argc, char *argv[]) {
                      qPrintable(parser.value(marginOpt)));
         return 2;
     }
+    // The millisecond options: a value that is not a whole number is refused, not read as 0.
     QVariantMap params{{QStringLiteral("keywords"), parser.value(kwOpt)},
                        {QStringLiteral("thresholds"), parser.value(thOpt)},
-                       {QStringLiteral("reportDelay"), parser.value(delayOpt).toInt()},
-                       {QStringLiteral("isolation"), parser.value(isoOpt).toInt()},
                        {QStringLiteral("method"), parser.value(methodOpt)},
                        {QStringLiteral("confidence"), parser.value(confOpt)},
                        {QStringLiteral("phoneModel"), parser.value(phoneOpt)},
-                       {QStringLiteral("endSilence"), parser.value(endOpt).toInt()},
-                       {QStringLiteral("quietAfter"), parser.value(quietAfterOpt).toInt()},
                        {QStringLiteral("margin"), margin}};
+    const std::pair<const char *, const QCommandLineOption *> msOptions[] = {
+        {"reportDelay", &delayOpt},
+        {"isolation", &isoOpt},
+        {"endSilence", &endOpt},
+        {"quietAfter", &quietAfterOpt}};
+    for (const auto &[name, option] : msOptions) {
+        bool ok = false;
+        const int ms = parser.value(*option).toInt(&ok);
+        if (!ok) {
+            std::fprintf(stderr, "quadrobot-speech-bench: --%s %s is not a whole number of ms\n",
+                         qPrintable(option->names().constFirst()),
+                         qPrintable(parser.value(*option)));
+            return 2;
+        }
+        params.insert(QLatin1String(name), ms);
+    }
     auto p = plugins::pocketSphinxParams(params, &error);
     if (!p) {
         std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
