@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 using namespace quadrobot::vision;
 namespace fs = std::filesystem;
@@ -119,6 +120,27 @@ TEST_F(BrokenScene, MissingNdispIsNamed) {
     in.close();
     std::ofstream(m_dir / "calib.txt") << text;
     expectLoadErrorNaming("calib.txt", "ndisp");
+}
+
+// A damaged count is refused with its key and value, never cast (ndisp=6.5e64 was undefined
+// behaviour, found by the middlebury_calib fuzzer; tests/fuzz/regressions/middlebury_calib/).
+TEST_F(BrokenScene, NdispOrWidthThatIsNoPixelCountIsNamed) {
+    for (const auto &[key, value] : {std::pair<std::string, std::string>{"ndisp", "6.5e64"},
+                                     {"ndisp", "0"},
+                                     {"ndisp", "64.5"},
+                                     {"ndisp", "nan"},
+                                     {"width", "-450"},
+                                     {"height", "1e12"}}) {
+        SCOPED_TRACE(key + "=" + value);
+        std::ifstream in(kTrainingQ / "Teddy" / "calib.txt");
+        std::string text, line;
+        while (std::getline(in, line))
+            text += (line.rfind(key + "=", 0) == 0 ? key + "=" + value : line) + "\n";
+        in.close();
+        std::ofstream(m_dir / "calib.txt") << text;
+        expectLoadErrorNaming("calib.txt", "'" + key + "'");
+        expectLoadErrorNaming("calib.txt", value);
+    }
 }
 
 TEST_F(BrokenScene, WrongEndianGroundTruthIsRejected) {

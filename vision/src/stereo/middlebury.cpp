@@ -70,11 +70,25 @@ double parseNumber(const std::string &text, const fs::path &file, const std::str
     try {
         std::size_t used = 0;
         const double v = std::stod(text, &used);
-        if (text.find_first_not_of(" \t\r", used) == std::string::npos)
+        if (std::isfinite(v) && text.find_first_not_of(" \t\r", used) == std::string::npos)
             return v;
     } catch (const std::exception &) {
     }
     fail(file, "malformed value of '" + key + "': '" + text + "'");
+}
+
+// Wider than any stereo camera's image; keeps every count and its products inside int.
+constexpr int kMaxPixels = 1 << 16;
+
+// A count of pixels (ndisp, width, height): a whole number from 1 to kMaxPixels. Anything else
+// is a damaged file; casting it would be undefined beyond int's range (the middlebury_calib
+// fuzzer found ndisp=6.5e64).
+int parseCount(const std::string &text, const fs::path &file, const std::string &key) {
+    const double v = parseNumber(text, file, key);
+    if (!(v >= 1.0 && v <= kMaxPixels) || v != std::floor(v))
+        fail(file, "'" + key + "' must be a whole number from 1 to " +
+                       std::to_string(kMaxPixels) + ": '" + text + "'");
+    return static_cast<int>(v);
 }
 
 int roundUpTo16(int value) {
@@ -172,15 +186,13 @@ MiddleburyCalib readMiddleburyCalib(const fs::path &file) {
     calib.cam0 = parseMatrix(values["cam0"], file, "cam0");
     calib.cam1 = parseMatrix(values["cam1"], file, "cam1");
     calib.baseline = parseNumber(values["baseline"], file, "baseline");
-    calib.ndisp = static_cast<int>(parseNumber(values["ndisp"], file, "ndisp"));
-    if (calib.ndisp <= 0)
-        fail(file, "ndisp must be positive");
+    calib.ndisp = parseCount(values["ndisp"], file, "ndisp");
     if (values.count("doffs"))
         calib.doffs = parseNumber(values["doffs"], file, "doffs");
     if (values.count("width"))
-        calib.width = static_cast<int>(parseNumber(values["width"], file, "width"));
+        calib.width = parseCount(values["width"], file, "width");
     if (values.count("height"))
-        calib.height = static_cast<int>(parseNumber(values["height"], file, "height"));
+        calib.height = parseCount(values["height"], file, "height");
     if (values.count("isint"))
         calib.isint = parseNumber(values["isint"], file, "isint") != 0.0;
     return calib;
