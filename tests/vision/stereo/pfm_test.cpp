@@ -125,3 +125,10 @@ TEST_F(PfmTest, RejectsImplausibleSize) {
 TEST_F(PfmTest, RejectsTruncatedBody) {
     expectThrowsNaming(write("t.pfm", "Pf\n2 2\n-1\n" + floatBytes(1.0f, true)), "truncated");
 }
+
+// A header promising 4.6 GB over a 1-byte body is refused with both sizes, before anything is
+// allocated (the pfm fuzzer's out-of-memory input, tests/fuzz/regressions/pfm/).
+TEST_F(PfmTest, RejectsAHeaderLargerThanTheFileBeforeAllocating) {
+    expectThrowsNaming(write("h.pfm", "PF\n18212\n 21162\n1\n@"),
+                       "expected 4624828128 bytes of float data, the file has 1");
+}

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "quadrobot/vision/pfm.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -73,8 +74,19 @@ cv::Mat readPfm(const std::filesystem::path &file) {
 
     const bool fileLittle = scale < 0.0;
     const bool hostLittle = std::endian::native == std::endian::little;
-    cv::Mat image(height, width, CV_32FC(channels));
     const std::size_t rowBytes = static_cast<std::size_t>(width) * channels * sizeof(float);
+    // A header may promise more than the file holds: refuse before allocating the image (a
+    // 4.6 GB allocation for a few-byte file was found by the pfm fuzzer).
+    const std::streampos bodyStart = in.tellg();
+    in.seekg(0, std::ios::end);
+    const std::streamoff available = in.tellg() - bodyStart;
+    in.seekg(bodyStart);
+    if (bodyStart < 0 || available < 0 ||
+        static_cast<std::size_t>(available) < rowBytes * static_cast<std::size_t>(height))
+        fail(file, "PFM body truncated: expected " + std::to_string(rowBytes * height) +
+                       " bytes of float data, the file has " +
+                       std::to_string(std::max<std::streamoff>(available, 0)));
+    cv::Mat image(height, width, CV_32FC(channels));
     for (int row = height - 1; row >= 0; --row) { // PFM rows run bottom-to-top
         in.read(reinterpret_cast<char *>(image.ptr(row)), static_cast<std::streamsize>(rowBytes));
         if (static_cast<std::size_t>(in.gcount()) != rowBytes)
