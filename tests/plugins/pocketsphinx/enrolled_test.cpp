@@ -197,6 +197,14 @@ std::vector<std::string> commandsFor(const KeywordSpotter::Config &config,
         commands.push_back(f.phrase.toStdString());
     return commands;
 }
+
+// The fresh voice whose "Okay then." had fired "ok", at pitch 45: neither an enrolment nor a
+// bench take.
+corpus::Voice freshVoiceAtUnseenPitch() {
+    corpus::Voice voice = corpus::freshVoices().at(1);
+    voice.pitch = 45;
+    return voice;
+}
 } // namespace
 
 // "Okay then." said as one phrase is a reply, not the command (issue 6: no command for
@@ -210,8 +218,7 @@ TEST(EnrolledSpotter, TheReplyOkayThenGivesNoSelectButOkAloneDoes) {
     const Enrolment *e = freshUser(&error);
     if (!e)
         GTEST_SKIP() << error.toStdString();
-    corpus::Voice voice = corpus::freshVoices().at(1);
-    voice.pitch = 45;
+    const corpus::Voice voice = freshVoiceAtUnseenPitch();
     const auto config = enrolledConfig(shippedConfig(), *e);
     ASSERT_TRUE(config.keywords.find(QStringLiteral("ok")));
     EXPECT_EQ(config.keywords.find(QStringLiteral("ok"))->command, CommandType::SelectCurrent);
@@ -233,8 +240,7 @@ TEST(EnrolledSpotter, AKeywordFollowedByMoreSpeechWithinAQuarterSecondGivesNoCom
     const Enrolment *e = freshUser(&error);
     if (!e)
         GTEST_SKIP() << error.toStdString();
-    corpus::Voice voice = corpus::freshVoices().at(1);
-    voice.pitch = 45;
+    const corpus::Voice voice = freshVoiceAtUnseenPitch();
     auto ok = corpus::synthesize(QStringLiteral("ok"), voice, &error);
     auto water = corpus::synthesize(QStringLiteral("water"), voice, &error);
     ASSERT_TRUE(ok && water) << error.toStdString();
