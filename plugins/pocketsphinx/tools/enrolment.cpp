@@ -293,9 +293,21 @@ bool build(const QStringList &phrases, const Voice &voice, const QString &shared
     }
     // The test conversation: other sentences (near misses, keywords inside sentences) and other
     // short replies, at the voice's habit, clean and in pink noise at 15 dB.
-    const QStringList testText = text == TestText::Fresh2  ? fresh2Sentences() + fresh2Replies()
-                                 : text == TestText::Fresh ? freshSentences() + freshReplies()
-                                                           : heldOutSentences() + testReplies();
+    QStringList testText;
+    switch (text) {
+    case TestText::Fresh3:
+        testText = fresh3Sentences() + fresh3Replies();
+        break;
+    case TestText::Fresh2:
+        testText = fresh2Sentences() + fresh2Replies();
+        break;
+    case TestText::Fresh:
+        testText = freshSentences() + freshReplies();
+        break;
+    case TestText::HeldOut:
+        testText = heldOutSentences() + testReplies();
+        break;
+    }
     for (const QString &s : testText) {
         auto a = synthesize(s, voice, error);
         if (!a || !appendWithNoise(out.testBackground, *a, {}, kSentenceGapMs, kTestNoise,
@@ -341,11 +353,20 @@ QStringList fresh2Replies() {
             QStringLiteral("Thank goodness."), QStringLiteral("Text me.")};
 }
 
+QStringList fresh3Replies() {
+    return {QStringLiteral("Okay, sure."), QStringLiteral("Yes, okay."),
+            QStringLiteral("Not really."), QStringLiteral("Nope."),
+            QStringLiteral("Oh dear."),    QStringLiteral("Next time."),
+            QStringLiteral("No problem."), QStringLiteral("Good.")};
+}
+
 namespace {
 // enrol5: the session-5 material (noise after each clip); caches of session 4 (enrol4) were
 // built without it and are not reused.
 QString cachePrefix(TestText text) {
     switch (text) {
+    case TestText::Fresh3:
+        return QStringLiteral("enrol5fresh3");
     case TestText::Fresh2:
         return QStringLiteral("enrol5fresh2");
     case TestText::Fresh:

@@ -60,9 +60,9 @@ struct EnrolmentMaterial {
     Stream testBackground;
 };
 /// Which test conversation: HeldOut (heldOutSentences() + testReplies()), Fresh
-/// (freshSentences() + freshReplies()) or Fresh2 (fresh2Sentences() + fresh2Replies()). The
-/// enrolment material is the same for all.
-enum class TestText { HeldOut, Fresh, Fresh2 };
+/// (freshSentences() + freshReplies()), Fresh2 (fresh2Sentences() + fresh2Replies()) or Fresh3
+/// (fresh3Sentences() + fresh3Replies()). The enrolment material is the same for all.
+enum class TestText { HeldOut, Fresh, Fresh2, Fresh3 };
 std::optional<EnrolmentMaterial> enrolmentMaterial(const QStringList &phrases, const Voice &voice,
                                                    const QString &sharedDataDir,
                                                    const QString &cacheDir, QString *error,
@@ -79,6 +79,10 @@ QStringList freshReplies();
 /// everyday replies that start or end with a keyword's sound in one breath ("Okay thanks.",
 /// "Next week.", "That's okay.", "Text me."), with a comma pause ("Okay, fine.") and without.
 QStringList fresh2Replies();
+/// Short replies of the third fresh set (session 6), written before it was first run: a
+/// keyword after a comma pause at the end ("Yes, okay.") and at the start ("Okay, sure."),
+/// "Next time.", and short words that are neither ("Nope.", "Good.").
+QStringList fresh3Replies();
 
 } // namespace corpus
 } // namespace quadrobot::speech

@@ -14,6 +14,7 @@
 #include <QCommandLineParser>
 #include <QCoreApplication>
 
+#include <algorithm>
 #include <cstdio>
 #include <utility>
 
@@ -366,7 +367,7 @@ int main(int argc, char *argv[]) {
                                      QStringLiteral("C"), kShippedConfidence);
     const QCommandLineOption setOpt(QStringLiteral("set"),
                                     QStringLiteral("material: tuning, heldout, combined; "
-                                                   "enrolled: heldout, fresh or fresh2"),
+                                                   "enrolled: heldout, fresh, fresh2 or fresh3"),
                                     QStringLiteral("SET"), QStringLiteral("heldout"));
     const QCommandLineOption cacheOpt(
         QStringLiteral("cache"), QStringLiteral("keep the synthesised corpus in DIR and reuse it"),
@@ -502,32 +503,35 @@ int main(int argc, char *argv[]) {
     }
     if (enrolled) {
         // heldout: the session-4 voices and conversation; fresh: voices and conversation that
-        // no rule or constant was designed on (docs/speech.md, session 5).
-        // fresh2: the second fresh set of session 5, run once at its end.
+        // no rule or constant was designed on (docs/speech.md, session 5); fresh2: the second
+        // fresh set of session 5, run once at its end; fresh3: session 6's, likewise.
+        struct EnrolledSet {
+            QLatin1String name;
+            QList<corpus::Voice> voices;
+            corpus::TestText text;
+        };
+        const QList<EnrolledSet> sets = {
+            {QLatin1String("heldout"), corpus::heldOutVoices(), corpus::TestText::HeldOut},
+            {QLatin1String("fresh"), corpus::freshVoices(), corpus::TestText::Fresh},
+            {QLatin1String("fresh2"), corpus::fresh2Voices(), corpus::TestText::Fresh2},
+            {QLatin1String("fresh3"), corpus::fresh3Voices(), corpus::TestText::Fresh3}};
         const QString setName = parser.value(setOpt);
-        const bool fresh = setName == QLatin1String("fresh");
-        const bool fresh2 = setName == QLatin1String("fresh2");
-        if (!fresh && !fresh2 && setName != QLatin1String("heldout")) {
+        const auto set = std::find_if(sets.cbegin(), sets.cend(),
+                                      [&](const EnrolledSet &s) { return s.name == setName; });
+        if (set == sets.cend()) {
             std::fprintf(stderr, "quadrobot-speech-bench: --method enrolled takes --set heldout, "
-                                 "--set fresh or --set fresh2\n");
+                                 "fresh, fresh2 or fresh3\n");
             return 2;
         }
         std::printf("material: per %s voice, enrolment takes vs test takes "
-                    "(docs/speech.md, sessions 4 and 5)\n\n",
-                    fresh2 ? "fresh2" : fresh ? "fresh" : "held-out");
+                    "(docs/speech.md, sessions 4 to 6)\n\n",
+                    set->text == corpus::TestText::HeldOut ? "held-out" : set->name.data());
         std::printf("| method | hits | false commands (non-keyword speech) | false (keyword "
                     "material) | latency median ms | latency p95 ms | CPU of one core |\n");
         std::printf("|---|---|---|---|---|---|---|\n");
         auto rows = enrolledBench(p->spotter, verifyConfig, phrases, parser.value(dataOpt),
                                   parser.value(cacheOpt), !parser.isSet(noVerifyOpt),
-                                  parser.isSet(scoresOpt),
-                                  fresh2  ? corpus::fresh2Voices()
-                                  : fresh ? corpus::freshVoices()
-                                          : corpus::heldOutVoices(),
-                                  fresh2  ? corpus::TestText::Fresh2
-                                  : fresh ? corpus::TestText::Fresh
-                                          : corpus::TestText::HeldOut,
-                                  &error);
+                                  parser.isSet(scoresOpt), set->voices, set->text, &error);
         if (!rows) {
             std::fprintf(stderr, "quadrobot-speech-bench: %s\n", qPrintable(error));
             return 1;
@@ -538,9 +542,10 @@ int main(int argc, char *argv[]) {
     }
     std::fprintf(stderr, "synthesising the corpus with espeak-ng and sox...\n");
     const QString setName = parser.value(setOpt);
-    if (setName == QLatin1String("fresh") || setName == QLatin1String("fresh2")) {
-        std::fprintf(stderr, "quadrobot-speech-bench: --set fresh is for --method enrolled (it "
-                             "measures verify beside it)\n");
+    if (setName.startsWith(QLatin1String("fresh"))) {
+        std::fprintf(stderr, "quadrobot-speech-bench: --set %s is for --method enrolled (it "
+                             "measures verify beside it)\n",
+                     qPrintable(setName));
         return 2;
     }
     const corpus::CorpusSet set = setName == QLatin1String("tuning") ? corpus::CorpusSet::Tuning

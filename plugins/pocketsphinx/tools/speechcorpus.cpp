@@ -137,6 +137,14 @@ QList<Voice> fresh2Voices() {
             {QStringLiteral("en-gb-scotland+m4"), 145}, {QStringLiteral("en-gb-x-rp+m6"), 180}};
 }
 
+QList<Voice> fresh3Voices() {
+    // Written in session 6 before any rule of that session was tried. Variants new to their
+    // base voice (m1, m8, klatt5 appear in no set at all), rates of no other set for the base.
+    return {{QStringLiteral("en-us+m1"), 145},          {QStringLiteral("en-gb+m8"), 160},
+            {QStringLiteral("en-gb-x-gbcwmd+klatt5"), 150}, {QStringLiteral("en-029+f3"), 175},
+            {QStringLiteral("en-us-nyc+m5"), 135},      {QStringLiteral("en-gb-x-gbclan+f1"), 165}};
+}
+
 std::optional<std::vector<std::int16_t>> synthesize(const QString &text, const Voice &voice,
                                                     QString *error) {
     QTemporaryDir dir;
@@ -317,6 +325,23 @@ QStringList fresh2Sentences() {
         QStringLiteral("Mind the step, the corridor floor is wet."),
         QStringLiteral("The choir is singing carols at the church on Friday."),
         QStringLiteral("Can you hear the rain on the conservatory roof?"),
+    };
+}
+
+QStringList fresh3Sentences() {
+    return {
+        QStringLiteral("The next bus goes past the hospital at four."),
+        QStringLiteral("I said okay to the new menu for the week."),
+        QStringLiteral("Your neck looks a bit stiff this morning."),
+        QStringLiteral("Do you want the blue cardigan or the grey one?"),
+        QStringLiteral("The postman brought a parcel from your cousin."),
+        QStringLiteral("Okay, I will turn you on your side now."),
+        QStringLiteral("We can listen to the concert on the radio tonight."),
+        QStringLiteral("Is it okay to open the curtains?"),
+        QStringLiteral("The toast is ready, would you like jam or honey?"),
+        QStringLiteral("Next month we will plant tulips by the fence."),
+        QStringLiteral("Your hands are cold, let me rub them warm."),
+        QStringLiteral("The window cleaner comes every second Monday."),
     };
 }
 

@@ -37,6 +37,9 @@ QList<Voice> freshVoices();
 /// Voices of the second fresh set (docs/speech.md, session 5): base + variant combinations in
 /// no other set, chosen before the set was first run; judged once, nothing tuned on it.
 QList<Voice> fresh2Voices();
+/// Voices of the third fresh set (docs/speech.md, session 6), written before any change of
+/// that session was tried; judged once at its end.
+QList<Voice> fresh3Voices();
 
 /// Speaks \a text as 16 kHz mono samples (espeak-ng, resampled with sox).
 std::optional<std::vector<std::int16_t>> synthesize(const QString &text, const Voice &voice,
@@ -91,6 +94,9 @@ QStringList freshSentences();
 /// Conversation of the second fresh set: sentences in no other set, with "okay", "next" and
 /// "text" at the start, inside and at the end of running speech.
 QStringList fresh2Sentences();
+/// Conversation of the third fresh set (session 6): "next", "okay" and near misses ("neck")
+/// at the start, inside and at the end of sentences, none of them in another set.
+QStringList fresh3Sentences();
 
 /// The real recordings in shared/data/speech that contain no keyword (PocketSphinx's
 /// test audio: "go forward ten meters", digits, the cards and "forever" sentences).
