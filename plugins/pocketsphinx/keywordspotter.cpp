@@ -368,15 +368,19 @@ void KeywordSpotter::matchSegment(std::int64_t from, std::int64_t to, std::int64
     // audio before the onset still primes the front end's noise estimate.
     const auto first = static_cast<int>((onset * kFrameSamples - from) / kFrameSamples);
     const auto end = static_cast<int>((last * kFrameSamples - from) / kFrameSamples);
-    Features f = m_mfcc->compute(m_history.data() + (from - m_historyStart),
-                                 static_cast<std::size_t>(to - from), first, end);
+    UtteranceAudio heard{{m_history.begin() + (from - m_historyStart),
+                          m_history.begin() + (to - m_historyStart)},
+                         first,
+                         end};
+    Features f = m_mfcc->compute(heard.samples.data(), heard.samples.size(), first, end);
     if (f.frames() == 0)
         return;
     if (m_config.collectOnly) {
-        m_collected.push_back({std::move(f), onset * kFrameSamples, (last + 1) * kFrameSamples});
+        m_collected.push_back(
+            {std::move(f), std::move(heard), onset * kFrameSamples, (last + 1) * kFrameSamples});
         return;
     }
-    const auto m = TemplateMatcher::match(*m_templates, f);
+    const auto m = TemplateMatcher::match(*m_templates, f, heard, *m_mfcc);
     if (!m)
         return;
     const Keyword *k = m_config.keywords.find(m->phrase);

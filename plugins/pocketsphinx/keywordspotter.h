@@ -102,6 +102,7 @@ public:
     /// Enrolled, collectOnly: one candidate utterance.
     struct Collected {
         Features features;
+        UtteranceAudio audio;         ///< what the features were computed from
         std::int64_t onsetSample = 0; ///< stream sample of its energy onset
         std::int64_t endSample = 0;   ///< end of its last speech frame
     };

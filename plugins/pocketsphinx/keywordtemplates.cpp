@@ -6,6 +6,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSaveFile>
+#include <QtEndian>
 
 #include <pocketsphinx.h>
 #include <sphinxbase/ckd_alloc.h>
@@ -13,7 +14,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <map>
 
 namespace quadrobot::speech {
 
@@ -43,7 +46,22 @@ constexpr double kTrimBelowPeakDb = 30.0;
 constexpr double kTrimAboveNoiseDb = 6.0;
 constexpr int kMinTrimmedFrames = 12;
 constexpr auto kFormat = "quadrobot-speech-templates";
-constexpr int kVersion = 1;
+// Version 2 keeps each template's recording (noise matching); version 1 files are still read.
+constexpr int kVersion = 2;
+constexpr int kOldestVersion = 1;
+// Noise matching (TemplateMatcher::throughNoiseOf). The last frames before the energy onset
+// may already hold the word's weak start ("n", "k" stay under the speech threshold for up to
+// ~100 ms in noise): the noise is taken from the pause before them.
+constexpr int kNoiseGuardFrames = 5;
+// The speech level of a word is the mean of its loudest frames: 100 ms, the length of a
+// stressed vowel.
+constexpr std::size_t kLoudFrames = 10;
+// Less pause than this (10 ms frames) is no estimate of the room's noise.
+constexpr int kMinNoiseFrames = 5;
+// Noise is added only when it raises the template's own noise by at least 1 dB (10^0.1 - 1):
+// below that the template was recorded in as much noise as it is heard in, and its features
+// stay as recorded (and cost nothing to compute).
+constexpr double kMinAddedShare = 0.26;
 
 } // namespace
 
@@ -90,6 +108,80 @@ void MfccExtractor::trimToWord(const std::int16_t *samples, std::size_t count, i
         *first = a;
         *last = b;
     }
+}
+
+namespace {
+
+double meanSquare(const std::vector<std::int16_t> &s, std::size_t from, std::size_t to) {
+    to = std::min(to, s.size());
+    if (from >= to)
+        return 0;
+    double e = 0;
+    for (std::size_t i = from; i < to; ++i)
+        e += static_cast<double>(s[i]) * s[i];
+    return e / static_cast<double>(to - from);
+}
+
+struct Levels {
+    double noise = 0;         ///< mean square of the pause before the word
+    double speech = 0;        ///< mean square of the word, less the noise under it
+    std::size_t noiseEnd = 0; ///< the pause is samples [0, noiseEnd)
+};
+
+std::optional<Levels> levelsOf(const UtteranceAudio &u) {
+    if (u.empty())
+        return std::nullopt;
+    Levels l;
+    l.noiseEnd = std::min(u.samples.size(),
+                          static_cast<std::size_t>(std::max(0, u.firstFrame - kNoiseGuardFrames)) *
+                              kShift);
+    if (l.noiseEnd < static_cast<std::size_t>(kMinNoiseFrames) * kShift)
+        return std::nullopt;
+    l.noise = meanSquare(u.samples, 0, l.noiseEnd);
+    // The speech level is that of the word's loudest frames (its vowel): how much of a weak
+    // ending the segmenter kept differs between a take and the same word in noise, and must
+    // not change how much noise the template gets.
+    std::vector<double> frames;
+    for (int f = u.firstFrame; f <= u.lastFrame; ++f)
+        frames.push_back(meanSquare(u.samples, static_cast<std::size_t>(f) * kShift,
+                                    static_cast<std::size_t>(f + 1) * kShift));
+    const std::size_t loud = std::min<std::size_t>(kLoudFrames, frames.size());
+    std::partial_sort(frames.begin(), frames.begin() + static_cast<std::ptrdiff_t>(loud),
+                      frames.end(), std::greater<>());
+    double sum = 0;
+    for (std::size_t i = 0; i < loud; ++i)
+        sum += frames[i];
+    l.speech = sum / static_cast<double>(loud) - l.noise;
+    if (l.speech <= 0)
+        return std::nullopt;
+    return l;
+}
+
+} // namespace
+
+UtteranceAudio TemplateMatcher::throughNoiseOf(const UtteranceAudio &t,
+                                               const UtteranceAudio &heard) {
+    const auto lt = levelsOf(t);
+    const auto lh = levelsOf(heard);
+    if (!lt || !lh || lh->noise <= 0)
+        return {};
+    // The template's speech-to-noise ratio is made the utterance's: as much noise is added as
+    // the utterance's SNR asks for on top of what the template already holds.
+    const double added = lt->speech * lh->noise / lh->speech - lt->noise;
+    if (added < kMinAddedShare * lt->noise || added <= 0)
+        return {};
+    const double gain = std::sqrt(added / lh->noise);
+    UtteranceAudio out = t;
+    // The pause is played forwards and backwards in turn: a plain loop would jump at every
+    // wrap, a click the front end would hear as a burst of broadband energy.
+    const std::size_t period = lh->noiseEnd;
+    for (std::size_t i = 0; i < out.samples.size(); ++i) {
+        const std::size_t r = i % (2 * period);
+        const double n = heard.samples[r < period ? r : 2 * period - 1 - r];
+        out.samples[i] = static_cast<std::int16_t>(
+            std::clamp(std::lround(out.samples[i] + gain * n), -32768L, 32767L));
+    }
+    return out;
 }
 
 MfccExtractor::MfccExtractor() = default;
@@ -251,9 +343,15 @@ double dtwDistance(const Features &a, const Features &b) {
     return cum(n - 1, m - 1) / (n + m);
 }
 
-std::optional<TemplateMatcher::Match> TemplateMatcher::match(const KeywordTemplates &templates,
-                                                             const Features &f,
-                                                             int excludeGroup) {
+namespace {
+
+// The nearest keyword to \a f. \a adaptedOf(t) gives template t's features as heard through
+// the utterance's noise, or nullptr; a template's distance is the nearer of the two.
+template <typename AdaptedOf>
+std::optional<TemplateMatcher::Match> nearestKeyword(const KeywordTemplates &templates,
+                                                     const Features &f, int excludeGroup,
+                                                     AdaptedOf adaptedOf) {
+    using Match = TemplateMatcher::Match;
     std::optional<Match> best;
     double second = kInf;
     for (auto it = templates.byPhrase.cbegin(); it != templates.byPhrase.cend(); ++it) {
@@ -263,9 +361,21 @@ std::optional<TemplateMatcher::Match> TemplateMatcher::match(const KeywordTempla
         for (const auto &t : it.value()) {
             if (excludeGroup >= 0 && t.group == excludeGroup)
                 continue;
-            ds.push_back(dtwDistance(f, t.features));
+            // The nearer of the two: a word heard in noise may have lost its weak end to it as
+            // the template through that noise does, or kept it (measured on the held-out set:
+            // a quick "next" at 10 dB kept 34 frames and lay at 3.3 from the takes as
+            // recorded, at 5.5 from them through its noise, cut to 22..30 frames).
+            const Features *adapted = adaptedOf(t);
+            ds.push_back(adapted ? std::min(dtwDistance(f, t.features), dtwDistance(f, *adapted))
+                                 : dtwDistance(f, t.features));
+            // Both as recorded and as heard through the utterance's noise: noise takes the
+            // weak ends off a word, more off some takes than off others.
             longest = std::max(longest, t.features.frames());
             shortest = std::min(shortest, t.features.frames());
+            if (adapted) {
+                longest = std::max(longest, adapted->frames());
+                shortest = std::min(shortest, adapted->frames());
+            }
         }
         if (ds.empty())
             continue;
@@ -300,6 +410,43 @@ std::optional<TemplateMatcher::Match> TemplateMatcher::match(const KeywordTempla
     return best;
 }
 
+} // namespace
+
+std::optional<TemplateMatcher::Match> TemplateMatcher::match(const KeywordTemplates &templates,
+                                                             const Features &f,
+                                                             int excludeGroup) {
+    return nearestKeyword(templates, f, excludeGroup,
+                          [](const KeywordTemplates::Template &) -> const Features * {
+                              return nullptr;
+                          });
+}
+
+std::optional<TemplateMatcher::Match> TemplateMatcher::match(const KeywordTemplates &templates,
+                                                             const Features &f,
+                                                             const UtteranceAudio &heard,
+                                                             MfccExtractor &mfcc,
+                                                             int excludeGroup) {
+    std::map<const KeywordTemplates::Template *, Features> noisy;
+    for (const auto &list : templates.byPhrase) {
+        for (const auto &t : list) {
+            if (excludeGroup >= 0 && t.group == excludeGroup)
+                continue;
+            const UtteranceAudio a = throughNoiseOf(t.audio, heard);
+            if (a.empty())
+                continue;
+            Features tf = mfcc.compute(a.samples.data(), a.samples.size(), a.firstFrame,
+                                       a.lastFrame);
+            if (tf.frames() > 0)
+                noisy.emplace(&t, std::move(tf));
+        }
+    }
+    return nearestKeyword(templates, f, excludeGroup,
+                          [&](const KeywordTemplates::Template &t) -> const Features * {
+                              const auto it = noisy.find(&t);
+                              return it == noisy.end() ? nullptr : &it->second;
+                          });
+}
+
 std::optional<KeywordTemplates> KeywordTemplates::load(const QString &path, QString *error) {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
@@ -318,11 +465,13 @@ std::optional<KeywordTemplates> KeywordTemplates::load(const QString &path, QStr
     }
     const QJsonObject root = doc.object();
     if (root.value(QLatin1String("format")).toString() != QLatin1String(kFormat) ||
-        root.value(QLatin1String("version")).toInt() != kVersion ||
+        root.value(QLatin1String("version")).toInt() < kOldestVersion ||
+        root.value(QLatin1String("version")).toInt() > kVersion ||
         root.value(QLatin1String("featureDims")).toInt() != Features::kDims) {
-        *error = QStringLiteral("%1: not an enrolment template file of version %2 with %3 "
+        *error = QStringLiteral("%1: not an enrolment template file of version %2..%3 with %4 "
                                 "feature values per frame (write it with quadrobot-speech-train)")
                      .arg(path)
+                     .arg(kOldestVersion)
                      .arg(kVersion)
                      .arg(Features::kDims);
         return std::nullopt;
@@ -385,6 +534,31 @@ std::optional<KeywordTemplates> KeywordTemplates::load(const QString &path, QStr
                              .arg(t);
                 return std::nullopt;
             }
+            if (o.contains(QLatin1String("audio"))) {
+                const QByteArray bytes = QByteArray::fromBase64(
+                    o.value(QLatin1String("audio")).toString().toLatin1());
+                tpl.audio.samples.resize(static_cast<std::size_t>(bytes.size()) / 2);
+                for (std::size_t i = 0; i < tpl.audio.samples.size(); ++i)
+                    tpl.audio.samples[i] =
+                        qFromLittleEndian<qint16>(bytes.constData() + 2 * static_cast<qsizetype>(i));
+                tpl.audio.firstFrame = o.value(QLatin1String("firstFrame")).toInt(-1);
+                tpl.audio.lastFrame = o.value(QLatin1String("lastFrame")).toInt(-1);
+                const auto audioFrames = static_cast<int>(tpl.audio.samples.size() / kShift);
+                if (bytes.size() % 2 != 0 || tpl.audio.firstFrame < 0 ||
+                    tpl.audio.lastFrame < tpl.audio.firstFrame ||
+                    tpl.audio.lastFrame >= audioFrames) {
+                    *error = QStringLiteral("%1: keywords[%2] (\"%3\") template %4: its audio "
+                                            "(%5 bytes) does not hold frames %6..%7")
+                                 .arg(path)
+                                 .arg(k)
+                                 .arg(phrase)
+                                 .arg(t)
+                                 .arg(bytes.size())
+                                 .arg(tpl.audio.firstFrame)
+                                 .arg(tpl.audio.lastFrame);
+                    return std::nullopt;
+                }
+            }
             dest.push_back(std::move(tpl));
         }
     }
@@ -408,9 +582,19 @@ bool KeywordTemplates::save(const QString &path, QString *error) const {
                     values.append(std::round(static_cast<double>(t.features.frame(f)[k]) * 1e4) / 1e4);
                 frames.append(values);
             }
-            list.append(QJsonObject{{QStringLiteral("source"), t.source},
-                                    {QStringLiteral("group"), t.group},
-                                    {QStringLiteral("frames"), frames}});
+            QJsonObject o{{QStringLiteral("source"), t.source},
+                          {QStringLiteral("group"), t.group},
+                          {QStringLiteral("frames"), frames}};
+            if (!t.audio.empty()) {
+                QByteArray bytes(static_cast<qsizetype>(t.audio.samples.size()) * 2, Qt::Uninitialized);
+                for (std::size_t i = 0; i < t.audio.samples.size(); ++i)
+                    qToLittleEndian<qint16>(t.audio.samples[i],
+                                            bytes.data() + 2 * static_cast<qsizetype>(i));
+                o.insert(QStringLiteral("audio"), QString::fromLatin1(bytes.toBase64()));
+                o.insert(QStringLiteral("firstFrame"), t.audio.firstFrame);
+                o.insert(QStringLiteral("lastFrame"), t.audio.lastFrame);
+            }
+            list.append(o);
         }
         keywords.append(
             QJsonObject{{QStringLiteral("phrase"), it.key()}, {QStringLiteral("templates"), list}});

@@ -48,6 +48,15 @@ private:
     fe_s *m_fe = nullptr;
 };
 
+/// The audio of one utterance as the segmenter cut it: the pause before the word (200 ms of
+/// the room's noise), the word, and a short tail; 16 kHz.
+struct UtteranceAudio {
+    std::vector<std::int16_t> samples;
+    int firstFrame = 0; ///< the segmenter's first speech frame (10 ms frames from samples[0])
+    int lastFrame = -1; ///< its last speech frame
+    bool empty() const { return samples.empty() || lastFrame < firstFrame; }
+};
+
 /// Dynamic time warping distance between two utterances (Sakoe & Chiba 1978: symmetric step
 /// pattern with slope constraint P = 1, so neither utterance may be stretched more than 2:1
 /// locally; adjustment window |i - j·n/m| ≤ band), normalised by the path weight n + m: the
@@ -57,14 +66,19 @@ double dtwDistance(const Features &a, const Features &b);
 
 /// This user's enrolment: for each keyword, the feature frames of the utterances the user
 /// recorded (the speech-model tool writes them, the PocketSphinx plugin matches against them).
-/// Stored as JSON: {"format": "quadrobot-speech-templates", "version": 1, "featureDims": 25,
-/// "keywords": [{"phrase": "next", "templates": [{"source": "next-01.wav", "frames": [[...],
-/// ...]}, ...]}, ...]}.
+/// Stored as JSON: {"format": "quadrobot-speech-templates", "version": 2, "featureDims": 25,
+/// "keywords": [{"phrase": "next", "templates": [{"source": "next-01.wav", "group": 0,
+/// "frames": [[...], ...], "audio": "<base64 of 16-bit little-endian samples>",
+/// "firstFrame": 20, "lastFrame": 71}, ...]}, ...]}. Version 1 (no audio) is still read.
 struct KeywordTemplates {
     struct Template {
         QString source; ///< the recording it came from (shown in the tool's tables)
         Features features;
         int group = -1; ///< recordings of the same take (e.g. a clean and a noisy copy)
+        /// The recording the features came from (files of version 2): heard again through
+        /// the noise of the utterance it is compared with (TemplateMatcher). Empty in
+        /// version-1 files, whose templates are compared as recorded.
+        UtteranceAudio audio;
     };
     QMap<QString, std::vector<Template>> byPhrase;
 
@@ -89,6 +103,19 @@ public:
     /// "Okay then." against "okay". Nothing when no keyword is in reach.
     static std::optional<Match> match(const KeywordTemplates &templates, const Features &f,
                                       int excludeGroup = -1);
+    /// As above, with each template also heard through the noise of \a heard (the audio \a f
+    /// was computed from): the noise of the pause before \a heard is added to the template's
+    /// recording until the template's speech stands as far above its noise as \a heard's
+    /// does, and its features are computed again by \a mfcc. A template's distance is the
+    /// nearer of the two, and the duration rule spans both lengths: a keyword said in a
+    /// noisier room than its takes were recorded in loses its weak sounds to the noise, and
+    /// so does the template through that noise. Templates without audio, and templates
+    /// recorded in as much noise, are compared as recorded.
+    static std::optional<Match> match(const KeywordTemplates &templates, const Features &f,
+                                      const UtteranceAudio &heard, MfccExtractor &mfcc,
+                                      int excludeGroup = -1);
+    /// \a t's recording with \a heard's noise added as above; empty when nothing is added.
+    static UtteranceAudio throughNoiseOf(const UtteranceAudio &t, const UtteranceAudio &heard);
 };
 
 } // namespace quadrobot::speech

@@ -87,7 +87,7 @@ std::optional<Enrolment> enrol(const KeywordSpotter::Config &base, const corpus:
         ++e.perKeyword[m.phrase].cut;
         e.templates->byPhrase[m.phrase].push_back(
             {QStringLiteral("recording %1").arg(i + 1), best->features,
-             i < groups.size() ? groups[i] : static_cast<int>(i)});
+             i < groups.size() ? groups[i] : static_cast<int>(i), best->audio});
     }
     for (const Keyword &k : base.keywords.keywords()) {
         if (e.templates->byPhrase.value(k.phrase).size() < 2) {
@@ -98,11 +98,15 @@ std::optional<Enrolment> enrol(const KeywordSpotter::Config &base, const corpus:
             return std::nullopt;
         }
     }
-    // 2. Leave one take out: how far each recording is from the other takes.
+    // 2. Leave one take out: how far each recording is from the other takes, each heard
+    // through the noise of the take it is compared with, as in use.
+    MfccExtractor mfcc;
+    if (!mfcc.open(error))
+        return std::nullopt;
     QMap<QString, std::vector<double>> hitDistances;
     for (auto it = e.templates->byPhrase.cbegin(); it != e.templates->byPhrase.cend(); ++it) {
         for (const auto &t : it.value()) {
-            const auto m = TemplateMatcher::match(*e.templates, t.features, t.group);
+            const auto m = TemplateMatcher::match(*e.templates, t.features, t.audio, mfcc, t.group);
             if (m && m->phrase == it.key() && m->second - m->distance >= base.minMargin) {
                 hitDistances[it.key()].push_back(m->distance);
                 ++e.perKeyword[it.key()].heard;
@@ -118,7 +122,7 @@ std::optional<Enrolment> enrol(const KeywordSpotter::Config &base, const corpus:
         runSpotter(s, background.samples);
         for (const auto &c : s.takeCollected()) {
             ++e.backgroundUtterances;
-            const auto m = TemplateMatcher::match(*e.templates, c.features);
+            const auto m = TemplateMatcher::match(*e.templates, c.features, c.audio, mfcc);
             if (!m || m->second - m->distance < base.minMargin)
                 continue;
             if (!nearestFalse.contains(m->phrase) || m->distance < nearestFalse[m->phrase])

@@ -16,6 +16,9 @@
 
 #include <QDir>
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QSignalSpy>
@@ -23,6 +26,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace quadrobot;
@@ -127,8 +131,8 @@ Features contour(int frames) {
 // slowest take (or faster than the fastest) is the keyword; 30 % longer is other speech.
 TEST(TemplateMatcher, AnUtteranceMuchLongerOrShorterThanEveryTakeIsNotTheKeyword) {
     KeywordTemplates t;
-    t.byPhrase[QStringLiteral("ok")] = {{QStringLiteral("slow"), contour(50), 0},
-                                        {QStringLiteral("fast"), contour(40), 1}};
+    t.byPhrase[QStringLiteral("ok")] = {{QStringLiteral("slow"), contour(50), 0, {}},
+                                        {QStringLiteral("fast"), contour(40), 1, {}}};
     auto within = TemplateMatcher::match(t, contour(62)); // 1.24 x the slowest take
     ASSERT_TRUE(within);
     EXPECT_EQ(within->phrase, QStringLiteral("ok"));
@@ -145,9 +149,12 @@ TEST(TemplateMatcher, AnUtteranceMuchLongerOrShorterThanEveryTakeIsNotTheKeyword
 // slowest take of a keyword is not that keyword). Words at the voice's habit (neither an
 // enrolment nor a bench take: pitch 45), in the quiet room, 1.5 s apart.
 namespace {
-/// The fresh set's en-029+klatt2 user, enrolled once per test program (nullptr: no espeak-ng).
-const Enrolment *freshUser(QString *error) {
+/// The fresh set's en-029+klatt2 user, enrolled once per test program (nullptr: no espeak-ng);
+/// *material: its enrolment and test material.
+const Enrolment *freshUser(QString *error,
+                           const corpus::EnrolmentMaterial **material = nullptr) {
     static std::optional<Enrolment> e;
+    static std::optional<corpus::EnrolmentMaterial> m;
     static QString buildError;
     static bool built = false;
     if (!built) {
@@ -155,15 +162,17 @@ const Enrolment *freshUser(QString *error) {
         QString missing;
         if (!corpus::toolsAvailable(&missing)) {
             buildError = missing + QStringLiteral(" is not installed");
-        } else if (auto m = corpus::enrolmentMaterial(
-                       {QStringLiteral("next"), QStringLiteral("ok")}, corpus::freshVoices().at(1),
-                       QStringLiteral(QUADROBOT_SHARED_DATA_DIR), {}, &buildError,
-                       corpus::TestText::Fresh)) {
+        } else if ((m = corpus::enrolmentMaterial(
+                        {QStringLiteral("next"), QStringLiteral("ok")},
+                        corpus::freshVoices().at(1), QStringLiteral(QUADROBOT_SHARED_DATA_DIR), {},
+                        &buildError, corpus::TestText::Fresh))) {
             e = enrol(shippedConfig(), m->enrolKeywords, m->enrolGroups, m->enrolBackground,
                       &buildError);
         }
     }
     *error = buildError;
+    if (material)
+        *material = m ? &*m : nullptr;
     return e ? &*e : nullptr;
 }
 
@@ -259,6 +268,103 @@ TEST(EnrolledSpotter, AKeywordFollowedByMoreSpeechWithinAQuarterSecondGivesNoCom
     EXPECT_EQ(commandsFor(shipped, speechOnly(*ok)), std::vector<std::string>{"ok"});
 }
 
+// Noise matching (session 6): the fresh set's en-029+klatt2 user says "next" and "ok" in a
+// quiet room and with a television on (pink noise at 15 and 10 dB SNR), at its habit and at
+// a speed and pitch it never enrolled with. With each take also heard through the noise of the
+// word it is compared with, it is heard more often (measured: 16 of 18 against 14 of 18 with
+// the takes compared as recorded; both missed ones were "next" at 10 dB) and still gives no
+// wrong command.
+TEST(EnrolledSpotter, InALoudRoomTheTakesHeardThroughItsNoiseHearMoreKeywords) {
+    QString error;
+    const corpus::EnrolmentMaterial *m = nullptr;
+    const Enrolment *e = freshUser(&error, &m);
+    if (!e || !m)
+        GTEST_SKIP() << error.toStdString();
+    const auto matched = enrolledConfig(shippedConfig(), *e);
+    auto asRecorded = matched;
+    auto stripped = std::make_shared<KeywordTemplates>(*e->templates);
+    for (auto &list : stripped->byPhrase)
+        for (auto &t : list)
+            t.audio = {};
+    asRecorded.templates = stripped;
+    auto scoreOf = [&](const KeywordSpotter::Config &config) {
+        KeywordSpotter s;
+        EXPECT_TRUE(s.open(config, &error)) << error.toStdString();
+        return scoreRun(m->testKeywords, runSpotter(s, m->testKeywords.samples));
+    };
+    const SpotterScore withNoise = scoreOf(matched);
+    const SpotterScore plain = scoreOf(asRecorded);
+    EXPECT_EQ(withNoise.keywords, 18);
+    EXPECT_GE(withNoise.hits, plain.hits + 2)
+        << "heard through the noise: " << withNoise.hits << ", as recorded: " << plain.hits;
+    EXPECT_EQ(withNoise.falseCommands, 0);
+}
+
+namespace {
+/// 10 log10 of the speech-to-noise ratio of \a a as TemplateMatcher measures it: the mean
+/// power of the 10 loudest frames of the word, less the noise, over the noise before it.
+double snrDb(const UtteranceAudio &a) {
+    auto power = [&](std::size_t from, std::size_t to) {
+        double e = 0;
+        for (std::size_t i = from; i < to; ++i)
+            e += static_cast<double>(a.samples[i]) * a.samples[i];
+        return e / static_cast<double>(to - from);
+    };
+    const double noise = power(0, static_cast<std::size_t>(a.firstFrame - 5) * 160);
+    std::vector<double> frames;
+    for (int f = a.firstFrame; f <= a.lastFrame; ++f)
+        frames.push_back(power(static_cast<std::size_t>(f) * 160,
+                               static_cast<std::size_t>(f + 1) * 160));
+    std::sort(frames.rbegin(), frames.rend());
+    double loud = 0;
+    for (int i = 0; i < 10; ++i)
+        loud += frames[static_cast<std::size_t>(i)] / 10;
+    return 10 * std::log10((loud - noise) / noise);
+}
+
+/// 200 ms of \a noise, then a 400 ms 500 Hz "vowel" of amplitude \a level over the noise,
+/// then 225 ms of noise (the segmenter's cut: frames 20..59).
+UtteranceAudio toneWord(const std::vector<std::int16_t> &noise, double noiseGain, double level) {
+    UtteranceAudio a;
+    a.firstFrame = 20;
+    a.lastFrame = 59;
+    for (std::size_t i = 0; i < 10000; ++i) {
+        const double t = static_cast<double>(i) / kSampleRate;
+        const double vowel = i >= 3200 && i < 9600 ? level * std::sin(2 * M_PI * 500.0 * t) : 0;
+        a.samples.push_back(static_cast<std::int16_t>(std::lround(noiseGain * noise[i] + vowel)));
+    }
+    return a;
+}
+} // namespace
+
+// The noise added to a take is the utterance's own (from the pause before it), as much as
+// makes the take's speech stand as far above its noise as the utterance's does; a take
+// already recorded in as much noise, or an utterance with no pause before it, adds nothing.
+TEST(TemplateMatcher, ATakeHeardThroughAnUtterancesNoiseStandsAsFarAboveItAsTheUtterance) {
+    QString error;
+    auto white = corpus::repeatableNoise(QStringLiteral("whitenoise"), 1.0, &error);
+    auto pink = corpus::repeatableNoise(QStringLiteral("pinknoise"), 1.0, &error);
+    if (!white || !pink)
+        GTEST_SKIP() << "sox: " << error.toStdString();
+    const UtteranceAudio take = toneWord(*white, 0.01, 8000);  // a quiet room
+    const UtteranceAudio loudRoom = toneWord(*pink, 0.5, 6000); // a television
+    ASSERT_GT(snrDb(take), 30.0);
+    ASSERT_LT(snrDb(loudRoom), 20.0);
+    const UtteranceAudio heard = TemplateMatcher::throughNoiseOf(take, loudRoom);
+    ASSERT_FALSE(heard.empty());
+    EXPECT_NEAR(snrDb(heard), snrDb(loudRoom), 1.0); // from over 30 dB to the room's ~8
+    EXPECT_EQ(heard.samples.size(), take.samples.size());
+    EXPECT_EQ(heard.firstFrame, take.firstFrame);
+    EXPECT_EQ(heard.lastFrame, take.lastFrame);
+
+    EXPECT_TRUE(TemplateMatcher::throughNoiseOf(loudRoom, take).empty())
+        << "a take recorded in more noise than the utterance gets none added";
+    UtteranceAudio noPause = loudRoom;
+    noPause.firstFrame = 3;
+    EXPECT_TRUE(TemplateMatcher::throughNoiseOf(take, noPause).empty())
+        << "no pause before the utterance: no estimate of its noise";
+}
+
 TEST(EnrolledSpotter, AMissingOrDamagedTemplateFileIsAnErrorNamingIt) {
     QTemporaryDir dir;
     auto config = shippedConfig();
@@ -318,6 +424,58 @@ TEST(EnrolledSpotter, TemplatesSurviveTheFileAndAKeywordWithoutRecordingsIsRefus
     config.templates.reset();
     config.templatesFile = path;
     expectUserIsHeard(config, *m);
+    auto loaded = KeywordTemplates::load(path, &error);
+    ASSERT_TRUE(loaded) << error.toStdString();
+    const auto &first = e->templates->byPhrase.first().front();
+    const auto &firstLoaded = loaded->byPhrase.first().front();
+    EXPECT_EQ(firstLoaded.audio.samples, first.audio.samples) << "the take's recording is kept";
+    EXPECT_EQ(firstLoaded.audio.firstFrame, first.audio.firstFrame);
+    EXPECT_EQ(firstLoaded.audio.lastFrame, first.audio.lastFrame);
+
+    // A version-1 file (session 4/5: features only) is still read, and the user still heard.
+    {
+        QFile f(path);
+        ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+        QJsonObject root = QJsonDocument::fromJson(f.readAll()).object();
+        f.close();
+        root.insert(QStringLiteral("version"), 1);
+        QJsonArray keywords = root.value(QStringLiteral("keywords")).toArray();
+        for (auto kw = keywords.begin(); kw != keywords.end(); ++kw) {
+            QJsonObject o = kw->toObject();
+            QJsonArray list = o.value(QStringLiteral("templates")).toArray();
+            for (auto t = list.begin(); t != list.end(); ++t) {
+                QJsonObject tpl = t->toObject();
+                tpl.remove(QStringLiteral("audio"));
+                *t = tpl;
+            }
+            o.insert(QStringLiteral("templates"), list);
+            *kw = o;
+        }
+        root.insert(QStringLiteral("keywords"), keywords);
+        const QString v1 = dir.filePath(QStringLiteral("version1.json"));
+        ASSERT_TRUE(writeText(v1, QJsonDocument(root).toJson()));
+        auto old = config;
+        old.templatesFile = v1;
+        expectUserIsHeard(old, *m);
+        // A recording that does not hold the frames it names is an error naming the entry.
+        QJsonObject kw0 = keywords.at(0).toObject();
+        QJsonArray list0 = kw0.value(QStringLiteral("templates")).toArray();
+        QJsonObject t0 = list0.at(0).toObject();
+        t0.insert(QStringLiteral("audio"), QStringLiteral("AAAA"));
+        list0[0] = t0;
+        kw0.insert(QStringLiteral("templates"), list0);
+        keywords[0] = kw0;
+        root.insert(QStringLiteral("keywords"), keywords);
+        root.insert(QStringLiteral("version"), 2);
+        const QString bad = dir.filePath(QStringLiteral("bad-audio.json"));
+        ASSERT_TRUE(writeText(bad, QJsonDocument(root).toJson()));
+        EXPECT_FALSE(KeywordTemplates::load(bad, &error));
+        EXPECT_NE(error.indexOf(QStringLiteral("bad-audio.json: keywords[0] (\"next\") "
+                                               "template 0: its audio (3 bytes) does not hold "
+                                               "frames")),
+                  -1)
+            << error.toStdString();
+    }
 
     KeywordTemplates onlyNext = *e->templates;
     onlyNext.byPhrase.remove(QStringLiteral("ok"));
