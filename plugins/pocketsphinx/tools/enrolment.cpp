@@ -299,6 +299,9 @@ bool build(const QStringList &phrases, const Voice &voice, const QString &shared
     // short replies, at the voice's habit, clean and in pink noise at 15 dB.
     QStringList testText;
     switch (text) {
+    case TestText::Fresh4:
+        testText = fresh4Sentences() + fresh4Replies();
+        break;
     case TestText::Fresh3:
         testText = fresh3Sentences() + fresh3Replies();
         break;
@@ -364,11 +367,20 @@ QStringList fresh3Replies() {
             QStringLiteral("No problem."), QStringLiteral("Good.")};
 }
 
+QStringList fresh4Replies() {
+    return {QStringLiteral("Okay, go on."), QStringLiteral("Well, okay."),
+            QStringLiteral("Never mind."), QStringLiteral("Oh, lovely."),
+            QStringLiteral("Next, the socks."), QStringLiteral("No, ta."),
+            QStringLiteral("Okay, ready."), QStringLiteral("Cheers.")};
+}
+
 namespace {
 // enrol5: the session-5 material (noise after each clip); caches of session 4 (enrol4) were
 // built without it and are not reused.
 QString cachePrefix(TestText text) {
     switch (text) {
+    case TestText::Fresh4:
+        return QStringLiteral("enrol5fresh4");
     case TestText::Fresh3:
         return QStringLiteral("enrol5fresh3");
     case TestText::Fresh2:

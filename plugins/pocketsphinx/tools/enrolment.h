@@ -60,9 +60,9 @@ struct EnrolmentMaterial {
     Stream testBackground;
 };
 /// Which test conversation: HeldOut (heldOutSentences() + testReplies()), Fresh
-/// (freshSentences() + freshReplies()), Fresh2 (fresh2Sentences() + fresh2Replies()) or Fresh3
-/// (fresh3Sentences() + fresh3Replies()). The enrolment material is the same for all.
-enum class TestText { HeldOut, Fresh, Fresh2, Fresh3 };
+/// (freshSentences() + freshReplies()), Fresh2, Fresh3 or Fresh4 (freshNSentences() +
+/// freshNReplies()). The enrolment material is the same for all.
+enum class TestText { HeldOut, Fresh, Fresh2, Fresh3, Fresh4 };
 std::optional<EnrolmentMaterial> enrolmentMaterial(const QStringList &phrases, const Voice &voice,
                                                    const QString &sharedDataDir,
                                                    const QString &cacheDir, QString *error,
@@ -83,6 +83,10 @@ QStringList fresh2Replies();
 /// keyword after a comma pause at the end ("Yes, okay.") and at the start ("Okay, sure."),
 /// "Next time.", and short words that are neither ("Nope.", "Good.").
 QStringList fresh3Replies();
+/// Short replies of the fourth fresh set (session 6), written before it was first run: the
+/// keyword after a comma pause ("Well, okay.") and before one ("Okay, go on.", "Next, the
+/// socks."), and other short replies.
+QStringList fresh4Replies();
 
 } // namespace corpus
 } // namespace quadrobot::speech

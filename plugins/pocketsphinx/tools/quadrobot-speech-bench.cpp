@@ -367,7 +367,7 @@ int main(int argc, char *argv[]) {
                                      QStringLiteral("C"), kShippedConfidence);
     const QCommandLineOption setOpt(QStringLiteral("set"),
                                     QStringLiteral("material: tuning, heldout, combined; "
-                                                   "enrolled: heldout, fresh, fresh2 or fresh3"),
+                                                   "enrolled: heldout, fresh, fresh2, fresh3 or fresh4"),
                                     QStringLiteral("SET"), QStringLiteral("heldout"));
     const QCommandLineOption cacheOpt(
         QStringLiteral("cache"), QStringLiteral("keep the synthesised corpus in DIR and reuse it"),
@@ -504,7 +504,8 @@ int main(int argc, char *argv[]) {
     if (enrolled) {
         // heldout: the session-4 voices and conversation; fresh: voices and conversation that
         // no rule or constant was designed on (docs/speech.md, session 5); fresh2: the second
-        // fresh set of session 5, run once at its end; fresh3: session 6's, likewise.
+        // fresh set of session 5, run once at its end; fresh3 and fresh4: session 6's, each
+        // judged once (fresh3 before, fresh4 after the changes made on what fresh3 showed).
         struct EnrolledSet {
             QLatin1String name;
             QList<corpus::Voice> voices;
@@ -514,13 +515,14 @@ int main(int argc, char *argv[]) {
             {QLatin1String("heldout"), corpus::heldOutVoices(), corpus::TestText::HeldOut},
             {QLatin1String("fresh"), corpus::freshVoices(), corpus::TestText::Fresh},
             {QLatin1String("fresh2"), corpus::fresh2Voices(), corpus::TestText::Fresh2},
-            {QLatin1String("fresh3"), corpus::fresh3Voices(), corpus::TestText::Fresh3}};
+            {QLatin1String("fresh3"), corpus::fresh3Voices(), corpus::TestText::Fresh3},
+            {QLatin1String("fresh4"), corpus::fresh4Voices(), corpus::TestText::Fresh4}};
         const QString setName = parser.value(setOpt);
         const auto set = std::find_if(sets.cbegin(), sets.cend(),
                                       [&](const EnrolledSet &s) { return s.name == setName; });
         if (set == sets.cend()) {
             std::fprintf(stderr, "quadrobot-speech-bench: --method enrolled takes --set heldout, "
-                                 "fresh, fresh2 or fresh3\n");
+                                 "fresh, fresh2, fresh3 or fresh4\n");
             return 2;
         }
         std::printf("material: per %s voice, enrolment takes vs test takes "

@@ -145,6 +145,14 @@ QList<Voice> fresh3Voices() {
             {QStringLiteral("en-us-nyc+m5"), 135},      {QStringLiteral("en-gb-x-gbclan+f1"), 165}};
 }
 
+QList<Voice> fresh4Voices() {
+    // Written in session 6 after fresh3 was judged, before anything was changed on it: espeak-ng's
+    // named variants (other timbres and intonation than the m/f/klatt ones), in no other set.
+    return {{QStringLiteral("en-us+Andy"), 155},       {QStringLiteral("en-gb+Annie"), 165},
+            {QStringLiteral("en-gb-x-rp+Lee"), 140},   {QStringLiteral("en-029+Michael"), 160},
+            {QStringLiteral("en-gb-scotland+robert"), 150}, {QStringLiteral("en-us-nyc+steph"), 170}};
+}
+
 std::optional<std::vector<std::int16_t>> synthesize(const QString &text, const Voice &voice,
                                                     QString *error) {
     QTemporaryDir dir;
@@ -342,6 +350,23 @@ QStringList fresh3Sentences() {
         QStringLiteral("Next month we will plant tulips by the fence."),
         QStringLiteral("Your hands are cold, let me rub them warm."),
         QStringLiteral("The window cleaner comes every second Monday."),
+    };
+}
+
+QStringList fresh4Sentences() {
+    return {
+        QStringLiteral("Okay, the physio is here, shall we start?"),
+        QStringLiteral("Next door they are painting the fence green."),
+        QStringLiteral("Is that okay, or is the pillow too high?"),
+        QStringLiteral("I left a note on the fridge for the night nurse."),
+        QStringLiteral("We will try the new chair next weekend."),
+        QStringLiteral("The doctor says the rash is nothing to worry about."),
+        QStringLiteral("Your grandson knocked and left a box of chocolates."),
+        QStringLiteral("Would you like the news or some music?"),
+        QStringLiteral("It is okay to rest, we can go on later."),
+        QStringLiteral("The nails need cutting, I will do them after lunch."),
+        QStringLiteral("Look, the snow is settling on the car park."),
+        QStringLiteral("Not everything fits in the drawer, so I used the shelf."),
     };
 }
 

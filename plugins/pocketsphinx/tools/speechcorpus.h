@@ -40,6 +40,9 @@ QList<Voice> fresh2Voices();
 /// Voices of the third fresh set (docs/speech.md, session 6), written before any change of
 /// that session was tried; judged once at its end.
 QList<Voice> fresh3Voices();
+/// Voices of the fourth fresh set (session 6), written after fresh3 was judged and before any
+/// change made on what fresh3 showed; judged once at the session's end.
+QList<Voice> fresh4Voices();
 
 /// Speaks \a text as 16 kHz mono samples (espeak-ng, resampled with sox).
 std::optional<std::vector<std::int16_t>> synthesize(const QString &text, const Voice &voice,
@@ -97,6 +100,8 @@ QStringList fresh2Sentences();
 /// Conversation of the third fresh set (session 6): "next", "okay" and near misses ("neck")
 /// at the start, inside and at the end of sentences, none of them in another set.
 QStringList fresh3Sentences();
+/// Conversation of the fourth fresh set (session 6), in no other set.
+QStringList fresh4Sentences();
 
 /// The real recordings in shared/data/speech that contain no keyword (PocketSphinx's
 /// test audio: "go forward ten meters", digits, the cards and "forever" sentences).
