@@ -54,8 +54,9 @@ public:
         int reportDelayFrames = 10;
         /// A keyword counts only if the speaker was silent for this long (ms) before it:
         /// commands are said on their own (thesis 3.5.5 splits speech into utterances at
-        /// silence), so a keyword-like sound inside a sentence is not a command. 0: off.
-        int isolationMs = 250;
+        /// silence), so a keyword-like sound inside a sentence is not a command; longer than
+        /// a comma pause ("Yes, okay.": 120..240 ms in espeak-ng). 0: off.
+        int isolationMs = 300;
         /// Verify: silence (ms) that ends an utterance. Long enough to bridge the closure of
         /// a stop consonant inside the word ("ne-k-s-t", "o-K-ay": up to ~100 ms), short
         /// enough for the command to follow the word quickly (it is most of the latency).

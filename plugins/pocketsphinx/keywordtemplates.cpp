@@ -45,6 +45,9 @@ constexpr double kTrimBelowPeakDb = 30.0;
 // A frame less than this above the noise before the word is mostly noise.
 constexpr double kTrimAboveNoiseDb = 6.0;
 constexpr int kMinTrimmedFrames = 12;
+// In noise a word begins and ends with this many frames above the trim threshold: 1..2 loud
+// frames next to it are a noise peak (the segmenter's kBlipFrames).
+constexpr int kEdgeRunFrames = 3;
 constexpr auto kFormat = "quadrobot-speech-templates";
 // Version 2 keeps each template's recording (noise matching); version 1 files are still read.
 constexpr int kVersion = 2;
@@ -78,7 +81,7 @@ double frameDb(const std::int16_t *samples, std::size_t count, int frame) {
 } // namespace
 
 void MfccExtractor::trimToWord(const std::int16_t *samples, std::size_t count, int *first,
-                               int *last) {
+                               int *last, int *coreFrames) {
     // The segmenter's edges move with the noise (its floor is the quietest frame of the last
     // second): in pink noise at 10 dB a word's segment is up to 20 frames longer than the same
     // word's in a quiet room (measured). The word is cut again here, the same way at every
@@ -108,6 +111,25 @@ void MfccExtractor::trimToWord(const std::int16_t *samples, std::size_t count, i
         *first = a;
         *last = b;
     }
+    // The word's length without noise peaks at its edges, for the duration rule (the
+    // features keep them: the weak "-kst" of "next" is short bursts in noise too).
+    int runA = *first;
+    int runB = *last;
+    if (noise + kTrimAboveNoiseDb > peak - kTrimBelowPeakDb) {
+        auto loudRun = [&](int from, int step) {
+            for (int i = 0; i < kEdgeRunFrames; ++i) {
+                const int f = from + i * step;
+                if (f < *first || f > *last || frameDb(samples, count, f) < threshold)
+                    return false;
+            }
+            return true;
+        };
+        while (runA < runB && !loudRun(runA, 1))
+            ++runA;
+        while (runB > runA && !loudRun(runB, -1))
+            --runB;
+    }
+    *coreFrames = runB - runA + 1 >= kMinTrimmedFrames ? runB - runA + 1 : *last - *first + 1;
 }
 
 namespace {
@@ -239,7 +261,9 @@ Features MfccExtractor::compute(const std::int16_t *samples, std::size_t count, 
     n += tail;
     firstFrame = std::max(0, firstFrame);
     lastFrame = std::min(lastFrame, n - 1);
-    trimToWord(samples, count, &firstFrame, &lastFrame);
+    int coreFrames = 0;
+    trimToWord(samples, count, &firstFrame, &lastFrame, &coreFrames);
+    out.coreFrames = coreFrames;
     const int frames = lastFrame - firstFrame + 1;
     if (frames <= 0) {
         ckd_free_2d(cep);
@@ -387,7 +411,7 @@ std::optional<TemplateMatcher::Match> nearestKeyword(const KeywordTemplates &tem
         // frame, so extra frames cost only their share of it. Per keyword, not per take: in
         // noise the weak end of a take is lost ("-kst" of "next"), and a long utterance is
         // still compared with the long takes.
-        if (f.frames() > (1.0 + kBandShare) * longest ||
+        if (f.lengthForDuration() > (1.0 + kBandShare) * longest ||
             (1.0 + kBandShare) * f.frames() < shortest)
             ds.assign(1, kInf);
         std::sort(ds.begin(), ds.end());

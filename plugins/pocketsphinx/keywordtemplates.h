@@ -22,7 +22,10 @@ struct Features {
     static constexpr int kStatic = 12; ///< c1..c12 (c0, the loudness, only as a delta)
     static constexpr int kDims = kStatic + 13;
     std::vector<float> data; ///< frames * kDims values, frame after frame
+    /// The word's length without noise peaks at its edges (10 ms frames), or -1: frames().
+    int coreFrames = -1;
     int frames() const { return static_cast<int>(data.size() / kDims); }
+    int lengthForDuration() const { return coreFrames >= 0 ? coreFrames : frames(); }
     const float *frame(int i) const { return data.data() + static_cast<std::size_t>(i) * kDims; }
 };
 
@@ -44,7 +47,7 @@ public:
 
 private:
     static void trimToWord(const std::int16_t *samples, std::size_t count, int *first,
-                           int *last);
+                           int *last, int *coreFrames);
     fe_s *m_fe = nullptr;
 };
 

@@ -108,7 +108,9 @@ std::optional<PocketSphinxHandler::Params> pocketSphinxParams(const QVariantMap 
     p.spotter.dictionary = params.value(QStringLiteral("dictionary")).toString();
     // Parameters are in ms for the therapist; the decoder counts 10 ms frames.
     p.spotter.reportDelayFrames = params.value(QStringLiteral("reportDelay"), 100).toInt() / 10;
-    p.spotter.isolationMs = params.value(QStringLiteral("isolation"), 250).toInt();
+    // 300 ms: longer than the comma pause before a word in running speech ("Yes, okay.":
+    // espeak-ng 120..240 ms, measured; docs/speech.md, session 6).
+    p.spotter.isolationMs = params.value(QStringLiteral("isolation"), 300).toInt();
     const QString method =
         params.value(QStringLiteral("method"), QStringLiteral("verify")).toString();
     if (method == QStringLiteral("verify")) {
@@ -130,7 +132,8 @@ std::optional<PocketSphinxHandler::Params> pocketSphinxParams(const QVariantMap 
     p.spotter.defaultConfidence = kDefaultConfidence;
     p.spotter.endSilenceMs = params.value(QStringLiteral("endSilence"), 150).toInt();
     p.spotter.maxUtteranceMs = params.value(QStringLiteral("maxUtterance"), 1200).toInt();
-    // 250 ms: the isolation pause, after the word as before it (docs/speech.md, session 5).
+    // 250 ms: longer than the comma pause after "Okay," in most voices (docs/speech.md,
+    // sessions 5 and 6); each 10 ms more is 10 ms of latency.
     p.spotter.quietAfterMs = params.value(QStringLiteral("quietAfter"), 250).toInt();
     p.spotter.phoneModel =
         params.value(QStringLiteral("phoneModel"), QStringLiteral("none")).toString();

@@ -350,14 +350,17 @@ int main(int argc, char *argv[]) {
     const QCommandLineOption bgOpt(QStringLiteral("background-voices"),
                                    QStringLiteral("voices speaking the conversation"),
                                    QStringLiteral("N"), QStringLiteral("3"));
+    // The millisecond options have no default of their own: unset, the plugin's shipped
+    // default applies (pocketsphinxparams.cpp), so the bench measures what users get.
     const QCommandLineOption delayOpt(QStringLiteral("report-delay"),
-                                      QStringLiteral("reportDelay in ms"), QStringLiteral("MS"),
-                                      QStringLiteral("100"));
+                                      QStringLiteral("reportDelay in ms (default: shipped)"),
+                                      QStringLiteral("MS"));
     const QCommandLineOption dataOpt(QStringLiteral("data"), QStringLiteral("shared data folder"),
                                      QStringLiteral("DIR"),
                                      QStringLiteral(QUADROBOT_SHARED_DATA_DIR));
-    const QCommandLineOption isoOpt(QStringLiteral("isolation"), QStringLiteral("isolation in ms"),
-                                    QStringLiteral("MS"), QStringLiteral("250"));
+    const QCommandLineOption isoOpt(QStringLiteral("isolation"),
+                                    QStringLiteral("isolation in ms (default: shipped)"),
+                                    QStringLiteral("MS"));
     const QCommandLineOption methodOpt(QStringLiteral("method"),
                                        QStringLiteral("verify, enrolled or keyphrase"),
                                        QStringLiteral("M"),
@@ -388,8 +391,8 @@ int main(int argc, char *argv[]) {
         QStringLiteral("scores"),
         QStringLiteral("verify: print the confidence of every utterance"));
     const QCommandLineOption endOpt(QStringLiteral("end-silence"),
-                                    QStringLiteral("endSilence in ms"), QStringLiteral("MS"),
-                                    QStringLiteral("150"));
+                                    QStringLiteral("endSilence in ms (default: shipped)"),
+                                    QStringLiteral("MS"));
     const QCommandLineOption roomOpt(
         QStringLiteral("task-room"),
         QStringLiteral("with --thesis-task: quiet room noise (45 dB under the words) instead of "
@@ -400,8 +403,8 @@ int main(int argc, char *argv[]) {
     const QCommandLineOption quietAfterOpt(
         QStringLiteral("quiet-after"),
         QStringLiteral("enrolled: silence in ms after a keyword before it fires (0: at the "
-                       "end of the utterance; the shipped default is 250)"),
-        QStringLiteral("MS"), QStringLiteral("250"));
+                       "end of the utterance; default: shipped)"),
+        QStringLiteral("MS"));
     const QCommandLineOption noVerifyOpt(
         QStringLiteral("no-verify-row"),
         QStringLiteral("enrolled: do not also measure the verify method"));
@@ -438,6 +441,8 @@ int main(int argc, char *argv[]) {
         {"endSilence", &endOpt},
         {"quietAfter", &quietAfterOpt}};
     for (const auto &[name, option] : msOptions) {
+        if (!parser.isSet(*option))
+            continue;
         bool ok = false;
         const int ms = parser.value(*option).toInt(&ok);
         if (!ok) {

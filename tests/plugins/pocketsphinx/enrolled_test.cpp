@@ -26,6 +26,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <algorithm>
 #include <cmath>
 
@@ -142,6 +144,52 @@ TEST(TemplateMatcher, AnUtteranceMuchLongerOrShorterThanEveryTakeIsNotTheKeyword
     EXPECT_FALSE(TemplateMatcher::match(t, contour(31))) << "1.29 x faster than the fastest";
 }
 
+// The duration rule counts the word without noise peaks at its edges (session 6): the slowest
+// "okay" of a user in a television's noise (pink, 10 dB) was cut 1.34 x their slowest take by
+// a two-frame noise peak after it, and refused.
+TEST(TemplateMatcher, ANoisePeakNextToAWordDoesNotMakeItTooLongForTheKeyword) {
+    KeywordTemplates t;
+    t.byPhrase[QStringLiteral("ok")] = {{QStringLiteral("slow"), contour(50), 0, {}},
+                                        {QStringLiteral("fast"), contour(40), 1, {}}};
+    Features heard = contour(66); // 1.32 x the slowest take, with the noise peak
+    EXPECT_FALSE(TemplateMatcher::match(t, heard));
+    heard.coreFrames = 58; // 1.16 x without it
+    const auto m = TemplateMatcher::match(t, heard);
+    ASSERT_TRUE(m);
+    EXPECT_EQ(m->phrase, QStringLiteral("ok"));
+}
+
+// What the extractor measures as that length: in a loud room a two-frame noise burst 60 ms
+// after the word is cut off; in a quiet room nothing changes.
+TEST(MfccExtractor, InALoudRoomANoiseBurstAfterTheWordIsNotPartOfItsLength) {
+    QString error;
+    auto pink = corpus::repeatableNoise(QStringLiteral("pinknoise"), 1.0, &error);
+    if (!pink)
+        GTEST_SKIP() << "sox: " << error.toStdString();
+    MfccExtractor mfcc;
+    ASSERT_TRUE(mfcc.open(&error)) << error.toStdString();
+    auto wordWithBurst = [&](double noiseGain) {
+        // 300 ms of room, a 400 ms "vowel" (frames 30..69), 60 ms of room, 20 ms burst
+        // (frames 76..77), room to 1 s; the segmenter's cut runs to the burst.
+        std::vector<std::int16_t> a;
+        for (std::size_t i = 0; i < 16000; ++i) {
+            const double t = static_cast<double>(i) / kSampleRate;
+            double v = noiseGain * (*pink)[i];
+            if (i >= 4800 && i < 11200)
+                v += 6000 * std::sin(2 * M_PI * 500.0 * t);
+            if (i >= 12160 && i < 12480)
+                v += 3 * noiseGain * (*pink)[i];
+            a.push_back(static_cast<std::int16_t>(std::lround(v)));
+        }
+        return mfcc.compute(a.data(), a.size(), 30, 77);
+    };
+    const Features loud = wordWithBurst(0.5);
+    EXPECT_GE(loud.frames(), 46) << "the features keep the segmenter's cut";
+    EXPECT_NEAR(loud.lengthForDuration(), 40, 2) << "the burst is not the word";
+    const Features quiet = wordWithBurst(0.003);
+    EXPECT_EQ(quiet.lengthForDuration(), quiet.frames());
+}
+
 // "Okay then." said as one phrase is a reply, not the command (issue 6: no command for
 // speech that is not a keyword); "ok" alone is the command. The voice is the one of the fresh
 // set (docs/speech.md, session 5) whose "Okay then." fired "ok" at distance 3.59 under its
@@ -149,31 +197,39 @@ TEST(TemplateMatcher, AnUtteranceMuchLongerOrShorterThanEveryTakeIsNotTheKeyword
 // slowest take of a keyword is not that keyword). Words at the voice's habit (neither an
 // enrolment nor a bench take: pitch 45), in the quiet room, 1.5 s apart.
 namespace {
-/// The fresh set's en-029+klatt2 user, enrolled once per test program (nullptr: no espeak-ng);
-/// *material: its enrolment and test material.
-const Enrolment *freshUser(QString *error,
-                           const corpus::EnrolmentMaterial **material = nullptr) {
-    static std::optional<Enrolment> e;
-    static std::optional<corpus::EnrolmentMaterial> m;
-    static QString buildError;
-    static bool built = false;
-    if (!built) {
-        built = true;
+/// \a voice enrolled once per test program with the benchmark's enrolment material (nullptr:
+/// no espeak-ng); *material: its enrolment and test material (test conversation \a text).
+const Enrolment *enrolledUser(const corpus::Voice &voice, corpus::TestText text, QString *error,
+                              const corpus::EnrolmentMaterial **material = nullptr) {
+    struct User {
+        std::optional<Enrolment> enrolment;
+        std::optional<corpus::EnrolmentMaterial> material;
+        QString error;
+    };
+    static std::map<QString, User> users;
+    const auto [it, first] = users.try_emplace(voice.name);
+    User &u = it->second;
+    if (first) {
         QString missing;
         if (!corpus::toolsAvailable(&missing)) {
-            buildError = missing + QStringLiteral(" is not installed");
-        } else if ((m = corpus::enrolmentMaterial(
-                        {QStringLiteral("next"), QStringLiteral("ok")},
-                        corpus::freshVoices().at(1), QStringLiteral(QUADROBOT_SHARED_DATA_DIR), {},
-                        &buildError, corpus::TestText::Fresh))) {
-            e = enrol(shippedConfig(), m->enrolKeywords, m->enrolGroups, m->enrolBackground,
-                      &buildError);
+            u.error = missing + QStringLiteral(" is not installed");
+        } else if ((u.material = corpus::enrolmentMaterial(
+                        {QStringLiteral("next"), QStringLiteral("ok")}, voice,
+                        QStringLiteral(QUADROBOT_SHARED_DATA_DIR), {}, &u.error, text))) {
+            u.enrolment = enrol(shippedConfig(), u.material->enrolKeywords,
+                                u.material->enrolGroups, u.material->enrolBackground, &u.error);
         }
     }
-    *error = buildError;
+    *error = u.error;
     if (material)
-        *material = m ? &*m : nullptr;
-    return e ? &*e : nullptr;
+        *material = u.material ? &*u.material : nullptr;
+    return u.enrolment ? &*u.enrolment : nullptr;
+}
+
+/// The fresh set's en-029+klatt2 user.
+const Enrolment *freshUser(QString *error,
+                           const corpus::EnrolmentMaterial **material = nullptr) {
+    return enrolledUser(corpus::freshVoices().at(1), corpus::TestText::Fresh, error, material);
 }
 
 /// \a clip without espeak-ng's silence before and after the speech (frames under -40 dBFS).
@@ -238,6 +294,47 @@ TEST(EnrolledSpotter, TheReplyOkayThenGivesNoSelectButOkAloneDoes) {
         << "the keyword alone must select";
     EXPECT_TRUE(commandsFor(config, *okayThen).empty())
         << "the reply \"Okay then.\" must not select";
+}
+
+// "Yes, okay." said to the caregiver gives no command (session 6): the comma pause before
+// "okay" (espeak-ng: 120..240 ms) is shorter than the shipped isolation of 300 ms. The voice
+// is the one of the third fresh set whose "Yes, okay." (in pink noise at 15 dB) selected with
+// the isolation of sessions 3..5, 250 ms, checked here too; "ok" after a real pause selects.
+TEST(EnrolledSpotter, YesOkaySaidToTheCaregiverGivesNoCommand) {
+    QString error;
+    const corpus::Voice voice = corpus::fresh3Voices().at(5);
+    const Enrolment *e = enrolledUser(voice, corpus::TestText::Fresh3, &error);
+    if (!e)
+        GTEST_SKIP() << error.toStdString();
+    const auto shipped = enrolledConfig(shippedConfig(), *e);
+    ASSERT_EQ(shipped.isolationMs, 300);
+    auto yesOkay = corpus::synthesize(QStringLiteral("Yes, okay."), voice, &error);
+    auto ok = corpus::synthesize(QStringLiteral("ok"), voice, &error);
+    auto tv = corpus::repeatableNoise(QStringLiteral("pinknoise"), 30.0, &error);
+    ASSERT_TRUE(yesOkay && ok && tv) << error.toStdString();
+    // 1.5 s of the television before and after, the words 15 dB above it.
+    auto inTvNoise = [&](const std::vector<std::int16_t> &words) {
+        std::vector<std::int16_t> audio(kSampleRate * 3 / 2, 0);
+        audio.insert(audio.end(), words.begin(), words.end());
+        audio.insert(audio.end(), kSampleRate * 3 / 2, 0);
+        return corpus::mixNoise(audio, *tv, 7919, 15.0);
+    };
+    auto commands = [&](const KeywordSpotter::Config &config,
+                        const std::vector<std::int16_t> &audio) {
+        KeywordSpotter s;
+        EXPECT_TRUE(s.open(config, &error)) << error.toStdString();
+        std::vector<std::string> phrases;
+        for (const auto &f : runSpotter(s, audio).fired)
+            phrases.push_back(f.phrase.toStdString());
+        return phrases;
+    };
+    EXPECT_TRUE(commands(shipped, inTvNoise(*yesOkay)).empty())
+        << "\"Yes, okay.\" must not select";
+    EXPECT_EQ(commands(shipped, inTvNoise(*ok)), std::vector<std::string>{"ok"});
+    auto sessionFive = shipped;
+    sessionFive.isolationMs = 250;
+    EXPECT_EQ(commands(sessionFive, inTvNoise(*yesOkay)), std::vector<std::string>{"ok"})
+        << "with 250 ms the comma pause counted as a pause before a command";
 }
 
 // A keyword that begins a phrase after a short pause ("ok ... water", 180 ms apart: longer
