@@ -93,6 +93,16 @@ std::vector<KeywordSpotter::Collected> KeywordSpotter::takeCollected() {
     return out;
 }
 
+std::vector<KeywordSpotter::Refused> KeywordSpotter::takeRefused() {
+    std::vector<Refused> out;
+    out.swap(m_refused);
+    return out;
+}
+
+std::int64_t KeywordSpotter::openOnsetSample() const {
+    return m_segOnset < 0 ? -1 : m_segOnset * kFrameSamples;
+}
+
 bool KeywordSpotter::openEnrolled(QString *error) {
     m_templates = m_config.templates;
     if (!m_templates && !m_config.collectOnly) {
@@ -134,6 +144,7 @@ bool KeywordSpotter::open(const Config &config, QString *error) {
     m_mfcc.reset();
     m_templates.reset();
     m_collected.clear();
+    m_refused.clear();
     m_config = config;
     // Enrolled needs no acoustic model or dictionary: the user's own recordings define each
     // keyword, so any word of any language can be one.
@@ -336,8 +347,16 @@ void KeywordSpotter::endSegment() {
     const std::int64_t speechFrames = last - onset + 1;
     // A command is said on its own: after a pause, short, and more than a click.
     if (!isolated || speechFrames * 10 < m_config.minSpeechMs ||
-        speechFrames * 10 > m_config.maxUtteranceMs)
+        speechFrames * 10 > m_config.maxUtteranceMs) {
+        if (m_config.collectOnly) {
+            using R = Refused::Reason;
+            const R why = speechFrames * 10 < m_config.minSpeechMs      ? R::TooShort
+                          : speechFrames * 10 > m_config.maxUtteranceMs ? R::TooLong
+                                                                        : R::NotIsolated;
+            m_refused.push_back({why, onset * kFrameSamples, (last + 1) * kFrameSamples});
+        }
         return;
+    }
     const std::int64_t historyEnd = m_historyStart + static_cast<std::int64_t>(m_history.size());
     const std::int64_t from =
         std::max(m_historyStart, onset * kFrameSamples - kVerifyPrerollSamples);

@@ -105,6 +105,14 @@ public:
         std::int64_t onsetSample = 0; ///< stream sample of its energy onset
         std::int64_t endSample = 0;   ///< end of its last speech frame
     };
+    /// Enrolled, collectOnly: an utterance the segmenter heard but did not cut as a candidate,
+    /// and why (the speech-model tool's recorder tells the therapist to repeat the take).
+    struct Refused {
+        enum class Reason { TooShort, TooLong, NotIsolated };
+        Reason reason = Reason::TooShort;
+        std::int64_t onsetSample = 0; ///< stream sample of its energy onset
+        std::int64_t endSample = 0;   ///< end of its last speech frame
+    };
 
     KeywordSpotter();
     ~KeywordSpotter();
@@ -127,6 +135,11 @@ public:
     double maxDistance(const QString &phrase) const;
     /// Enrolled, collectOnly: the candidates cut so far (and forgets them).
     std::vector<Collected> takeCollected();
+    /// Enrolled, collectOnly: the utterances refused so far (and forgets them).
+    std::vector<Refused> takeRefused();
+    /// Verify and enrolled: stream sample of the energy onset of the utterance being heard,
+    /// or -1 between utterances.
+    std::int64_t openOnsetSample() const;
 
     static QString defaultAcousticModel();
     static QString defaultDictionary();
@@ -156,6 +169,7 @@ private:
     std::unique_ptr<MfccExtractor> m_mfcc;            ///< enrolled
     std::shared_ptr<const KeywordTemplates> m_templates; ///< enrolled
     std::vector<Collected> m_collected;
+    std::vector<Refused> m_refused;
     std::int64_t m_position = 0;       ///< samples fed so far
     std::int64_t m_uttStartSample = 0; ///< stream position of the current utterance start
     // Per-10 ms-frame speech flags of the last seconds, for the isolation check.
