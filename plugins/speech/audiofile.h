@@ -22,6 +22,12 @@ std::optional<std::vector<std::int16_t>> readAudioFile(const QString &path, QStr
 /// Writes 16 kHz mono 16-bit PCM as a WAV file.
 bool writeWavFile(const QString &path, const std::vector<std::int16_t> &samples, QString *error);
 
+/// Writes 16 kHz mono 16-bit PCM as a new WAV file, atomically: the file appears complete or
+/// not at all (written beside it, then renamed). An existing \a path is never replaced: then,
+/// as on any other failure, it returns false with *error ("FILE: ...") and writes nothing.
+bool writeNewWavFile(const QString &path, const std::vector<std::int16_t> &samples,
+                     QString *error);
+
 /// Milliseconds of audio in \a samples samples at kSampleRate.
 inline double samplesToMs(std::int64_t samples) {
     return static_cast<double>(samples) * 1000.0 / kSampleRate;
