@@ -4,6 +4,8 @@
 //     [--dry-run]
 // quadrobot-speech-train --config FILE --enrol [--templates FILE]
 //     --sample KEYWORD=FILE_OR_FOLDER ... --background FILE_OR_FOLDER ...
+// quadrobot-speech-train --record KEYWORD=FOLDER ... [--takes N] [--device NAME | --input FILE]
+//     [--config FILE [--handler ID]] [--enrol --background FILE_OR_FOLDER ...]
 // The speech-model tool (thesis 3.5.5 "training tool"): takes labelled recordings of each
 // keyword by this user and recordings of the user's ordinary speech, picks per keyword the
 // minimum confidence (method verify) or keyphrase threshold (method keyphrase) with the most
@@ -11,12 +13,22 @@
 // configuration (atomically, keeping FILE.bak). With --enrol (method enrolled) it keeps the
 // recordings themselves as this user's keyword templates (a JSON file, written atomically),
 // picks each keyword's maximum DTW distance, and points the handler at the file.
+// With --record it records the takes itself: for each keyword in turn it prompts ("Say
+// "next" now — take 3 of 10"), listens to the microphone (default or --device; --input FILE
+// reads a recording instead), cuts the audio into utterances with the live plugin's segmenter
+// (the handler's settings when --config is given) and writes each usable one as a 16 kHz
+// mono WAV file NN.wav into the keyword's folder: the word with 0.5 s of the room before and
+// after it, written atomically, numbered after the takes already there (never replaced). It
+// says what it did with every utterance: kept as take N, too short, too long, not after a
+// pause, more speech right after it. With --enrol as well it then enrols from those folders.
 #include "benchcorpus.h"
 #include "enrolment.h"
 #include "pocketsphinxparams.h"
+#include "takerecorder.h"
 #include "thresholdtuner.h"
 
 #include "audiofile.h"
+#include "audiosource.h"
 
 #include "quadrobot/core/xmltree.h"
 
@@ -24,8 +36,10 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QTimer>
 
 #include <cstdio>
+#include <memory>
 
 using namespace quadrobot;
 using namespace quadrobot::speech;
@@ -50,6 +64,153 @@ QStringList audioFiles(const QString &path) {
 int fail(const QString &message) {
     std::fprintf(stderr, "quadrobot-speech-train: %s\n", qPrintable(message));
     return 1;
+}
+
+// The most takes one run records per keyword: more than any enrolment needs (8–12), few
+// enough that a typing slip ("--takes 100") is caught.
+constexpr int kMaxTakes = 99;
+// The takes enrolment asks for (docs/speech.md: "record each keyword 8–12 times").
+constexpr int kDefaultTakes = 10;
+
+QString minutesSeconds(double seconds) {
+    const int whole = static_cast<int>(seconds);
+    return QStringLiteral("%1:%2")
+        .arg(whole / 60)
+        .arg(seconds - whole / 60 * 60, 4, 'f', 1, QLatin1Char('0'));
+}
+
+void prompt(const TakeRecorder &r) {
+    if (const auto *t = r.current())
+        std::printf("Say \"%s\" now — take %d of %d\n", qPrintable(t->phrase), r.currentTake(),
+                    r.takes());
+    std::fflush(stdout);
+}
+
+void report(const TakeRecorder &r, const KeywordSpotter::Config &c, const TakeRecorder::Event &e) {
+    using K = TakeRecorder::Event::Kind;
+    const QString at = minutesSeconds(e.atSeconds);
+    switch (e.kind) {
+    case K::Kept:
+        std::printf("  %s  kept as take %d of %d: %s (%.2f s of speech, %.2f s of room before, "
+                    "%.2f s after)\n",
+                    qPrintable(at), e.take, r.takes(), qPrintable(e.file), e.speechMs / 1000,
+                    e.beforeMs / 1000, e.afterMs / 1000);
+        break;
+    case K::TooShort:
+        std::printf("  %s  too short (%.2f s of speech; a command has at least %.2f s): not "
+                    "kept, say it again\n",
+                    qPrintable(at), e.speechMs / 1000, c.minSpeechMs / 1000.0);
+        break;
+    case K::TooLong:
+        std::printf("  %s  too long (%.2f s of speech without a pause; a command has at most "
+                    "%.2f s): not kept, say the word alone\n",
+                    qPrintable(at), e.speechMs / 1000, c.maxUtteranceMs / 1000.0);
+        break;
+    case K::NotIsolated:
+        std::printf("  %s  not after a pause (less than %.2f s of quiet before it): not kept, "
+                    "wait a moment and say it again\n",
+                    qPrintable(at), c.isolationMs / 1000.0);
+        break;
+    case K::UnlikeOthers:
+        std::printf(
+            "  %s  %.2f s of speech, unlike the takes so far (median %.2f s): two words, or "
+            "part of one? Not kept, say it again\n",
+            qPrintable(at), e.speechMs / 1000, e.medianMs / 1000);
+        break;
+    case K::NoPauseAfter:
+        std::printf("  %s  more speech within %.2f s after it: not kept, say the word alone and "
+                    "then pause\n",
+                    qPrintable(at), c.quietAfterMs / 1000.0);
+        break;
+    }
+    std::fflush(stdout);
+}
+
+/// --record: prompts, listens to \a input (a file) or the microphone \a device, writes the
+/// takes. Returns the exit code.
+int recordTakes(const KeywordSpotter::Config &handler, std::vector<TakeRecorder::Target> targets,
+                int takes, const QString &device, const QString &input) {
+    QString error;
+    std::unique_ptr<AudioSource> source;
+    if (!input.isEmpty()) {
+        auto samples = readAudioFile(input, &error);
+        if (!samples)
+            return fail(error);
+        std::printf("reading %s (%.1f s) instead of the microphone\n", qPrintable(input),
+                    static_cast<double>(samples->size()) / kSampleRate);
+        // As fast as it can be cut: a file needs no waiting for the speaker.
+        source = std::make_unique<BufferAudioSource>(std::move(*samples), false);
+    } else {
+        QString why;
+        const QString name = MicrophoneAudioSource::findDevice(device, &why);
+        if (name.isEmpty())
+            return fail(QStringLiteral("cannot record: %1. Nothing was written. Connect a "
+                                       "microphone (or name it with --device), or record with "
+                                       "arecord -f S16_LE -r 16000 -c 1 and give the file as "
+                                       "--input FILE.")
+                            .arg(why));
+        std::printf("listening to the microphone \"%s\" (Ctrl+C stops; the takes written so "
+                    "far are kept)\n",
+                    qPrintable(name));
+        source = std::make_unique<MicrophoneAudioSource>(device);
+    }
+    TakeRecorder recorder;
+    if (!recorder.open(handler, targets, takes, &error))
+        return fail(error);
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+        if (recorder.nextNumber(i) > 1)
+            std::printf("%s: takes up to %02d.wav are there already; new takes from %02d.wav\n",
+                        qPrintable(targets[i].folder), recorder.nextNumber(i) - 1,
+                        recorder.nextNumber(i));
+    }
+    std::printf("Each take: wait until the room is quiet, say the word once, then pause.\n");
+    prompt(recorder);
+    int rc = 0;
+    bool ended = false;
+    auto handle = [&](const std::optional<std::vector<TakeRecorder::Event>> &events) {
+        if (!events) {
+            rc = fail(error);
+            source->stop();
+            QCoreApplication::quit();
+            return;
+        }
+        for (const auto &e : *events) {
+            report(recorder, handler, e);
+            if (e.kind == TakeRecorder::Event::Kind::Kept)
+                prompt(recorder);
+        }
+        if (recorder.done()) {
+            source->stop();
+            QCoreApplication::quit();
+        }
+    };
+    QObject::connect(source.get(), &AudioSource::samplesReady,
+                     [&](const std::vector<std::int16_t> &samples) {
+                         if (!recorder.done() && rc == 0)
+                             handle(recorder.process(samples.data(), samples.size(), &error));
+                     });
+    QObject::connect(source.get(), &AudioSource::finished, [&] {
+        ended = true;
+        handle(recorder.finish(&error));
+        QCoreApplication::quit();
+    });
+    QObject::connect(source.get(), &AudioSource::failed, [&](const QString &message) {
+        rc = fail(QStringLiteral("cannot record: %1").arg(message));
+        QCoreApplication::quit();
+    });
+    QTimer::singleShot(0, source.get(), [&] { source->start(); });
+    QCoreApplication::exec();
+    if (rc != 0)
+        return rc;
+    if (recorder.noisePeaks() > 0)
+        std::printf("(%d noise peaks of at most 20 ms ignored)\n", recorder.noisePeaks());
+    if (ended && !recorder.done())
+        std::printf("the recording ended before every take was made\n");
+    for (std::size_t i = 0; i < targets.size(); ++i)
+        std::printf("\"%s\": %d of %d takes kept in %s\n", qPrintable(targets[i].phrase),
+                    recorder.kept(i), takes, qPrintable(targets[i].folder));
+    std::fflush(stdout);
+    return 0;
 }
 
 } // namespace
@@ -95,49 +256,131 @@ int main(int argc, char *argv[]) {
         QStringLiteral("FILE"));
     const QCommandLineOption dryOpt(QStringLiteral("dry-run"),
                                     QStringLiteral("print, do not write"));
-    parser.addOptions(
-        {configOpt, handlerOpt, sampleOpt, bgOpt, synthOpt, dataOpt, dryOpt, cacheOpt, enrolOpt,
-         templatesOpt});
+    const QCommandLineOption recordOpt(
+        QStringLiteral("record"),
+        QStringLiteral("record takes of a keyword from the microphone into FOLDER "
+                       "(NN.wav, after the takes already there)"),
+        QStringLiteral("KEYWORD=FOLDER"));
+    const QCommandLineOption takesOpt(QStringLiteral("takes"),
+                                      QStringLiteral("--record: takes per keyword (1..99)"),
+                                      QStringLiteral("N"), QString::number(kDefaultTakes));
+    const QCommandLineOption deviceOpt(
+        QStringLiteral("device"),
+        QStringLiteral("--record: part of the microphone's name (default: the system's)"),
+        QStringLiteral("NAME"));
+    const QCommandLineOption inputOpt(
+        QStringLiteral("input"),
+        QStringLiteral("--record: cut the takes from this recording (WAV, or 16 kHz raw) "
+                       "instead of the microphone"),
+        QStringLiteral("FILE"));
+    parser.addOptions({configOpt, handlerOpt, sampleOpt, bgOpt, synthOpt, dataOpt, dryOpt, cacheOpt,
+                       enrolOpt, templatesOpt, recordOpt, takesOpt, deviceOpt, inputOpt});
     parser.process(app);
-    if (!parser.isSet(configOpt))
+    const bool recording = parser.isSet(recordOpt);
+    const bool enrolling = parser.isSet(enrolOpt);
+    if (!recording && !parser.isSet(configOpt))
         return fail(QStringLiteral("give --config FILE"));
+    if (!recording && (parser.isSet(inputOpt) || parser.isSet(deviceOpt) || parser.isSet(takesOpt)))
+        return fail(QStringLiteral("--input, --device and --takes go with --record "
+                                   "KEYWORD=FOLDER"));
+    if (recording) {
+        // Everything that would stop the run after the recording is checked before it: the
+        // user should not say the keywords twenty times for nothing.
+        if (parser.isSet(synthOpt))
+            return fail(QStringLiteral("--record records this user; it does not go with "
+                                       "--synthetic"));
+        if (enrolling && !parser.isSet(configOpt))
+            return fail(QStringLiteral("--enrol needs --config FILE (the configuration to "
+                                       "enrol into)"));
+        if (enrolling && !parser.isSet(bgOpt))
+            return fail(QStringLiteral("--enrol needs the user's ordinary speech (--background "
+                                       "PATH), without it no maximum can be shown to be safe; "
+                                       "record it first (docs/speech.md)"));
+        if (parser.isSet(inputOpt) && parser.isSet(deviceOpt))
+            return fail(QStringLiteral("give --input FILE or --device NAME, not both"));
+    }
 
     const QString path = parser.value(configOpt);
-    ConfigError xmlError;
-    auto doc = XmlDocument::load(path, &xmlError);
-    if (!doc)
-        return fail(xmlError.toString());
-    XmlNode *handlers = doc->root ? doc->root->firstElement(QStringLiteral("handlers")) : nullptr;
+    std::optional<XmlDocument> doc;
     XmlNode *handler = nullptr;
-    for (XmlNode *h :
-         handlers ? handlers->elements(QStringLiteral("handler")) : std::vector<XmlNode *>{}) {
-        if (h->attribute(QStringLiteral("plugin")) != QLatin1String("PocketSphinx"))
-            continue;
-        if (!parser.isSet(handlerOpt) ||
-            h->attribute(QStringLiteral("id")) == parser.value(handlerOpt)) {
-            handler = h;
-            break;
-        }
-    }
-    if (!handler)
-        return fail(
-            QStringLiteral("%1: no PocketSphinx handler%2")
-                .arg(path, parser.isSet(handlerOpt)
-                               ? QStringLiteral(" with id \"%1\"").arg(parser.value(handlerOpt))
-                               : QString()));
-    // The handler's parameters over the plugin defaults, as the app would use them.
-    QVariantMap params{
-        {QStringLiteral("keywords"), QStringLiteral("next=moveForward, ok=selectCurrent")}};
-    for (XmlNode *p : handler->elements(QStringLiteral("param")))
-        params.insert(p->attribute(QStringLiteral("name")), p->attribute(QStringLiteral("value")));
+    std::optional<plugins::PocketSphinxHandler::Params> hp;
     QString error;
-    auto hp = plugins::pocketSphinxParams(params, &error);
-    if (!hp)
-        return fail(QStringLiteral("%1: %2").arg(handler->where.toString(), error));
+    if (!parser.isSet(configOpt)) {
+        // --record alone: the plugin's own defaults cut the takes.
+        hp = plugins::pocketSphinxParams(
+            {{QStringLiteral("keywords"), QStringLiteral("next=moveForward, ok=selectCurrent")}},
+            &error);
+        if (!hp)
+            return fail(error);
+    } else {
+        ConfigError xmlError;
+        doc = XmlDocument::load(path, &xmlError);
+        if (!doc)
+            return fail(xmlError.toString());
+        XmlNode *handlers =
+            doc->root ? doc->root->firstElement(QStringLiteral("handlers")) : nullptr;
+        for (XmlNode *h :
+             handlers ? handlers->elements(QStringLiteral("handler")) : std::vector<XmlNode *>{}) {
+            if (h->attribute(QStringLiteral("plugin")) != QLatin1String("PocketSphinx"))
+                continue;
+            if (!parser.isSet(handlerOpt) ||
+                h->attribute(QStringLiteral("id")) == parser.value(handlerOpt)) {
+                handler = h;
+                break;
+            }
+        }
+        if (!handler)
+            return fail(
+                QStringLiteral("%1: no PocketSphinx handler%2")
+                    .arg(path, parser.isSet(handlerOpt)
+                                   ? QStringLiteral(" with id \"%1\"").arg(parser.value(handlerOpt))
+                                   : QString()));
+        // The handler's parameters over the plugin defaults, as the app would use them.
+        QVariantMap params{
+            {QStringLiteral("keywords"), QStringLiteral("next=moveForward, ok=selectCurrent")}};
+        for (XmlNode *p : handler->elements(QStringLiteral("param")))
+            params.insert(p->attribute(QStringLiteral("name")),
+                          p->attribute(QStringLiteral("value")));
+        hp = plugins::pocketSphinxParams(params, &error);
+        if (!hp)
+            return fail(QStringLiteral("%1: %2").arg(handler->where.toString(), error));
+    }
+
+    QStringList samples = parser.values(sampleOpt);
+    if (recording) {
+        bool ok = false;
+        const int takes = parser.value(takesOpt).toInt(&ok);
+        if (!ok || takes < 1 || takes > kMaxTakes)
+            return fail(QStringLiteral("--takes %1: give a number of takes from 1 to %2")
+                            .arg(parser.value(takesOpt))
+                            .arg(kMaxTakes));
+        std::vector<TakeRecorder::Target> targets;
+        for (const QString &r : parser.values(recordOpt)) {
+            const qsizetype eq = r.indexOf(QLatin1Char('='));
+            const QString phrase = normalizeWords(r.left(eq));
+            if (eq <= 0 || phrase.isEmpty() || r.mid(eq + 1).isEmpty())
+                return fail(QStringLiteral("--record %1: give KEYWORD=FOLDER").arg(r));
+            // Without a configuration any word can be recorded; with one, only the handler's
+            // keywords, so that the takes can be enrolled.
+            if (doc && !hp->spotter.keywords.find(phrase))
+                return fail(QStringLiteral("--record %1: \"%2\" is not a keyword of the handler")
+                                .arg(r, phrase));
+            targets.push_back({phrase, r.mid(eq + 1)});
+        }
+        const int rc = recordTakes(hp->spotter, targets, takes, parser.value(deviceOpt),
+                                   parser.value(inputOpt));
+        if (rc != 0 || !enrolling) {
+            if (rc == 0)
+                std::printf("next: record the user's ordinary speech and enrol "
+                            "(docs/speech.md, \"How a therapist enrols a user\")\n");
+            return rc;
+        }
+        std::printf("\nenrolling from the takes\n");
+        samples += parser.values(recordOpt);
+    }
 
     corpus::Stream keywordStream;
     corpus::Stream background;
-    const bool enrolling = parser.isSet(enrolOpt);
     if (enrolling && parser.isSet(synthOpt))
         return fail(QStringLiteral("--enrol needs this user's own recordings (--sample, "
                                    "--background), not --synthetic"));
@@ -156,7 +399,7 @@ int main(int argc, char *argv[]) {
         keywordStream = c->keywords;
         background = c->background;
     }
-    for (const QString &s : parser.values(sampleOpt)) {
+    for (const QString &s : samples) {
         const qsizetype eq = s.indexOf(QLatin1Char('='));
         const QString phrase = normalizeWords(s.left(eq));
         if (eq <= 0 || !hp->spotter.keywords.find(phrase))

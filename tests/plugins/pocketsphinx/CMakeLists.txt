@@ -10,3 +10,7 @@ add_dependencies(pocketsphinx_test pocketsphinx naivefuser quadrobot-probe
 quadrobot_add_gtest(speech_e2e_test SOURCES speech_e2e_test.cpp ../../app/e2e/apprun.h
     LIBS speech_eval Quadrobot::speech Qt6::Core)
 add_dependencies(speech_e2e_test quadrobot pocketsphinx naivefuser quadrobot-speech-train)
+# The speech-model tool's own recording (--record), run as the real binary.
+quadrobot_add_gtest(speech_record_test SOURCES record_test.cpp
+    LIBS speech_eval Quadrobot::speech Qt6::Core)
+add_dependencies(speech_record_test quadrobot-speech-train)
