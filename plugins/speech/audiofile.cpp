@@ -167,7 +167,12 @@ bool writeNewWavFile(const QString &path, const std::vector<std::int16_t> &sampl
         *error = QStringLiteral("%1: cannot write (%2)").arg(path, tmp.errorString());
         return false;
     }
-    if (tmp.write(memory.bytes) != memory.bytes.size() || !tmp.flush()) {
+    // A temporary file is private to its owner (0600); a recording is an ordinary file that
+    // the therapist's other tools (and other users of the machine) may read, as arecord's are.
+    if (!tmp.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner |
+                            QFileDevice::ReadUser | QFileDevice::WriteUser |
+                            QFileDevice::ReadGroup | QFileDevice::ReadOther) ||
+        tmp.write(memory.bytes) != memory.bytes.size() || !tmp.flush()) {
         *error = QStringLiteral("%1: cannot write (%2)").arg(path, tmp.errorString());
         return false;
     }

@@ -399,6 +399,8 @@ TEST(SpeechTrainRecord, ANewWavFileNeverReplacesAnExistingTake) {
     EXPECT_FALSE(writeNewWavFile(path, std::vector<std::int16_t>(100, -5), &error));
     EXPECT_NE(error.indexOf(QStringLiteral("01.wav")), -1) << error.toStdString();
     EXPECT_EQ(readAll(path), before);
+    // An ordinary file that others may read, like arecord's (not a private temporary file).
+    EXPECT_TRUE(QFileInfo(path).permissions() & QFileDevice::ReadOther);
     // Nothing else is left in the folder (no temporary file).
     EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 1);
 }
