@@ -20,7 +20,9 @@
 // mono WAV file NN.wav into the keyword's folder: the word with 0.5 s of the room before and
 // after it, written atomically, numbered after the takes already there (never replaced). It
 // says what it did with every utterance: kept as take N, too short, too long, not after a
-// pause, more speech right after it. With --enrol as well it then enrols from those folders.
+// pause, more speech right after it, unlike the takes so far (two words?). No microphone: a
+// message naming the problem, exit code 1, nothing written. With --enrol as well it then
+// enrols from those folders (--config and --background are checked before recording).
 #include "benchcorpus.h"
 #include "enrolment.h"
 #include "pocketsphinxparams.h"
