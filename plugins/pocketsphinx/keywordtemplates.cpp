@@ -16,7 +16,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <map>
 
 namespace quadrobot::speech {
 
@@ -52,9 +51,11 @@ constexpr auto kFormat = "quadrobot-speech-templates";
 // Version 2 keeps each template's recording (noise matching); version 1 files are still read.
 constexpr int kVersion = 2;
 constexpr int kOldestVersion = 1;
+// The longest recording a template may hold: 4 s of 16-bit samples.
+constexpr qsizetype kMaxAudioBytes = 4 * 16000 * 2;
 // Noise matching (TemplateMatcher::throughNoiseOf). The last frames before the energy onset
-// may already hold the word's weak start ("n", "k" stay under the speech threshold for up to
-// ~100 ms in noise): the noise is taken from the pause before them.
+// may already hold the word's weak start (an "n" or "k" under the speech threshold): the
+// noise is taken from the pause before the last 50 ms.
 constexpr int kNoiseGuardFrames = 5;
 // The speech level of a word is the mean of its loudest frames: 100 ms, the length of a
 // stressed vowel.
@@ -179,12 +180,10 @@ std::optional<Levels> levelsOf(const UtteranceAudio &u) {
     return l;
 }
 
-} // namespace
-
-UtteranceAudio TemplateMatcher::throughNoiseOf(const UtteranceAudio &t,
-                                               const UtteranceAudio &heard) {
+// throughNoiseOf() with the utterance's levels measured once per utterance.
+UtteranceAudio throughNoise(const UtteranceAudio &t, const UtteranceAudio &heard,
+                            const std::optional<Levels> &lh) {
     const auto lt = levelsOf(t);
-    const auto lh = levelsOf(heard);
     if (!lt || !lh || lh->noise <= 0)
         return {};
     // The template's speech-to-noise ratio is made the utterance's: as much noise is added as
@@ -206,6 +205,13 @@ UtteranceAudio TemplateMatcher::throughNoiseOf(const UtteranceAudio &t,
     return out;
 }
 
+} // namespace
+
+UtteranceAudio TemplateMatcher::throughNoiseOf(const UtteranceAudio &t,
+                                               const UtteranceAudio &heard) {
+    return throughNoise(t, heard, levelsOf(heard));
+}
+
 MfccExtractor::MfccExtractor() = default;
 
 MfccExtractor::~MfccExtractor() {
@@ -221,7 +227,7 @@ bool MfccExtractor::open(QString *error) {
     // stream order (the segmenter has already cut the utterance). -remove_noise yes: sphinxbase's
     // spectral noise subtraction, estimated from the audio before the word (pink noise at
     // 10 dB otherwise fills the spectral valleys the templates rely on). Fixed dither seed:
-    // the same recording always gives the same features.
+    // a run of the benchmark is repeatable.
     cmd_ln_t *cmd = cmd_ln_init(nullptr, fe_get_args(), TRUE, "-samprate", "16000", "-lowerf",
                                 "130", "-upperf", "6800", "-nfilt", "25", "-transform", "dct",
                                 "-lifter", "22", "-remove_silence", "no", "-remove_noise", "yes",
@@ -246,6 +252,10 @@ Features MfccExtractor::compute(const std::int16_t *samples, std::size_t count, 
     Features out;
     if (!m_fe || count == 0)
         return out;
+    // Every utterance is its own stream: fe_start_utt() alone keeps the noise estimate of the
+    // previous call (it falls fast and rises slowly), so a template computed just before
+    // would decide how much noise is taken off the next word.
+    fe_start_stream(m_fe);
     fe_start_utt(m_fe);
     int32 maxFrames = 0;
     size_t probe = count;
@@ -370,7 +380,7 @@ double dtwDistance(const Features &a, const Features &b) {
 namespace {
 
 // The nearest keyword to \a f. \a adaptedOf(t) gives template t's features as heard through
-// the utterance's noise, or nullptr; a template's distance is the nearer of the two.
+// the utterance's noise, or nothing; a template's distance is the nearer of the two.
 template <typename AdaptedOf>
 std::optional<TemplateMatcher::Match> nearestKeyword(const KeywordTemplates &templates,
                                                      const Features &f, int excludeGroup,
@@ -389,15 +399,18 @@ std::optional<TemplateMatcher::Match> nearestKeyword(const KeywordTemplates &tem
             // the template through that noise does, or kept it (measured on the held-out set:
             // a quick "next" at 10 dB kept 34 frames and lay at 3.3 from the takes as
             // recorded, at 5.5 from them through its noise, cut to 22..30 frames).
-            const Features *adapted = adaptedOf(t);
+            const std::optional<Features> adapted = adaptedOf(t);
             ds.push_back(adapted ? std::min(dtwDistance(f, t.features), dtwDistance(f, *adapted))
                                  : dtwDistance(f, t.features));
             // Both as recorded and as heard through the utterance's noise: noise takes the
-            // weak ends off a word, more off some takes than off others.
+            // weak ends off a word, more off some takes than off others. A copy through the
+            // noise counts without noise peaks at its edges, as the utterance does; the takes'
+            // own cuts stay as recorded (counting them without their edges too lost "okay" in
+            // noise: held-out 98.1 -> 96.3 %, fresh2 98.1 -> 95.4 %).
             longest = std::max(longest, t.features.frames());
             shortest = std::min(shortest, t.features.frames());
             if (adapted) {
-                longest = std::max(longest, adapted->frames());
+                longest = std::max(longest, adapted->lengthForDuration());
                 shortest = std::min(shortest, adapted->frames());
             }
         }
@@ -440,8 +453,8 @@ std::optional<TemplateMatcher::Match> TemplateMatcher::match(const KeywordTempla
                                                              const Features &f,
                                                              int excludeGroup) {
     return nearestKeyword(templates, f, excludeGroup,
-                          [](const KeywordTemplates::Template &) -> const Features * {
-                              return nullptr;
+                          [](const KeywordTemplates::Template &) -> std::optional<Features> {
+                              return std::nullopt;
                           });
 }
 
@@ -450,25 +463,17 @@ std::optional<TemplateMatcher::Match> TemplateMatcher::match(const KeywordTempla
                                                              const UtteranceAudio &heard,
                                                              MfccExtractor &mfcc,
                                                              int excludeGroup) {
-    std::map<const KeywordTemplates::Template *, Features> noisy;
-    for (const auto &list : templates.byPhrase) {
-        for (const auto &t : list) {
-            if (excludeGroup >= 0 && t.group == excludeGroup)
-                continue;
-            const UtteranceAudio a = throughNoiseOf(t.audio, heard);
+    const std::optional<Levels> heardLevels = levelsOf(heard);
+    return nearestKeyword(
+        templates, f, excludeGroup,
+        [&](const KeywordTemplates::Template &t) -> std::optional<Features> {
+            const UtteranceAudio a = throughNoise(t.audio, heard, heardLevels);
             if (a.empty())
-                continue;
+                return std::nullopt;
             Features tf = mfcc.compute(a.samples.data(), a.samples.size(), a.firstFrame,
                                        a.lastFrame);
-            if (tf.frames() > 0)
-                noisy.emplace(&t, std::move(tf));
-        }
-    }
-    return nearestKeyword(templates, f, excludeGroup,
-                          [&](const KeywordTemplates::Template &t) -> const Features * {
-                              const auto it = noisy.find(&t);
-                              return it == noisy.end() ? nullptr : &it->second;
-                          });
+            return tf.frames() > 0 ? std::optional<Features>(std::move(tf)) : std::nullopt;
+        });
 }
 
 std::optional<KeywordTemplates> KeywordTemplates::load(const QString &path, QString *error) {
@@ -558,9 +563,39 @@ std::optional<KeywordTemplates> KeywordTemplates::load(const QString &path, QStr
                              .arg(t);
                 return std::nullopt;
             }
+            if (o.contains(QLatin1String("coreFrames"))) {
+                tpl.features.coreFrames = o.value(QLatin1String("coreFrames")).toInt(-1);
+                if (tpl.features.coreFrames < 1 ||
+                    tpl.features.coreFrames > tpl.features.frames()) {
+                    *error = QStringLiteral("%1: keywords[%2] (\"%3\") template %4: coreFrames "
+                                            "must be 1..%5")
+                                 .arg(path)
+                                 .arg(k)
+                                 .arg(phrase)
+                                 .arg(t)
+                                 .arg(tpl.features.frames());
+                    return std::nullopt;
+                }
+            }
             if (o.contains(QLatin1String("audio"))) {
-                const QByteArray bytes = QByteArray::fromBase64(
-                    o.value(QLatin1String("audio")).toString().toLatin1());
+                const auto decoded = QByteArray::fromBase64Encoding(
+                    o.value(QLatin1String("audio")).toString().toLatin1(),
+                    QByteArray::AbortOnBase64DecodingErrors);
+                const QByteArray bytes = decoded ? *decoded : QByteArray();
+                // A take is one utterance (maxUtterance) with its pauses: a few seconds. More
+                // is not a take, and would cost a front-end pass per word heard.
+                if (!decoded || bytes.size() > kMaxAudioBytes) {
+                    *error = QStringLiteral("%1: keywords[%2] (\"%3\") template %4: its audio is "
+                                            "%5")
+                                 .arg(path)
+                                 .arg(k)
+                                 .arg(phrase)
+                                 .arg(t)
+                                 .arg(decoded ? QStringLiteral("longer than %1 s")
+                                                    .arg(kMaxAudioBytes / 2 / 16000)
+                                              : QStringLiteral("not base64"));
+                    return std::nullopt;
+                }
                 tpl.audio.samples.resize(static_cast<std::size_t>(bytes.size()) / 2);
                 for (std::size_t i = 0; i < tpl.audio.samples.size(); ++i)
                     tpl.audio.samples[i] =
@@ -609,6 +644,8 @@ bool KeywordTemplates::save(const QString &path, QString *error) const {
             QJsonObject o{{QStringLiteral("source"), t.source},
                           {QStringLiteral("group"), t.group},
                           {QStringLiteral("frames"), frames}};
+            if (t.features.coreFrames >= 0)
+                o.insert(QStringLiteral("coreFrames"), t.features.coreFrames);
             if (!t.audio.empty()) {
                 QByteArray bytes(static_cast<qsizetype>(t.audio.samples.size()) * 2, Qt::Uninitialized);
                 for (std::size_t i = 0; i < t.audio.samples.size(); ++i)

@@ -71,8 +71,9 @@ double dtwDistance(const Features &a, const Features &b);
 /// recorded (the speech-model tool writes them, the PocketSphinx plugin matches against them).
 /// Stored as JSON: {"format": "quadrobot-speech-templates", "version": 2, "featureDims": 25,
 /// "keywords": [{"phrase": "next", "templates": [{"source": "next-01.wav", "group": 0,
-/// "frames": [[...], ...], "audio": "<base64 of 16-bit little-endian samples>",
-/// "firstFrame": 20, "lastFrame": 71}, ...]}, ...]}. Version 1 (no audio) is still read.
+/// "frames": [[...], ...], "coreFrames": 50, "audio": "<base64 of 16-bit little-endian
+/// samples, at most 4 s>", "firstFrame": 20, "lastFrame": 71}, ...]}, ...]}. Version 1 (no
+/// audio) is still read. The audio is the user's own voice: the file is personal data.
 struct KeywordTemplates {
     struct Template {
         QString source; ///< the recording it came from (shown in the tool's tables)

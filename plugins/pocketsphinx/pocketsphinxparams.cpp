@@ -108,9 +108,11 @@ std::optional<PocketSphinxHandler::Params> pocketSphinxParams(const QVariantMap 
     p.spotter.dictionary = params.value(QStringLiteral("dictionary")).toString();
     // Parameters are in ms for the therapist; the decoder counts 10 ms frames.
     p.spotter.reportDelayFrames = params.value(QStringLiteral("reportDelay"), 100).toInt() / 10;
-    // 300 ms: longer than the comma pause before a word in running speech ("Yes, okay.":
-    // espeak-ng 120..240 ms, measured; docs/speech.md, session 6).
-    p.spotter.isolationMs = params.value(QStringLiteral("isolation"), 300).toInt();
+    // The default (300 ms) is the spotter's own: longer than the comma pause before a word in
+    // running speech (KeywordSpotter::Config::isolationMs).
+    p.spotter.isolationMs =
+        params.value(QStringLiteral("isolation"), speech::KeywordSpotter::Config{}.isolationMs)
+            .toInt();
     const QString method =
         params.value(QStringLiteral("method"), QStringLiteral("verify")).toString();
     if (method == QStringLiteral("verify")) {

@@ -40,6 +40,7 @@
 #include <QFileInfo>
 #include <QTimer>
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -75,10 +76,11 @@ constexpr int kMaxTakes = 99;
 constexpr int kDefaultTakes = 10;
 
 QString minutesSeconds(double seconds) {
-    const int whole = static_cast<int>(seconds);
+    // In tenths first, so that 59.96 s is 1:00.0, not 0:60.0.
+    const auto tenths = static_cast<long long>(std::llround(seconds * 10));
     return QStringLiteral("%1:%2")
-        .arg(whole / 60)
-        .arg(seconds - whole / 60 * 60, 4, 'f', 1, QLatin1Char('0'));
+        .arg(tenths / 600)
+        .arg(static_cast<double>(tenths % 600) / 10.0, 4, 'f', 1, QLatin1Char('0'));
 }
 
 void prompt(const TakeRecorder &r) {

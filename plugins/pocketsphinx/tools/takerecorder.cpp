@@ -13,7 +13,7 @@ namespace quadrobot::speech {
 
 namespace {
 
-// Room kept before and after the word in a take: twice the isolation pause (250 ms), as the
+// Room kept before and after the word in a take (at least the isolation pause, 300 ms), as the
 // enrolment instructions always asked of arecord takes ("a pause of at least half a second
 // before and after the word"). enrol() hears each take from its first sample, so the pause
 // before the word is what its segmenter's noise floor and isolation check see; the pause
@@ -221,6 +221,13 @@ bool TakeRecorder::writeTake(const Pending &p, std::int64_t to, std::vector<Even
                              QString *error) {
     const Target &t = m_targets[m_target];
     const std::int64_t from = std::max(p.from, m_audioStart);
+    // A block longer than the kept audio (never with a microphone's 20 ms blocks) may have
+    // dropped the take's audio already: nothing to write.
+    if (to <= from) {
+        *error = QStringLiteral("the take's audio was dropped before it could be written (feed "
+                                "the recorder blocks shorter than 10 s)");
+        return false;
+    }
     const std::vector<std::int16_t> clip(m_audio.begin() + (from - m_audioStart),
                                          m_audio.begin() + (to - m_audioStart));
     if (!QDir().mkpath(t.folder)) {

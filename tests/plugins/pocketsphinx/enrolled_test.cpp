@@ -10,6 +10,7 @@
 #include "enrolment.h"
 #include "keywordspotter.h"
 #include "pocketsphinxhandler.h"
+#include "pocketsphinxparams.h"
 #include "spottereval.h"
 
 #include "../../app/core/qt_test_env.h"
@@ -365,12 +366,35 @@ TEST(EnrolledSpotter, AKeywordFollowedByMoreSpeechWithinAQuarterSecondGivesNoCom
     EXPECT_EQ(commandsFor(shipped, speechOnly(*ok)), std::vector<std::string>{"ok"});
 }
 
+// The plugin's metadata (what Settings shows the therapist) and the spotter agree on the
+// pauses that decide what is a command.
+TEST(PocketSphinxParams, TheMetadataDefaultsAreTheSpottersOwn) {
+    QFile f(QStringLiteral(QUADROBOT_SOURCE_DIR "/plugins/pocketsphinx/pocketsphinx.json"));
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    QMap<QString, int> defaults;
+    for (const auto &v : QJsonDocument::fromJson(f.readAll())
+                             .object()
+                             .value(QStringLiteral("parameters"))
+                             .toArray())
+        defaults.insert(v.toObject().value(QStringLiteral("name")).toString(),
+                        v.toObject().value(QStringLiteral("default")).toInt(-1));
+    QString error;
+    const auto parsed = plugins::pocketSphinxParams(
+        {{QStringLiteral("keywords"), QStringLiteral("next=moveForward, ok=selectCurrent")}},
+        &error);
+    ASSERT_TRUE(parsed) << error.toStdString();
+    const KeywordSpotter::Config spotter;
+    EXPECT_EQ(defaults.value(QStringLiteral("isolation")), spotter.isolationMs);
+    EXPECT_EQ(parsed->spotter.isolationMs, spotter.isolationMs);
+    EXPECT_EQ(defaults.value(QStringLiteral("quietAfter")), parsed->spotter.quietAfterMs);
+    EXPECT_EQ(defaults.value(QStringLiteral("endSilence")), parsed->spotter.endSilenceMs);
+}
+
 // Noise matching (session 6): the fresh set's en-029+klatt2 user says "next" and "ok" in a
 // quiet room and with a television on (pink noise at 15 and 10 dB SNR), at its habit and at
 // a speed and pitch it never enrolled with. With each take also heard through the noise of the
-// word it is compared with, it is heard more often (measured: 16 of 18 against 14 of 18 with
-// the takes compared as recorded; both missed ones were "next" at 10 dB) and still gives no
-// wrong command.
+// word it is compared with, it is heard more often (measured: 17 of 18 against 15 of 18 with
+// the takes compared as recorded) and still gives no wrong command.
 TEST(EnrolledSpotter, InALoudRoomTheTakesHeardThroughItsNoiseHearMoreKeywords) {
     QString error;
     const corpus::EnrolmentMaterial *m = nullptr;
@@ -554,24 +578,41 @@ TEST(EnrolledSpotter, TemplatesSurviveTheFileAndAKeywordWithoutRecordingsIsRefus
         auto old = config;
         old.templatesFile = v1;
         expectUserIsHeard(old, *m);
-        // A recording that does not hold the frames it names is an error naming the entry.
+    }
+    // A damaged recording is an error naming the file, the keyword and the template.
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QJsonObject saved = QJsonDocument::fromJson(f.readAll()).object();
+    f.close();
+    const QByteArray tooLong(4 * 16000 * 2 + 2, '\0');
+    const QList<std::pair<QJsonObject, QString>> damaged = {
+        {{{QStringLiteral("audio"), QStringLiteral("AAAA")}}, QStringLiteral("(3 bytes) does not hold frames")},
+        {{{QStringLiteral("audio"), QStringLiteral("@@@@")}}, QStringLiteral("its audio is not base64")},
+        {{{QStringLiteral("audio"), QString::fromLatin1(tooLong.toBase64())}},
+         QStringLiteral("its audio is longer than 4 s")},
+        {{{QStringLiteral("firstFrame"), -1}}, QStringLiteral("does not hold frames -1..")},
+        {{{QStringLiteral("lastFrame"), 100000}}, QStringLiteral("does not hold frames")},
+        {{{QStringLiteral("coreFrames"), 0}}, QStringLiteral("coreFrames must be 1..")}};
+    for (const auto &[change, message] : damaged) {
+        QJsonObject root = saved;
+        QJsonArray keywords = root.value(QStringLiteral("keywords")).toArray();
         QJsonObject kw0 = keywords.at(0).toObject();
         QJsonArray list0 = kw0.value(QStringLiteral("templates")).toArray();
         QJsonObject t0 = list0.at(0).toObject();
-        t0.insert(QStringLiteral("audio"), QStringLiteral("AAAA"));
+        for (auto it = change.begin(); it != change.end(); ++it)
+            t0.insert(it.key(), it.value());
         list0[0] = t0;
         kw0.insert(QStringLiteral("templates"), list0);
         keywords[0] = kw0;
         root.insert(QStringLiteral("keywords"), keywords);
-        root.insert(QStringLiteral("version"), 2);
         const QString bad = dir.filePath(QStringLiteral("bad-audio.json"));
         ASSERT_TRUE(writeText(bad, QJsonDocument(root).toJson()));
-        EXPECT_FALSE(KeywordTemplates::load(bad, &error));
+        EXPECT_FALSE(KeywordTemplates::load(bad, &error)) << message.toStdString();
         EXPECT_NE(error.indexOf(QStringLiteral("bad-audio.json: keywords[0] (\"next\") "
-                                               "template 0: its audio (3 bytes) does not hold "
-                                               "frames")),
+                                               "template 0: ")),
                   -1)
             << error.toStdString();
+        EXPECT_NE(error.indexOf(message), -1) << error.toStdString();
     }
 
     KeywordTemplates onlyNext = *e->templates;

@@ -192,10 +192,11 @@ TEST(SpeechTrainRecord, CutsEveryTakeOfOneRecordingAndReportsTheSentence) {
         // (~3 s), never two words.
         EXPECT_GT(ms, 1000) << f.toStdString();
         EXPECT_LT(ms, 2000) << f.toStdString();
-        // The room before the word that enrolment needs (isolation 250 ms), and after it.
+        // The room before the word that enrolment needs (isolation, 300 ms), and after it; the
+        // recorder keeps 500 ms, less what the -40 dBFS measure counts as the word's edges.
         const auto [before, after] = roomAround(*clip);
-        EXPECT_GE(before, 250) << f.toStdString();
-        EXPECT_GE(after, 250) << f.toStdString();
+        EXPECT_GE(before, 400) << f.toStdString();
+        EXPECT_GE(after, 400) << f.toStdString();
     }
 
     // A second session into the same folder continues the numbering; the first takes stay.
