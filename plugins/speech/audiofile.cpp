@@ -7,8 +7,6 @@
 
 #include <sndfile.h>
 
-#include <algorithm>
-#include <cstring>
 #include <memory>
 
 namespace quadrobot::speech {
@@ -18,45 +16,6 @@ namespace {
 struct SndFileCloser {
     void operator()(SNDFILE *f) const { sf_close(f); }
 };
-
-// libsndfile writing into memory (its virtual I/O), so that the finished bytes can go to disk
-// in one atomic step.
-struct MemoryFile {
-    QByteArray bytes;
-    sf_count_t pos = 0;
-};
-
-SF_VIRTUAL_IO memoryIo() {
-    SF_VIRTUAL_IO io{};
-    io.get_filelen = [](void *user) -> sf_count_t {
-        return static_cast<MemoryFile *>(user)->bytes.size();
-    };
-    io.seek = [](sf_count_t offset, int whence, void *user) -> sf_count_t {
-        auto *m = static_cast<MemoryFile *>(user);
-        const sf_count_t base = whence == SEEK_CUR ? m->pos
-                                : whence == SEEK_END ? m->bytes.size()
-                                                     : 0;
-        m->pos = std::max<sf_count_t>(0, base + offset);
-        return m->pos;
-    };
-    io.read = [](void *ptr, sf_count_t count, void *user) -> sf_count_t {
-        auto *m = static_cast<MemoryFile *>(user);
-        const sf_count_t n = std::clamp<sf_count_t>(m->bytes.size() - m->pos, 0, count);
-        std::memcpy(ptr, m->bytes.constData() + m->pos, static_cast<std::size_t>(n));
-        m->pos += n;
-        return n;
-    };
-    io.write = [](const void *ptr, sf_count_t count, void *user) -> sf_count_t {
-        auto *m = static_cast<MemoryFile *>(user);
-        if (m->pos + count > m->bytes.size())
-            m->bytes.resize(static_cast<qsizetype>(m->pos + count));
-        std::memcpy(m->bytes.data() + m->pos, ptr, static_cast<std::size_t>(count));
-        m->pos += count;
-        return count;
-    };
-    io.tell = [](void *user) -> sf_count_t { return static_cast<MemoryFile *>(user)->pos; };
-    return io;
-}
 
 } // namespace
 
@@ -132,26 +91,6 @@ bool writeWavFile(const QString &path, const std::vector<std::int16_t> &samples,
 
 bool writeNewWavFile(const QString &path, const std::vector<std::int16_t> &samples,
                      QString *error) {
-    MemoryFile memory;
-    SF_VIRTUAL_IO io = memoryIo();
-    SF_INFO sfinfo{};
-    sfinfo.samplerate = kSampleRate;
-    sfinfo.channels = 1;
-    sfinfo.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
-    {
-        std::unique_ptr<SNDFILE, SndFileCloser> file(
-            sf_open_virtual(&io, SFM_WRITE, &sfinfo, &memory));
-        if (!file) {
-            *error = QStringLiteral("%1: cannot encode WAV (%2)")
-                         .arg(path, QString::fromUtf8(sf_strerror(nullptr)));
-            return false;
-        }
-        const auto n = static_cast<sf_count_t>(samples.size());
-        if (sf_write_short(file.get(), samples.data(), n) != n) {
-            *error = QStringLiteral("%1: cannot encode WAV (short write)").arg(path);
-            return false;
-        }
-    } // sf_close writes the final header sizes
     if (QFileInfo::exists(path)) {
         *error = QStringLiteral("%1: already exists (not replaced)").arg(path);
         return false;
@@ -167,12 +106,17 @@ bool writeNewWavFile(const QString &path, const std::vector<std::int16_t> &sampl
         *error = QStringLiteral("%1: cannot write (%2)").arg(path, tmp.errorString());
         return false;
     }
+    tmp.close(); // the name is reserved; libsndfile writes the WAV under it
+    QString writeError;
+    if (!writeWavFile(tmp.fileName(), samples, &writeError)) {
+        *error = QStringLiteral("%1: cannot write (%2)").arg(path, writeError);
+        return false;
+    }
     // A temporary file is private to its owner (0600); a recording is an ordinary file that
     // the therapist's other tools (and other users of the machine) may read, as arecord's are.
     if (!tmp.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner |
                             QFileDevice::ReadUser | QFileDevice::WriteUser |
-                            QFileDevice::ReadGroup | QFileDevice::ReadOther) ||
-        tmp.write(memory.bytes) != memory.bytes.size() || !tmp.flush()) {
+                            QFileDevice::ReadGroup | QFileDevice::ReadOther)) {
         *error = QStringLiteral("%1: cannot write (%2)").arg(path, tmp.errorString());
         return false;
     }
