@@ -259,6 +259,29 @@ bool appendWithNoise(Stream &s, const std::vector<std::int16_t> &clip, const QSt
     return true;
 }
 
+/// Each test set's conversation, and the prefix of its cache files. enrol5: the session-5
+/// material (noise after each clip); caches of session 4 (enrol4) were built without it and
+/// are not reused.
+struct TestConversation {
+    QStringList lines;
+    QString cachePrefix;
+};
+TestConversation testConversation(TestText text) {
+    switch (text) {
+    case TestText::Fresh4:
+        return {fresh4Sentences() + fresh4Replies(), QStringLiteral("enrol5fresh4")};
+    case TestText::Fresh3:
+        return {fresh3Sentences() + fresh3Replies(), QStringLiteral("enrol5fresh3")};
+    case TestText::Fresh2:
+        return {fresh2Sentences() + fresh2Replies(), QStringLiteral("enrol5fresh2")};
+    case TestText::Fresh:
+        return {freshSentences() + freshReplies(), QStringLiteral("enrol5fresh")};
+    case TestText::HeldOut:
+        break;
+    }
+    return {heldOutSentences() + testReplies(), QStringLiteral("enrol5")};
+}
+
 bool build(const QStringList &phrases, const Voice &voice, const QString &sharedDataDir,
            TestText text, EnrolmentMaterial &out, QString *error) {
     g_noiseOffset = 0;
@@ -297,24 +320,7 @@ bool build(const QStringList &phrases, const Voice &voice, const QString &shared
     }
     // The test conversation: other sentences (near misses, keywords inside sentences) and other
     // short replies, at the voice's habit, clean and in pink noise at 15 dB.
-    QStringList testText;
-    switch (text) {
-    case TestText::Fresh4:
-        testText = fresh4Sentences() + fresh4Replies();
-        break;
-    case TestText::Fresh3:
-        testText = fresh3Sentences() + fresh3Replies();
-        break;
-    case TestText::Fresh2:
-        testText = fresh2Sentences() + fresh2Replies();
-        break;
-    case TestText::Fresh:
-        testText = freshSentences() + freshReplies();
-        break;
-    case TestText::HeldOut:
-        testText = heldOutSentences() + testReplies();
-        break;
-    }
+    const QStringList testText = testConversation(text).lines;
     for (const QString &s : testText) {
         auto a = synthesize(s, voice, error);
         if (!a || !appendWithNoise(out.testBackground, *a, {}, kSentenceGapMs, kTestNoise,
@@ -374,25 +380,6 @@ QStringList fresh4Replies() {
             QStringLiteral("Okay, ready."), QStringLiteral("Cheers.")};
 }
 
-namespace {
-// enrol5: the session-5 material (noise after each clip); caches of session 4 (enrol4) were
-// built without it and are not reused.
-QString cachePrefix(TestText text) {
-    switch (text) {
-    case TestText::Fresh4:
-        return QStringLiteral("enrol5fresh4");
-    case TestText::Fresh3:
-        return QStringLiteral("enrol5fresh3");
-    case TestText::Fresh2:
-        return QStringLiteral("enrol5fresh2");
-    case TestText::Fresh:
-        return QStringLiteral("enrol5fresh");
-    case TestText::HeldOut:
-        break;
-    }
-    return QStringLiteral("enrol5");
-}
-} // namespace
 
 std::optional<EnrolmentMaterial> enrolmentMaterial(const QStringList &phrases, const Voice &voice,
                                                    const QString &sharedDataDir,
@@ -406,7 +393,7 @@ std::optional<EnrolmentMaterial> enrolmentMaterial(const QStringList &phrases, c
                                           .arg(voice.name)
                                           .arg(voice.wpm)
                                           .arg(QStringList(phrases).join(QLatin1Char('+')))
-                                          .arg(cachePrefix(text)));
+                                          .arg(testConversation(text).cachePrefix));
     if (!base.isEmpty()) {
         QString ignored;
         auto ek = loadStream(base + QStringLiteral("-enrolkw"), &ignored);
