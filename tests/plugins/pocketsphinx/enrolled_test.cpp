@@ -243,10 +243,12 @@ std::vector<std::int16_t> speechOnly(const std::vector<std::int16_t> &clip) {
                        : clip;
 }
 
-/// The commands \a config gives for \a audio after 1.5 s of room, followed by 1.5 s of room
-/// (the benchmark's quiet room: noise 45 dB under the words).
+/// The commands \a config gives for \a words after 1.5 s of room, followed by 1.5 s of room;
+/// the room is pink noise \a snrDb under the words (45: the benchmark's quiet room), from
+/// \a noiseOffset on in the repeatable noise.
 std::vector<std::string> commandsFor(const KeywordSpotter::Config &config,
-                                     const std::vector<std::int16_t> &words) {
+                                     const std::vector<std::int16_t> &words, double snrDb = 45.0,
+                                     std::size_t noiseOffset = 0) {
     QString error;
     auto room = corpus::repeatableNoise(QStringLiteral("pinknoise"), 30.0, &error);
     EXPECT_TRUE(room) << error.toStdString();
@@ -255,7 +257,7 @@ std::vector<std::string> commandsFor(const KeywordSpotter::Config &config,
     std::vector<std::int16_t> audio(kSampleRate * 3 / 2, 0);
     audio.insert(audio.end(), words.begin(), words.end());
     audio.insert(audio.end(), kSampleRate * 3 / 2, 0);
-    audio = corpus::mixNoise(audio, *room, 0, 45.0);
+    audio = corpus::mixNoise(audio, *room, noiseOffset, snrDb);
     KeywordSpotter s;
     EXPECT_TRUE(s.open(config, &error)) << error.toStdString();
     std::vector<std::string> commands;
@@ -311,30 +313,17 @@ TEST(EnrolledSpotter, YesOkaySaidToTheCaregiverGivesNoCommand) {
     ASSERT_EQ(shipped.isolationMs, 300);
     auto yesOkay = corpus::synthesize(QStringLiteral("Yes, okay."), voice, &error);
     auto ok = corpus::synthesize(QStringLiteral("ok"), voice, &error);
-    auto tv = corpus::repeatableNoise(QStringLiteral("pinknoise"), 30.0, &error);
-    ASSERT_TRUE(yesOkay && ok && tv) << error.toStdString();
-    // 1.5 s of the television before and after, the words 15 dB above it.
-    auto inTvNoise = [&](const std::vector<std::int16_t> &words) {
-        std::vector<std::int16_t> audio(kSampleRate * 3 / 2, 0);
-        audio.insert(audio.end(), words.begin(), words.end());
-        audio.insert(audio.end(), kSampleRate * 3 / 2, 0);
-        return corpus::mixNoise(audio, *tv, 7919, 15.0);
+    ASSERT_TRUE(yesOkay && ok) << error.toStdString();
+    // A television 15 dB under the words, 1.5 s of it before and after.
+    auto inTvNoise = [](const KeywordSpotter::Config &config,
+                        const std::vector<std::int16_t> &words) {
+        return commandsFor(config, words, 15.0, 7919);
     };
-    auto commands = [&](const KeywordSpotter::Config &config,
-                        const std::vector<std::int16_t> &audio) {
-        KeywordSpotter s;
-        EXPECT_TRUE(s.open(config, &error)) << error.toStdString();
-        std::vector<std::string> phrases;
-        for (const auto &f : runSpotter(s, audio).fired)
-            phrases.push_back(f.phrase.toStdString());
-        return phrases;
-    };
-    EXPECT_TRUE(commands(shipped, inTvNoise(*yesOkay)).empty())
-        << "\"Yes, okay.\" must not select";
-    EXPECT_EQ(commands(shipped, inTvNoise(*ok)), std::vector<std::string>{"ok"});
+    EXPECT_TRUE(inTvNoise(shipped, *yesOkay).empty()) << "\"Yes, okay.\" must not select";
+    EXPECT_EQ(inTvNoise(shipped, *ok), std::vector<std::string>{"ok"});
     auto sessionFive = shipped;
     sessionFive.isolationMs = 250;
-    EXPECT_EQ(commands(sessionFive, inTvNoise(*yesOkay)), std::vector<std::string>{"ok"})
+    EXPECT_EQ(inTvNoise(sessionFive, *yesOkay), std::vector<std::string>{"ok"})
         << "with 250 ms the comma pause counted as a pause before a command";
 }
 

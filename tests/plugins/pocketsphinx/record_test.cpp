@@ -106,22 +106,12 @@ std::optional<std::vector<std::int16_t>> sessionRecording(const QString &word, Q
 /// Milliseconds from the start of \a clip to its first 10 ms frame louder than -40 dBFS, and
 /// from its last such frame to its end.
 std::pair<double, double> roomAround(const std::vector<std::int16_t> &clip) {
-    constexpr std::size_t kFrame = kSampleRate / 100;
-    std::int64_t first = -1;
-    std::int64_t last = -1;
-    for (std::size_t i = 0; i + kFrame <= clip.size(); i += kFrame) {
-        double e = 0;
-        for (std::size_t j = 0; j < kFrame; ++j)
-            e += static_cast<double>(clip[i + j]) * clip[i + j];
-        if (20 * std::log10(std::sqrt(e / kFrame) / 32768.0 + 1e-12) > -40) {
-            if (first < 0)
-                first = static_cast<std::int64_t>(i);
-            last = static_cast<std::int64_t>(i + kFrame);
-        }
-    }
-    if (first < 0)
+    const std::int64_t end = corpus::speechEnd(clip);
+    if (end == 0)
         return {-1, -1};
-    return {samplesToMs(first), samplesToMs(static_cast<std::int64_t>(clip.size()) - last)};
+    const std::vector<std::int16_t> reversed(clip.rbegin(), clip.rend());
+    const auto size = static_cast<std::int64_t>(clip.size());
+    return {samplesToMs(size - corpus::speechEnd(reversed)), samplesToMs(size - end)};
 }
 
 QStringList takeFiles(const QString &folder) {
