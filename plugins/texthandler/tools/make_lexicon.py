@@ -20,7 +20,11 @@ forms of the words the training corpus uses, expanded with hunspell's own tools:
    person plural ("atneškite", "pataisykite", "ar ateisite"), with every verbal prefix;
 5. the most probable forms are written as an ARPA-style count file (the format of
    Onboard's word models, read by NgramModel::loadCounts), pseudo-counts = prior * 1e9;
-   proper nouns keep their capital ("Vilnius").
+   proper nouns keep their capital ("Vilnius");
+6. what a patient does not write as a word is left out, since the lexicon's words are
+   offered as predictions: hunspell-lt's acronyms ("API", "TODO", "ES"), names with an inner
+   capital ("BeOS", "kB") and abbreviations, which Lithuanian writes without a vowel or as a
+   single letter ("mln", "kg", "Nr", "K"), unless the training corpus uses the word.
 
 Only training corpora go in: the held-out statements must not lend their words.
 Usage: make_lexicon.py --corpus config/corpora/lt/medical.txt --out config/models/lt/lexicon.lm
@@ -41,6 +45,20 @@ ENCODING = "iso-8859-13"  # the SET line of lt_LT.aff
 DROP_PREFIX_FLAGS = {"X"}
 KEEP_PREFIXES = {"N": {"ne"}, "S": {"ne", "nesi"}}
 ORDER = 4
+VOWELS = set("aąeęėiįyouųū")
+# The one-letter words of Lithuanian ("o" but, "a" ah, "į" into); other single letters are
+# initials and abbreviations.
+ONE_LETTER_WORDS = {"a", "o", "į"}
+
+
+def patient_word(word):
+    """False for acronyms ("API"), inner capitals ("BeOS", "kB") and abbreviations ("mln")."""
+    if any(c.isupper() for c in word[1:]):
+        return False
+    key = word.lower()
+    if len(key) == 1:
+        return key in ONE_LETTER_WORDS
+    return bool(VOWELS & set(key))
 
 
 def words_of(path):
@@ -242,7 +260,7 @@ def main():
                 verb_parts[key].append(line)
             if word.lower() in wanted:
                 entries.append(line)
-            elif re.fullmatch(r"[^\W\d_]+", word):
+            elif re.fullmatch(r"[^\W\d_]+", word) and patient_word(word):
                 others.setdefault(word.lower(), word)
             flags = line.split("/")[1] if "/" in line else ""
             if word.endswith("ti") and "T" in flags:
@@ -257,7 +275,8 @@ def main():
                     entries.append(sibling)
     background = collections.Counter(w for path in args.background for w in words_of(path))
     background_total = sum(background.values()) or 1
-    background_words = known(background) if background else set()
+    background_words = ({w for w in known(background) if patient_word(w)} if background
+                        else set())
     with tempfile.TemporaryDirectory() as tmp:
         aff = os.path.join(tmp, "lt.aff")
         dic = os.path.join(tmp, "lt.dic")
@@ -273,7 +292,7 @@ def main():
     forms = {}
     for raw in res.stdout.decode(ENCODING).splitlines():
         w = raw.strip()
-        if not w or not re.fullmatch(r"[^\W\d_]+", w):
+        if not w or not re.fullmatch(r"[^\W\d_]+", w) or not patient_word(w):
             continue
         key = w.lower()
         # Keep a capital only where the dictionary writes the word with one (names).

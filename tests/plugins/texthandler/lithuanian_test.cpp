@@ -6,6 +6,7 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
@@ -17,6 +18,19 @@ namespace {
 // The letters of config/layouts/qwerty.xml and of config/layouts/qwerty-lt.xml.
 const QString kPlainKeys = QStringLiteral("qwertyuiopasdfghjklzxcvbnm");
 const QString kLithuanianKeys = QStringLiteral("ąčęėįšųūžqwertyuiopasdfghjklzxcvbnm");
+
+// What a patient does not write as a word: an acronym ("API", "ES"), a name with an inner
+// capital ("BeOS", "kB"), an abbreviation without a vowel ("mln", "kg", "Nr") or a single
+// letter other than the one-letter words "a", "o", "į".
+bool isAbbreviation(const QString &word) {
+    static const QRegularExpression vowel(QStringLiteral("[aąeęėiįyouųū]"));
+    if (word.size() > 1 && word.mid(1) != word.mid(1).toLower())
+        return true;
+    const QString w = word.toLower();
+    if (w.size() == 1)
+        return !QStringLiteral("aoį").contains(w);
+    return !w.contains(vowel);
+}
 
 class LithuanianTest : public ::testing::Test {
 protected:
@@ -58,6 +72,45 @@ TEST_F(LithuanianTest, OtherTensesOfTheCorpusVerbsAndWhatAPatientSaysOfHimselfAr
     // every verb ("sušalau", "I got cold").
     p = h.predictionsFor(QStringLiteral("aš sušala"));
     EXPECT_TRUE(p.contains(QStringLiteral("sušalau"))) << p.join(',').toStdString();
+}
+
+TEST_F(LithuanianTest, NoAcronymOrAbbreviationIsOffered) {
+    // hunspell-lt lists acronyms and abbreviations ("API", "TODO", "ES", "mln", "kg") among
+    // its words; the lexicon leaves them out (make_lexicon.py, patient_word).
+    QFile lexicon(test::sourcePath("config/models/lt/lexicon.lm"));
+    ASSERT_TRUE(lexicon.open(QIODevice::ReadOnly | QIODevice::Text));
+    QStringList found;
+    bool inUnigrams = false;
+    while (!lexicon.atEnd()) {
+        const QString line = QString::fromUtf8(lexicon.readLine()).trimmed();
+        if (line.startsWith(QLatin1Char('\\'))) {
+            inUnigrams = line == QStringLiteral("\\1-grams:");
+            continue;
+        }
+        const QString word = line.section(QLatin1Char(' '), 1, 1);
+        if (inUnigrams && !word.isEmpty() && isAbbreviation(word))
+            found << word;
+    }
+    EXPECT_TRUE(found.isEmpty()) << found.size() << " in the lexicon: "
+                                 << found.mid(0, 20).join(' ').toStdString();
+    // What the row offers, at the start of a statement and after a word, for every letter and
+    // for the beginnings of the acronyms that ranked highest before.
+    TextHandler h(config());
+    h.setKeyboardLetters(kLithuanianKeys);
+    QStringList prefixes;
+    for (const QChar c : kLithuanianKeys)
+        prefixes << QString(c);
+    prefixes << QStringLiteral("es") << QStringLiteral("la") << QStringLiteral("at")
+             << QStringLiteral("se") << QStringLiteral("so") << QStringLiteral("ja")
+             << QStringLiteral("ap") << QStringLiteral("tv") << QStringLiteral("ok")
+             << QStringLiteral("to") << QStringLiteral("ml") << QStringLiteral("kg");
+    for (const QString &prefix : std::as_const(prefixes)) {
+        for (const QString &text : {prefix, QStringLiteral("man ") + prefix}) {
+            for (const QString &p : h.predictionsFor(text))
+                EXPECT_FALSE(isAbbreviation(p)) << "\"" << text.toStdString() << "\" offers "
+                                                << p.toStdString();
+        }
+    }
 }
 
 TEST_F(LithuanianTest, DiacriticsWithoutTheirKeysAreTypedWithTheBaseLetter) {
