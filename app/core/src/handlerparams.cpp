@@ -15,41 +15,25 @@ QString tr(const char *text) {
 }
 } // namespace
 
-bool setHandlerParameters(const QString &configPath, const QString &handlerId,
-                          const QVariantMap &parameters, QString *error) {
-    const auto fail = [error](const QString &why) {
-        if (error)
-            *error = why;
-        return false;
-    };
-    if (configPath.isEmpty())
-        return fail(tr("the app runs without a configuration file (built-in safe settings); "
-                       "nothing can be saved"));
-    ConfigError xmlError;
-    auto doc = XmlDocument::load(configPath, &xmlError);
-    if (!doc)
-        return fail(xmlError.toString());
-    XmlNode *handlers = doc->root ? doc->root->firstElement(QStringLiteral("handlers")) : nullptr;
-    XmlNode *handler = nullptr;
-    for (XmlNode *h : handlers ? handlers->elements(QStringLiteral("handler"))
-                               : std::vector<XmlNode *>{}) {
-        if (h->attribute(QStringLiteral("id")) == handlerId) {
-            handler = h;
-            break;
-        }
-    }
-    if (!handler)
-        return fail(tr("%1: there is no handler with id \"%2\"")
-                        .arg(QFileInfo(configPath).fileName(), handlerId));
+QVariantMap handlerParameterValues(const XmlNode &handler) {
+    QVariantMap values;
+    for (const XmlNode *p : handler.elements(QStringLiteral("param")))
+        values.insert(p->attribute(QStringLiteral("name")),
+                      p->hasAttribute(QStringLiteral("value")) ? p->attribute(QStringLiteral("value"))
+                                                               : p->innerText());
+    return values;
+}
+
+void applyHandlerParameters(XmlNode &handler, const QVariantMap &parameters) {
     for (auto it = parameters.cbegin(); it != parameters.cend(); ++it) {
         const QString value = it.value().toString();
         XmlNode *param = nullptr;
-        for (XmlNode *p : handler->elements(QStringLiteral("param"))) {
+        for (XmlNode *p : handler.elements(QStringLiteral("param"))) {
             if (p->attribute(QStringLiteral("name")) == it.key())
                 param = p;
         }
         if (!param) {
-            param = handler->appendElement(QStringLiteral("param"));
+            param = handler.appendElement(QStringLiteral("param"));
             param->setAttribute(QStringLiteral("name"), it.key());
             param->setAttribute(QStringLiteral("value"), value);
             continue;
@@ -69,7 +53,15 @@ bool setHandlerParameters(const QString &configPath, const QString &handlerId,
             }
         }
     }
-    const QByteArray data = doc->serialize();
+}
+
+bool saveCheckedConfig(const XmlDocument &doc, const QString &configPath, QString *error) {
+    const auto fail = [error](const QString &why) {
+        if (error)
+            *error = why;
+        return false;
+    };
+    const QByteArray data = doc.serialize();
     // Checked as the app will read it: a value the app refuses is never written.
     ConfigError parseError;
     auto reparsed = XmlDocument::parse(data, configPath, &parseError);
@@ -83,6 +75,38 @@ bool setHandlerParameters(const QString &configPath, const QString &handlerId,
     if (!writeFileAtomically(configPath, data, true, &writeError))
         return fail(writeError);
     return true;
+}
+
+bool setHandlerParameters(const QString &configPath, const QString &handlerId,
+                          const QVariantMap &parameters, QString *error) {
+    const auto fail = [error](const QString &why) {
+        if (error)
+            *error = why;
+        return false;
+    };
+    if (configPath.isEmpty())
+        return fail(tr("the app runs without a configuration file (built-in safe settings); "
+                       "nothing can be saved"));
+    ConfigError xmlError;
+    auto doc = XmlDocument::load(configPath, &xmlError);
+    if (!doc)
+        return fail(xmlError.toString());
+    XmlNode *handlers = doc->root ? doc->root->firstElement(QStringLiteral("handlers")) : nullptr;
+    XmlNode *handler = nullptr;
+    for (XmlNode *h : handlers ? handlers->elements(QStringLiteral("handler"))
+                               : std::vector<XmlNode *>{}) {
+        // A handler without an id is known by its plugin's name, as the app loads it.
+        if (h->attribute(QStringLiteral("id"), h->attribute(QStringLiteral("plugin"))).trimmed() ==
+            handlerId) {
+            handler = h;
+            break;
+        }
+    }
+    if (!handler)
+        return fail(tr("%1: there is no handler with id \"%2\"")
+                        .arg(QFileInfo(configPath).fileName(), handlerId));
+    applyHandlerParameters(*handler, parameters);
+    return saveCheckedConfig(*doc, configPath, error);
 }
 
 } // namespace quadrobot

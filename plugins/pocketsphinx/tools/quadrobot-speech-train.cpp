@@ -32,6 +32,8 @@
 #include "audiofile.h"
 #include "audiosource.h"
 
+#include "quadrobot/core/config.h"
+#include "quadrobot/core/handlerparams.h"
 #include "quadrobot/core/xmltree.h"
 #include "quadrobot/i18n/language.h"
 
@@ -351,6 +353,10 @@ int main(int argc, char *argv[]) {
         if (!hp)
             return fail(error);
     } else {
+        // Refused now, not after the enrolment: the result is written only as a configuration
+        // the app loads (saveCheckedConfig), so one the app would refuse is named first.
+        if (const ConfigLoadResult check = loadAppConfig(path); !check.config)
+            return fail(check.errors.isEmpty() ? path : check.errors.first().toString());
         ConfigError xmlError;
         doc = XmlDocument::load(path, &xmlError);
         if (!doc)
@@ -362,7 +368,8 @@ int main(int argc, char *argv[]) {
             if (h->attribute(QStringLiteral("plugin")) != QLatin1String("PocketSphinx"))
                 continue;
             if (!parser.isSet(handlerOpt) ||
-                h->attribute(QStringLiteral("id")) == parser.value(handlerOpt)) {
+                h->attribute(QStringLiteral("id"), h->attribute(QStringLiteral("plugin")))
+                        .trimmed() == parser.value(handlerOpt)) {
                 handler = h;
                 break;
             }
@@ -378,9 +385,7 @@ int main(int argc, char *argv[]) {
         // The handler's parameters over the plugin defaults, as the app would use them.
         QVariantMap params{
             {QStringLiteral("keywords"), QStringLiteral("next=moveForward, ok=selectCurrent")}};
-        for (XmlNode *p : handler->elements(QStringLiteral("param")))
-            params.insert(p->attribute(QStringLiteral("name")),
-                          p->attribute(QStringLiteral("value")));
+        params.insert(handlerParameterValues(*handler));
         hp = plugins::pocketSphinxParams(params, &error);
         if (!hp)
             return fail(QStringLiteral("%1: %2").arg(handler->where.toString(), error));
@@ -487,7 +492,7 @@ int main(int argc, char *argv[]) {
                 keywordStream.marks.size() - 1, keywordStream.minutes(), background.minutes());
     QString paramName;
     QString paramValue;
-    QMap<QString, QString> extraParams;
+    QVariantMap extraParams;
     if (enrolling) {
         std::vector<int> groups; // every recording is its own take
         for (std::size_t i = 0; i < keywordStream.marks.size(); ++i)
@@ -594,19 +599,8 @@ int main(int argc, char *argv[]) {
         return 0;
 
     extraParams.insert(paramName, paramValue);
-    for (auto it = extraParams.cbegin(); it != extraParams.cend(); ++it) {
-        XmlNode *param = nullptr;
-        for (XmlNode *p : handler->elements(QStringLiteral("param"))) {
-            if (p->attribute(QStringLiteral("name")) == it.key())
-                param = p;
-        }
-        if (!param) {
-            param = handler->appendElement(QStringLiteral("param"));
-            param->setAttribute(QStringLiteral("name"), it.key());
-        }
-        param->setAttribute(QStringLiteral("value"), it.value());
-    }
-    if (!writeFileAtomically(path, doc->serialize(), true, &error))
+    applyHandlerParameters(*handler, extraParams);
+    if (!saveCheckedConfig(*doc, path, &error))
         return fail(error);
     std::printf("wrote %s (previous version: %s.bak)\n", qPrintable(path), qPrintable(path));
     return 0;

@@ -90,3 +90,19 @@ TEST(HandlerParameters, RefusesWithoutTouchingTheFile) {
     EXPECT_FALSE(setHandlerParameters({}, QStringLiteral("face"), {}, &error));
     EXPECT_TRUE(error.contains(QStringLiteral("safe settings")));
 }
+
+TEST(HandlerParameters, AHandlerWithoutAnIdIsAddressedByItsPluginNameAsTheAppKnowsIt) {
+    QTemporaryDir dir;
+    const QString path = write(dir, QByteArray(kConfig).replace(R"(<handler plugin="KeySwitch" id="keys"/>)",
+                                                                R"(<handler plugin="KeySwitch"/>)"));
+    QString error;
+    ASSERT_TRUE(setHandlerParameters(path, QStringLiteral("KeySwitch"),
+                                     {{QStringLiteral("device"), QStringLiteral("/dev/input/event7")}},
+                                     &error))
+        << error.toStdString();
+    const auto loaded = loadAppConfig(path);
+    ASSERT_TRUE(loaded.config);
+    EXPECT_EQ(loaded.config->handlers[0].id, QStringLiteral("KeySwitch"));
+    EXPECT_EQ(loaded.config->handlers[0].params.value(QStringLiteral("device")),
+              QStringLiteral("/dev/input/event7"));
+}

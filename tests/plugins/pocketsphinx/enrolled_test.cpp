@@ -686,7 +686,9 @@ TEST(SpeechTrainTool, EnrolWritesTemplatesAndMaximaThatTheHandlerLoads) {
     const QString cfg = dir.filePath(QStringLiteral("user.xml"));
     ASSERT_TRUE(writeText(cfg, "<quadrobot version=\"1\">\n  <!-- the therapist's notes -->\n"
                                "  <handlers><handler plugin=\"PocketSphinx\" id=\"speech\"/>"
-                               "</handlers>\n</quadrobot>\n"));
+                               "</handlers>\n  <fuser plugin=\"NaiveFuser\"/>\n"
+                               "  <screens start=\"yesno\"><screen id=\"yesno\" "
+                               "type=\"YesNoSelector\"/></screens>\n</quadrobot>\n"));
     // posix_spawn, not QProcess: this program runs under ThreadSanitizer in CI, where Qt
     // 6.4's clone(CLONE_VM) start of a child corrupts TSan's state (docs/reliability.md, row 14).
     testing_env::SpawnedProcess tool(

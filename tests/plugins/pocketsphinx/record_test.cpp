@@ -247,6 +247,8 @@ TEST(SpeechTrainRecord, RecordsBothKeywordsAndEnrolsInOneGo) {
     <handlers>
         <handler plugin="PocketSphinx" id="speech"/>
     </handlers>
+    <fuser plugin="NaiveFuser"/>
+    <screens start="yesno"><screen id="yesno" type="YesNoSelector"/></screens>
 </quadrobot>
 )");
     }

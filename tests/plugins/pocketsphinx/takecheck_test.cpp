@@ -72,6 +72,8 @@ protected:
             <param name="keywords" value="stop=selectCurrent, right=moveForward, left=moveBackward"/>
         </handler>
     </handlers>
+    <fuser plugin="NaiveFuser"/>
+    <screens start="yesno"><screen id="yesno" type="YesNoSelector"/></screens>
 </quadrobot>
 )");
     }
@@ -158,4 +160,53 @@ TEST_F(TakeCheck, AnotherKeywordsTakeAmongAKeywordsTakesIsNamedAndMoreTakesAreAs
         << run.out.toStdString();
     EXPECT_NE(run.out.indexOf(QStringLiteral("\"left\" needs 1 more take")), -1)
         << run.out.toStdString();
+}
+
+TEST_F(TakeCheck, KeywordsWrittenAsElementTextAreTheOnesEnrolled) {
+    // <param name="keywords">…</param> is a form the app reads; the tool reads it the same way
+    // (it once read only value="…" and fell back to next/ok, refusing the therapist's takes).
+    QFile f(config);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(R"(<?xml version="1.0"?>
+<quadrobot version="1">
+    <handlers>
+        <handler plugin="PocketSphinx">
+            <param name="keywords">stop=selectCurrent, right=moveForward, left=moveBackward</param>
+        </handler>
+    </handlers>
+    <fuser plugin="NaiveFuser"/>
+    <screens start="yesno"><screen id="yesno" type="YesNoSelector"/></screens>
+</quadrobot>
+)");
+    f.close();
+    QStringList args = writeEnrolment();
+    args << QStringLiteral("--handler") << QStringLiteral("PocketSphinx");
+    const ToolRun run = runTool(args);
+    ASSERT_EQ(run.exitCode, 0) << run.out.toStdString() << run.err.toStdString();
+    EXPECT_NE(run.out.indexOf(QStringLiteral("| stop")), -1) << run.out.toStdString();
+    EXPECT_NE(
+        run.out.indexOf(QStringLiteral("Every take sounds like the other takes of its keyword.")),
+        -1)
+        << run.out.toStdString();
+}
+
+TEST_F(TakeCheck, AConfigurationTheAppWouldRefuseIsNamedBeforeAnyWorkAndLeftAsItWas) {
+    QFile f(config);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    QByteArray text = f.readAll();
+    f.close();
+    text.replace("<screens start=\"yesno\">", "<screens start=\"nowhere\">");
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    f.write(text);
+    f.close();
+    QStringList args = writeEnrolment();
+    args.removeAll(QStringLiteral("--dry-run"));
+    const ToolRun run = runTool(args);
+    EXPECT_NE(run.exitCode, 0);
+    // file:line:column of what the app would refuse, and no enrolment done on it.
+    EXPECT_NE(run.err.indexOf(QStringLiteral("quadrobot.xml:")), -1) << run.err.toStdString();
+    EXPECT_EQ(run.out.indexOf(QStringLiteral("| keyword")), -1) << run.out.toStdString();
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    EXPECT_EQ(f.readAll(), text);
+    EXPECT_FALSE(QFile::exists(config + QStringLiteral(".bak")));
 }
