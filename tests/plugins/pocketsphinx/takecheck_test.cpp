@@ -63,14 +63,19 @@ protected:
         corpus = std::move(*c);
         ASSERT_TRUE(dir.isValid());
         config = dir.filePath(QStringLiteral("quadrobot.xml"));
+        writeConfig(R"(<handler plugin="PocketSphinx" id="speech">
+            <param name="keywords" value="stop=selectCurrent, right=moveForward, left=moveBackward"/>
+        </handler>)");
+    }
+
+    /// The therapist's configuration: a whole one the app loads, with \a handler in it.
+    void writeConfig(const char *handler) {
         QFile f(config);
-        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
-        f.write(R"(<?xml version="1.0"?>
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(QByteArray(R"(<?xml version="1.0"?>
 <quadrobot version="1">
     <handlers>
-        <handler plugin="PocketSphinx" id="speech">
-            <param name="keywords" value="stop=selectCurrent, right=moveForward, left=moveBackward"/>
-        </handler>
+        )") + handler + R"(
     </handlers>
     <fuser plugin="NaiveFuser"/>
     <screens start="yesno"><screen id="yesno" type="YesNoSelector"/></screens>
@@ -165,20 +170,9 @@ TEST_F(TakeCheck, AnotherKeywordsTakeAmongAKeywordsTakesIsNamedAndMoreTakesAreAs
 TEST_F(TakeCheck, KeywordsWrittenAsElementTextAreTheOnesEnrolled) {
     // <param name="keywords">…</param> is a form the app reads; the tool reads it the same way
     // (it once read only value="…" and fell back to next/ok, refusing the therapist's takes).
-    QFile f(config);
-    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
-    f.write(R"(<?xml version="1.0"?>
-<quadrobot version="1">
-    <handlers>
-        <handler plugin="PocketSphinx">
+    writeConfig(R"(<handler plugin="PocketSphinx">
             <param name="keywords">stop=selectCurrent, right=moveForward, left=moveBackward</param>
-        </handler>
-    </handlers>
-    <fuser plugin="NaiveFuser"/>
-    <screens start="yesno"><screen id="yesno" type="YesNoSelector"/></screens>
-</quadrobot>
-)");
-    f.close();
+        </handler>)");
     QStringList args = writeEnrolment();
     args << QStringLiteral("--handler") << QStringLiteral("PocketSphinx");
     const ToolRun run = runTool(args);
