@@ -16,12 +16,14 @@ install(TARGETS quadrobot-train-model quadrobot-predict-eval RUNTIME DESTINATION
 # The shipped models are regenerated from the shipped corpora by `cmake --build --preset dev
 # --target texthandler_models` (into the build tree; copy them to config/models/ to update).
 # Lithuanian: lt/medical.db from the training split of the Lithuanian corpus plus its daily
-# statements (never the held-out file lt/medical-heldout.txt) and lt/lexicon.lm, their
-# words' inflected forms (hunspell-lt, unmunch; make_lexicon.py), with the sentences of two
-# Universal Dependencies Lithuanian treebanks (lt/ud-*.txt, CC BY-SA 4.0) as background text.
+# and patient statements (never the held-out file lt/medical-heldout.txt) and lt/lexicon.lm,
+# their words' inflected forms (hunspell-lt, unmunch; make_lexicon.py), with the sentences of
+# two Universal Dependencies Lithuanian treebanks (lt/ud-*.txt, CC BY-SA 4.0) as background
+# text.
 set(_models)
 set(_corpora "${PROJECT_SOURCE_DIR}/config/corpora")
-set(_lt_training "${_corpora}/lt/medical.txt" "${_corpora}/lt/daily.txt")
+set(_lt_training "${_corpora}/lt/medical.txt" "${_corpora}/lt/daily.txt"
+    "${_corpora}/lt/patient.txt")
 foreach(topic IN ITEMS medical daily everyday lt/medical)
     set(_out "${PROJECT_BINARY_DIR}/models/${topic}.db")
     get_filename_component(_dir "${_out}" DIRECTORY)

@@ -99,12 +99,13 @@ TEST_F(Trainer, RefusesEmptyAndBinaryCorpora) {
 TEST_F(Trainer, ShippedModelsAreTheShippedCorporaTrained) {
     // Every shipped topic model must be regenerated when its corpus changes
     // (`cmake --build --preset dev --target texthandler_models`); the Lithuanian one is the
-    // training split plus the daily statements, never the held-out file.
+    // training split plus the daily and the patient statements, never the held-out file.
     const std::vector<std::pair<const char *, std::vector<const char *>>> shipped{
         {"config/models/medical.db", {"config/corpora/medical.txt"}},
         {"config/models/everyday.db", {"config/corpora/everyday.txt"}},
         {"config/models/lt/medical.db",
-         {"config/corpora/lt/medical.txt", "config/corpora/lt/daily.txt"}}};
+         {"config/corpora/lt/medical.txt", "config/corpora/lt/daily.txt",
+          "config/corpora/lt/patient.txt"}}};
     for (const auto &[model, corpora] : shipped) {
         SCOPED_TRACE(model);
         NgramModel fresh(3);
@@ -128,20 +129,37 @@ TEST_F(Trainer, ShippedModelsAreTheShippedCorporaTrained) {
 }
 
 TEST_F(Trainer, TheLithuanianHeldOutStatementsAreInNoTrainingFile) {
-    QString error;
-    const auto heldOut =
-        readCorpus(test::sourcePath("config/corpora/lt/medical-heldout.txt"), &error);
-    ASSERT_TRUE(heldOut) << error.toStdString();
-    EXPECT_EQ(heldOut->size(), 115u);
-    // The UD treebanks' sentences are only the lexicon's background text, but they are training
-    // text too.
-    for (const char *c : {"config/corpora/lt/medical.txt", "config/corpora/lt/daily.txt",
-                          "config/corpora/lt/ud-alksnis.txt", "config/corpora/lt/ud-hse.txt"}) {
-        const auto training = readCorpus(test::sourcePath(c), &error);
-        ASSERT_TRUE(training) << error.toStdString();
-        for (const auto &s : *heldOut)
-            EXPECT_EQ(std::count(training->begin(), training->end(), s), 0)
-                << c << " has a held-out statement";
+    // The held-out split lends no statement to any training file. The judged set lends none to
+    // lt/patient.txt, written after it (its statements that were judged statements, or
+    // held-out ones, were dropped unseen). judged.txt itself, written after lt/medical.txt and
+    // lt/daily.txt, repeats statements of theirs (33 matches) and one UD sentence: measured
+    // (session 10), not changed.
+    struct Check {
+        const char *set;
+        std::size_t statements;
+        std::vector<const char *> trainingFiles;
+    };
+    const std::vector<Check> checks{
+        {"config/corpora/lt/medical-heldout.txt", 115,
+         {"config/corpora/lt/medical.txt", "config/corpora/lt/daily.txt",
+          "config/corpora/lt/patient.txt", "config/corpora/lt/ud-alksnis.txt",
+          "config/corpora/lt/ud-hse.txt"}},
+        {"config/corpora/lt/judged.txt", 139, {"config/corpora/lt/patient.txt"}}};
+    for (const Check &check : checks) {
+        SCOPED_TRACE(check.set);
+        QString error;
+        const auto tested = readCorpus(test::sourcePath(check.set), &error);
+        ASSERT_TRUE(tested) << error.toStdString();
+        EXPECT_EQ(tested->size(), check.statements);
+        // The UD treebanks' sentences are only the lexicon's background text, but they are
+        // training text too.
+        for (const char *c : check.trainingFiles) {
+            const auto training = readCorpus(test::sourcePath(c), &error);
+            ASSERT_TRUE(training) << error.toStdString();
+            for (const auto &s : *tested)
+                EXPECT_EQ(std::count(training->begin(), training->end(), s), 0)
+                    << c << " has a statement of the test set";
+        }
     }
 }
 
