@@ -501,7 +501,10 @@ cv::Mat Cyclops::compute(const cv::Mat &left, const cv::Mat &right) {
     // (the greyscale conversion and downsampling above are counted as MSER time)
 
     start = Clock::now();
-    cv::Mat disparity(left.size(), CV_32F, cv::Scalar(kInvalidDisparity));
+    // The strip matcher writes every pixel itself (computeStrips): no pre-filled output, which
+    // on a full-size image is a pass over 4 bytes per pixel of freshly allocated memory.
+    cv::Mat disparity = stripMatcher ? cv::Mat(left.size(), CV_32F)
+                                     : cv::Mat(left.size(), CV_32F, cv::Scalar(kInvalidDisparity));
     // Larger regions first, so that the nested smaller MSERs, which localise better,
     // overwrite them.
     std::sort(matches.begin(), matches.end(), [&](const CyclopsMatch &a, const CyclopsMatch &b) {
@@ -741,13 +744,22 @@ void Cyclops::computeStrips(const Params &p, const cv::Mat &left, const cv::Mat 
     std::vector<int> blockPixels(blocks);
     std::vector<int> lowHits(blocks);
     std::vector<int> highHits(blocks);
-    // SGBM on rows [y0, y1), columns [x0, x1), disparities [low, high).
-    auto match = [&](int y0, int y1, int x0, int x1, int low, int high) {
+    // A share >= 1 can never be exceeded: no block is searched again, nothing to count.
+    const bool revalidate = p.revalidateShare < 1.0;
+    // SGBM on rows [y0, y1), columns [x0, x1), disparities [low, high). `first`: the strip's
+    // first pass, which also writes the columns SGBM leaves without a value (the output is not
+    // pre-filled); a revalidation pass keeps the first pass's values there.
+    auto match = [&](int y0, int y1, int x0, int x1, int low, int high, bool first) {
         for (auto b = static_cast<std::size_t>(x0 / kBlock); b * kBlock < std::size_t(x1); ++b)
             blockPixels[b] = lowHits[b] = highHits[b] = 0;
         const int count = roundUpTo16(high - low);
         // SGBM's leftmost `count` output columns are invalid: start the crop that far left.
         const int a = std::max(x0 - count, low);
+        const int xStart = std::min(x1, std::max(x0, a + count));
+        if (first)
+            for (int y = y0; y < y1; ++y)
+                std::fill(disparity.ptr<float>(y) + x0, disparity.ptr<float>(y) + xStart,
+                          kInvalidDisparity);
         if (y0 >= y1 || a + count >= x1)
             return;
         sgbm->setNumDisparities(count);
@@ -770,17 +782,22 @@ void Cyclops::computeStrips(const Params &p, const cv::Mat &left, const cv::Mat 
         const bool lowOpen = low > dMin;
         const bool highOpen = low + count < dEnd;
         // With overlapping sub-images a row takes the later strip.
+        const auto lowF = static_cast<float>(low);
         for (int y = y0; y < y1; ++y) {
-            const short *in = stripDisparity.ptr<short>(y - c0);
+            const short *in = stripDisparity.ptr<short>(y - c0) - a;
             float *out = disparity.ptr<float>(y);
-            for (int x = std::max(x0, a + count); x < x1; ++x) {
-                const short v = in[x - a];
+            for (int x = xStart; x < x1; ++x) {
+                const short v = in[x];
+                out[x] = v >= lowest && v <= highest ? lowF + v / 16.0f : kInvalidDisparity;
+            }
+            if (!revalidate)
+                continue;
+            for (int x = xStart; x < x1; ++x) {
+                const short v = in[x];
                 const auto b = static_cast<std::size_t>(x / kBlock);
                 ++blockPixels[b];
                 lowHits[b] += lowOpen && v >= 0 && v < 16;
                 highHits[b] += highOpen && v > 16 * (count - 2);
-                out[x] = v >= lowest && v <= highest ? static_cast<float>(low) + v / 16.0f
-                                                     : kInvalidDisparity;
             }
         }
     };
@@ -823,14 +840,14 @@ void Cyclops::computeStrips(const Params &p, const cv::Mat &left, const cv::Mat 
         const int y1 = std::min(left.rows, y0 + stripHeight);
         const int x0 = t * tileWidth;
         const int x1 = std::min(left.cols, x0 + tileWidth);
-        match(y0, y1, x0, x1, low, high);
+        match(y0, y1, x0, x1, low, high, true);
         // Validation: blocks where the truth is probably beyond the range are matched again
         // over a range extended on that side; neighbouring blocks with the same new range
         // are one SGBM call.
         spans.assign(1, Span{x0, x1, low, high});
         constexpr int kRevalidations = 3; // each grows the range by half: up to 3.4x
         constexpr int kSpanMargin = 16;   // columns of context on either side of a block
-        for (int round = 0; round < kRevalidations && !spans.empty(); ++round) {
+        for (int round = 0; revalidate && round < kRevalidations && !spans.empty(); ++round) {
             again.clear();
             for (const Span &span : spans)
                 for (int b = span.x0 / kBlock; b * kBlock < span.x1; ++b) {
@@ -853,7 +870,7 @@ void Cyclops::computeStrips(const Params &p, const cv::Mat &left, const cv::Mat 
                 }
             spans.swap(again);
             for (const Span &span : spans)
-                match(y0, y1, span.x0, span.x1, span.low, span.high);
+                match(y0, y1, span.x0, span.x1, span.low, span.high, false);
         }
     }
 }
