@@ -447,7 +447,8 @@ TEST(CyclopsScaling, ParametersScaleWithTheImageOutsideTheTunedSizesOnly) {
     EXPECT_EQ(big.subImageHeight, 197);
     EXPECT_EQ(big.frontEndLevels, 3); // the front end sees an image of about the tuned size
     EXPECT_EQ(big.rangeMargin, 8);
-    EXPECT_EQ(big.stripContextRows, 8);
+    // SGBM's 3 px block spoils the same rows at a crop border at any size (session 10).
+    EXPECT_EQ(big.stripContextRows, tuned.stripContextRows);
     EXPECT_EQ(big.searchRadius, 16);
     EXPECT_EQ(big.maxEdgeDisagreement, 63);
     EXPECT_EQ(big.mserMinArea, static_cast<int>(std::lround(tuned.mserMinArea * s * s)));

@@ -259,7 +259,9 @@ CyclopsParams scaleCyclopsParams(const CyclopsParams &params, cv::Size imageSize
     p.maxEdgeDisagreement = length(params.maxEdgeDisagreement, 0);
     p.roiMargin = length(params.roiMargin, 0);
     p.rangeMargin = length(params.rangeMargin, 0);
-    p.stripContextRows = length(params.stripContextRows, 0);
+    // stripContextRows is not scaled: the rows it covers are those SGBM's own 3 px block and
+    // pre-filter spoil at a crop border, and those keep their size (session 10: at twice the
+    // trainingQ sizes 4 rows gave the accuracy of 8 in 5 % less time, docs/stereo.md).
     p.maxFillGap = length(params.maxFillGap, 1);
     p.mserMinArea = std::max(1, static_cast<int>(std::lround(params.mserMinArea * s * s)));
     p.mserMaxArea =

@@ -139,12 +139,13 @@ double cyclopsSizeScale(const CyclopsParams &params, cv::Size imageSize);
 
 /// The parameters Cyclops::compute uses on an image of \a imageSize. With s =
 /// cyclopsSizeScale(): lengths in input pixels times s (subImageHeight, subImageOverlap,
-/// searchRadius, maxEdgeDisagreement, roiMargin, rangeMargin, stripContextRows, maxFillGap),
-/// MSER areas times s^2, frontEndLevels + round(log2 s) (at least 0), so that the front end
-/// sees about the same image and each strip the same share of the scene as at the tuned size.
-/// Not scaled: what is not a length in the image (normalizedSize, SAD, ratios, the scene's
+/// searchRadius, maxEdgeDisagreement, roiMargin, rangeMargin, maxFillGap), MSER areas times
+/// s^2, frontEndLevels + round(log2 s) (at least 0), so that the front end sees about the same
+/// image and each strip the same share of the scene as at the tuned size. Not scaled: what is
+/// not a length in the image (normalizedSize, SAD, ratios, the scene's
 /// minDisparity/numDisparities), the final SGBM's block size (the full-image reference keeps
-/// its 3 px at every size) and rangeBorderReject (one pixel of sub-pixel slack). The result
+/// its 3 px at every size), stripContextRows (the rows SGBM's fixed-size block spoils at a
+/// crop border) and rangeBorderReject (one pixel of sub-pixel slack). The result
 /// has no tuned range (it is already scaled): scaling it again changes nothing. s = 1 gives
 /// \a params unchanged, apart from the cleared range.
 CyclopsParams scaleCyclopsParams(const CyclopsParams &params, cv::Size imageSize);
