@@ -333,6 +333,33 @@ TEST(CyclopsStrips, TheRowsBelowTheLastRegionGetDisparitiesToo) {
     EXPECT_LT(m.badPercent, 2.0);
 }
 
+// The strip matcher's output is not pre-filled (session 10): each strip writes every pixel of
+// its rows, the columns SGBM leaves without a value as invalid. With tiles, with validation
+// passes and with a tall last strip, no pixel is left unwritten: the first 16 columns (where
+// no strip range can give a value) are invalid and every other value lies in the scene's range.
+TEST(CyclopsStrips, EveryPixelIsWrittenWithoutAPreFilledOutput) {
+    const auto pair = makeSyntheticPair(cv::Size(320, 141), 8, 24, cv::Rect(100, 40, 120, 60));
+    for (const std::string spec :
+         {"cyclops", "cyclops:tiles=3:sizes=0", "cyclops:revalidate=0.3:quantile=0.45:sizes=0",
+          "cyclops:h=60:overlap=20:sizes=0"}) {
+        auto algorithm = createStereoAlgorithm(spec, 48);
+        for (int run = 0; run < 2; ++run) { // the second output may reuse the first's memory
+            const cv::Mat d = algorithm->compute(pair.left, pair.right);
+            ASSERT_EQ(d.type(), CV_32F);
+            int unwritten = 0;
+            for (int y = 0; y < d.rows; ++y)
+                for (int x = 0; x < d.cols; ++x) {
+                    const float v = d.at<float>(y, x);
+                    if (x < 16 ? v != kInvalidDisparity
+                               : !(v == kInvalidDisparity || (v >= 0.0f && v <= 48.0f)))
+                        ++unwritten;
+                }
+            EXPECT_EQ(unwritten, 0) << spec;
+            EXPECT_LT(evaluateDisparity(d, pair.disparity, cv::Mat()).badPercent, 5.0) << spec;
+        }
+    }
+}
+
 // Regions compared after their mean is moved to mid-grey match across an exposure change:
 // with the right view at 60 % contrast and darker, raw SADs reject nearly every pair, and the
 // two that pass set wrong ranges. (Issue 8's configuration, whose ranges rest on any match.)
