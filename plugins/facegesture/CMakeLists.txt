@@ -4,7 +4,7 @@
 # hardware, testable on recorded feature traces), the worker thread and the handler live in
 # facegesture_core, which the plugin, the tests and face_eval link.
 find_package(dlib REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio objdetect dnn)
+find_package(OpenCV REQUIRED COMPONENTS core calib3d imgproc imgcodecs videoio objdetect dnn)
 
 add_library(facegesture_core STATIC
     src/faceframe.h src/faceframe.cpp
@@ -12,6 +12,7 @@ add_library(facegesture_core STATIC
     src/facemeasures.h src/facemeasures.cpp
     src/gesturedetector.h src/gesturedetector.cpp
     src/headpointer.h src/headpointer.cpp
+    src/headpose.h src/headpose.cpp
     src/gestureengine.h src/gestureengine.cpp
     src/facehealth.h src/facehealth.cpp
     src/faceparams.h src/faceparams.cpp

@@ -2406,6 +2406,14 @@
         <translation>Žymeklis nejuda, kol galva neprašo didesnio poslinkio nei šis</translation>
     </message>
     <message>
+        <source>What moves the pointer: nose (where the nose is in the picture: turning and leaning both move it) or pose (which way the head faces, from the 3-D head pose: only turning and nodding move it)</source>
+        <translation>Kas judina žymeklį: nose (kur paveikslėlyje yra nosis: jį judina ir galvos pasukimas, ir pasilenkimas) arba pose (kur atsukta galva, pagal trimatę galvos padėtį: jį judina tik galvos pasukimas ir linktelėjimas)</translation>
+    </message>
+    <message>
+        <source>A face whose eyes are closer together than this in the picture (far from the camera, or a low-resolution camera) gets a larger dead zone, so the pointer does not shake; 0: the same for every face</source>
+        <translation>Veidui, kurio akys paveikslėlyje arčiau viena kitos nei ši riba (toli nuo kameros arba mažos raiškos kamera), nejautros zona didinama, kad žymeklis nedrebėtų; 0 – visiems veidams vienoda</translation>
+    </message>
+    <message>
         <source>Close both eyes (see eyes): the command it gives (off: not used; recentre: the head&apos;s position now becomes the screen centre; pausePointer: stops or restarts the pointer)</source>
         <translation>Užmerkti abi akis (žr. eyes): komanda, kurią duoda šis gestas (off – nenaudojamas; recentre – dabartinė galvos padėtis tampa ekrano centru; pausePointer – sustabdo arba vėl paleidžia žymeklį)</translation>
     </message>

@@ -23,8 +23,8 @@ struct FaceMeasures {
     double mouthGap = 0;   ///< inner-lip opening (62-66) / eye distance; ~0 closed
     double browHeight = 0; ///< mean height of the ten brow points above the eye line / eye distance
     /// Head turn: + when the nose points to the right of the picture, degrees. From the nose
-    /// tip's offset from the eyes' midpoint along the eye line (docs/devices.md says why not
-    /// solvePnP).
+    /// tip's offset from the eyes' midpoint along the eye line (the gestures use this; the
+    /// pose* fields below are cv::solvePnP's, for the pointer's pose source).
     double yawDeg = 0;
     /// Head nod: + when the nose points down (relative, not zero at a frontal face: the
     /// neutral value depends on the nose; GestureEngine subtracts the person's own).
@@ -34,6 +34,14 @@ struct FaceMeasures {
     /// with both turning and leaning; averaging nine points halves the landmark noise).
     double noseX = 0;
     double noseY = 0;
+    /// Head pose from cv::solvePnP (HeadPoseEstimator; GestureEngine fills these, measureFace
+    /// cannot: the fit starts from the previous frame's pose). poseValid false: no fit.
+    bool poseValid = false;
+    double facingX = 0; ///< HeadPoseAngles::facingX: + nose towards the picture's right
+    double facingY = 0; ///< + nose down
+    double poseRollDeg = 0;
+    double posePitchDeg = 0;
+    double poseYawDeg = 0;
 };
 
 /// The measures of \a frame (valid only when frame.found).

@@ -63,6 +63,13 @@ std::optional<FaceParams> FaceParams::fromMap(const QVariantMap &params, QString
     e.pointerParams.beta = real("pointerSpeedup", e.pointerParams.beta);
     e.pointerParams.speedFloorPx = real("pointerSpeedFloor", e.pointerParams.speedFloorPx);
     e.pointerParams.deadZonePx = real("pointerDeadZone", e.pointerParams.deadZonePx);
+    e.pointerParams.steadyEyesPx = real("pointerSteadyEyes", e.pointerParams.steadyEyesPx);
+    const QString source =
+        text("pointerSource", e.pointerParams.source == PointerSource::Pose ? QStringLiteral("pose")
+                                                                            : QStringLiteral("nose"));
+    if (source != QLatin1String("nose") && source != QLatin1String("pose"))
+        return fail(QStringLiteral("pointerSource: \"%1\" is neither nose nor pose").arg(source));
+    e.pointerParams.source = source == QLatin1String("pose") ? PointerSource::Pose : PointerSource::Nose;
     const QString eyes = text("eyes", QStringLiteral("both"));
     if (eyes != QLatin1String("both") && eyes != QLatin1String("either"))
         return fail(QStringLiteral("eyes: \"%1\" is neither both nor either").arg(eyes));

@@ -191,6 +191,18 @@ void GestureEngine::computeValues(const FaceMeasures &m) {
 EngineOutput GestureEngine::process(const FaceFrame &frame) {
     EngineOutput out;
     m_measures = measureFace(frame);
+    if (m_measures.valid) {
+        if (const auto pose = m_pose.estimate(frame)) {
+            m_measures.poseValid = true;
+            m_measures.facingX = pose->facingX;
+            m_measures.facingY = pose->facingY;
+            m_measures.poseYawDeg = pose->yawDeg;
+            m_measures.posePitchDeg = pose->pitchDeg;
+            m_measures.poseRollDeg = pose->rollDeg;
+        }
+    } else {
+        m_pose.reset();
+    }
     out.problem = problemOf(frame, m_measures);
     if (out.problem != FaceProblem::None) {
         // Lost, covered, turned away, a second face: no command can be trusted, and when the

@@ -5,6 +5,7 @@
 #include "facemeasures.h"
 #include "gesturedetector.h"
 #include "headpointer.h"
+#include "headpose.h"
 
 #include <QPointF>
 #include <QRectF>
@@ -128,6 +129,7 @@ private:
     std::array<std::array<double, 3>, kGestureCount> m_history{}; ///< raw values, oldest first
     int m_historyFrames = 0;
     HeadPointer m_pointer;
+    HeadPoseEstimator m_pose;
     FaceMeasures m_measures;
     // the person's resting face (image sides)
     RunningPercentile m_earOpen[2];

@@ -47,6 +47,8 @@ HeadPointer::HeadPointer(Params params)
     , m_fy(params.minCutoffHz, params.beta, 1.0, params.speedFloorPx) {}
 
 void HeadPointer::setParams(const Params &params) {
+    if (params.source != m_params.source)
+        recentre(); // the neutral is in the old source's units
     m_params = params;
     m_fx = OneEuroFilter(params.minCutoffHz, params.beta, 1.0, params.speedFloorPx);
     m_fy = OneEuroFilter(params.minCutoffHz, params.beta, 1.0, params.speedFloorPx);
@@ -70,6 +72,7 @@ void HeadPointer::recentre() {
 
 void HeadPointer::faceLost() {
     m_active = false;
+    m_eyes = 0;
     m_fx.reset();
     m_fy.reset();
 }
@@ -79,11 +82,18 @@ std::optional<QPointF> HeadPointer::update(const FaceMeasures &m, std::int64_t t
     m_active = false;
     if (!m.valid || m.eyeDistance <= 0)
         return std::nullopt;
+    const bool pose = m_params.source == PointerSource::Pose;
+    if (pose && !m.poseValid)
+        return std::nullopt;
+    // The source's position, and how much of it is one eye distance of nose travel.
+    const double sx = pose ? m.facingX : m.noseX;
+    const double sy = pose ? m.facingY : m.noseY;
+    const double unit = pose ? 1.0 / kPoseDepth : m.eyeDistance;
     if (!m_haveNeutral) {
         if (++m_neutralCount <= kSettleFrames)
             return std::nullopt;
-        m_neutralXs.push_back(m.noseX);
-        m_neutralYs.push_back(m.noseY);
+        m_neutralXs.push_back(sx);
+        m_neutralYs.push_back(sy);
         if (static_cast<int>(m_neutralXs.size()) < kNeutralFrames)
             return std::nullopt;
         const auto median = [](std::vector<double> v) {
@@ -99,14 +109,21 @@ std::optional<QPointF> HeadPointer::update(const FaceMeasures &m, std::int64_t t
     }
     // Displacement in eye distances, so that leaning closer to the camera (the face grows)
     // does not change the speed.
-    const double dx = (m.noseX - m_neutralX) / m.eyeDistance;
-    const double dy = (m.noseY - m_neutralY) / m.eyeDistance;
+    const double dx = (sx - m_neutralX) / unit;
+    const double dy = (sy - m_neutralY) / unit;
     // Not mirrored: turning to one's left moves the nose to the right of the picture, and the
     // pointer must go left (towards the person's left on the screen in front of them).
     const double sign = m_params.mirrored ? 1.0 : -1.0;
     const QPointF c = m_window.center();
     const double tx = c.x() + sign * dx * m_window.width() / m_params.rangeX;
     const double ty = c.y() + dy * m_window.height() / m_params.rangeY;
+    // The face's size sets how steady the pointer must be held (Params::steadyEyesPx).
+    m_eyes = m_eyes > 0 ? m_eyes + 0.05 * (m.eyeDistance - m_eyes) : m.eyeDistance;
+    const double steady =
+        m_params.steadyEyesPx > 0 ? std::max(1.0, m_params.steadyEyesPx / m_eyes) : 1.0;
+    m_fx.setSpeedFloor(m_params.speedFloorPx * steady);
+    m_fy.setSpeedFloor(m_params.speedFloorPx * steady);
+    const double deadZone = m_params.deadZonePx * steady;
     const double fx = m_fx.filter(tx, timeMs);
     const double fy = m_fy.filter(ty, timeMs);
     if (frozen || m_paused)
@@ -119,10 +136,10 @@ std::optional<QPointF> HeadPointer::update(const FaceMeasures &m, std::int64_t t
     const double cy = std::clamp(fy, m_window.top(), m_window.bottom() - 1);
     const double ex = cx - m_output.x(), ey = cy - m_output.y();
     const double e = std::hypot(ex, ey);
-    if (e <= m_params.deadZonePx)
+    if (e <= deadZone)
         return std::nullopt;
     // Follow the target up to the dead zone's edge: no jump when the pointer starts moving.
-    const double k = (e - m_params.deadZonePx) / e;
+    const double k = (e - deadZone) / e;
     QPointF next(m_output.x() + k * ex, m_output.y() + k * ey);
     // A target past an edge takes the pointer all the way to it: the corners are reachable.
     if (cx != fx)

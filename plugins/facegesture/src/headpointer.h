@@ -22,6 +22,7 @@ public:
                   double speedFloor = 0);
     double filter(double value, std::int64_t timeMs);
     void reset() { m_started = false; }
+    void setSpeedFloor(double speedFloor) { m_speedFloor = speedFloor < 0 ? 0 : speedFloor; }
 
 private:
     double m_minCutoff;
@@ -33,6 +34,24 @@ private:
     double m_derivative = 0;
     std::int64_t m_time = 0;
 };
+
+/// What moves the pointer (parameter pointerSource).
+enum class PointerSource {
+    /// The mean of the nose points' image position, against its neutral, in eye distances:
+    /// turning and leaning both move it.
+    Nose,
+    /// The head's rotation from cv::solvePnP (FaceMeasures::facingX/Y, HeadPoseEstimator):
+    /// turning moves it, leaning sideways does not; the direction's change is scaled by
+    /// kPoseDepth into "eye distances of nose travel", so the ranges mean the same.
+    Pose,
+};
+
+/// The pose source's turn in nose-travel units: a head turns about the neck, well behind the
+/// face, so the nose points (the nose source) travel about this many eye distances times
+/// sin(turn) — fitted on face_eval's development clips with head turns (least squares of the
+/// nose's travel on the pose's facing: clm_cap12_edit 2.4, lp_d9 2.6, ef_headshake 3.4).
+/// With it pointerRangeX/Y cross the window with the same turn whichever the source.
+inline constexpr double kPoseDepth = 2.5;
 
 /// Turns the head's position into a pointer on the screen (absolute, like Camera Mouse: the
 /// head at its neutral position puts the pointer in the middle of the window; moving the nose
@@ -62,6 +81,15 @@ public:
         /// The pointer moves only once the filtered target is this far from it (px): 24 px
         /// is about a seventh of the smallest key on the keyboard screens.
         double deadZonePx = 24;
+        /// A face smaller than this in the picture (px between the eye centres; 0: off) gets a
+        /// dead zone and a speed floor larger in proportion: the landmarks' noise is about the
+        /// same number of image pixels whatever the face's size, so a small face (far away, a
+        /// low-resolution camera) turns it into more screen pixels. Such a face points less
+        /// finely but the pointer holds still.
+        /// 80 px: chosen on face_eval's development clips at their size and at half of it
+        /// (docs/devices.md "Pointer jitter at rest").
+        double steadyEyesPx = 80;
+        PointerSource source = PointerSource::Nose;
         /// The camera picture is a mirror image (a "selfie" camera, most video calls).
         bool mirrored = false;
     };
@@ -107,11 +135,12 @@ private:
     int m_neutralCount = 0;
     std::vector<double> m_neutralXs;
     std::vector<double> m_neutralYs;
-    double m_neutralX = 0; ///< nose position (image px) that maps to the window's centre
+    double m_neutralX = 0; ///< source position (nose: image px; pose: facing) at the centre
     double m_neutralY = 0;
     QPointF m_output{960, 540};
     bool m_paused = false;
     bool m_active = false;
+    double m_eyes = 0; ///< the face's eye distance (image px), slowly averaged
 };
 
 } // namespace quadrobot::facegesture

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // face_eval --clips DIR --labels FILE [--split all|dev|test] [--clip NAME ...]
 //           [--config FILE [--handler ID]] [--param NAME=VALUE ...] [--all-gestures]
-//           [--save-frames DIR | --frames DIR] [--transcode WxH] [--photos DIR]
+//           [--save-frames DIR | --frames DIR] [--transcode WxH | --scale F] [--photos DIR]
 //           [--screen WxH] [--details]
 //
 // The FaceGesture benchmark (issue 20, docs/benchmarks.md): runs the plugin's own handler
@@ -285,9 +285,12 @@ RunResult runClip(const QVariantMap &params, const QString &clip, double fps,
             std::printf("%s %zu", qPrintable(clip), r.trace.valid.size());
             for (Gesture g : kAllGestures)
                 std::printf(" %s=%.3f", qPrintable(gestureKey(g)), handler->engine().value(g));
-            std::printf(" ear=%.3f,%.3f band=%.3f,%.3f nose=%.2f,%.2f eyes=%.2f pointer=%.1f,%.1f\n",
+            std::printf(" ear=%.3f,%.3f band=%.3f,%.3f nose=%.2f,%.2f eyes=%.2f facing=%.4f,%.4f "
+                        "roll=%.1f,%.1f pointer=%.1f,%.1f\n",
                         m.earImageLeft, m.earImageRight, m.bandImageLeft, m.bandImageRight,
-                        m.noseX, m.noseY, m.eyeDistance, pointer.x(), pointer.y());
+                        m.noseX, m.noseY, m.eyeDistance, m.poseValid ? m.facingX : 0,
+                        m.poseValid ? m.facingY : 0, m.rollDeg, m.poseRollDeg, pointer.x(),
+                        pointer.y());
         }
         r.trace.valid.push_back(m.valid);
         r.trace.active.push_back(handler->engine().pointer().active());
@@ -320,11 +323,16 @@ double videoFps(const QString &path) {
     return fps > 1 && fps < 1000 ? fps : 25;
 }
 
-/// Re-encodes \a path at \a size (Motion-JPEG, as most webcams send) into \a dir.
-QString transcode(const QString &path, const cv::Size &size, const QString &dir) {
+/// Re-encodes \a path at \a size, or at \a scale times its own size when \a scale > 0
+/// (Motion-JPEG, as most webcams send) into \a dir.
+QString transcode(const QString &path, cv::Size size, double scale, const QString &dir) {
     cv::VideoCapture in(path.toStdString(), cv::CAP_FFMPEG);
     const double fps = videoFps(path);
     const QString out = QDir(dir).filePath(QFileInfo(path).completeBaseName() + QStringLiteral(".avi"));
+    if (scale > 0) {
+        const auto even = [scale](double v) { return 2 * std::max(8, static_cast<int>(std::lround(v * scale / 2))); };
+        size = cv::Size(even(in.get(cv::CAP_PROP_FRAME_WIDTH)), even(in.get(cv::CAP_PROP_FRAME_HEIGHT)));
+    }
     cv::VideoWriter w(out.toStdString(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
                       fps, size);
     cv::Mat f, g;
@@ -378,6 +386,11 @@ int main(int argc, char *argv[]) {
                                           tr("Re-encode every clip at WxH (Motion-JPEG) first, "
                                              "e.g. 640x480."),
                                           QStringLiteral("WxH"));
+    const QCommandLineOption scaleOpt(QStringLiteral("scale"),
+                                      tr("Re-encode every clip and photo at F times its size first "
+                                         "(a smaller face, as from a low-resolution or distant "
+                                         "camera), e.g. 0.5."),
+                                      QStringLiteral("F"));
     const QCommandLineOption photosOpt(QStringLiteral("photos"),
                                        tr("Also measure pointer jitter on still photos in DIR "
                                           "with camera noise added."),
@@ -389,7 +402,7 @@ int main(int argc, char *argv[]) {
     const QCommandLineOption traceOpt(QStringLiteral("trace"),
                                       tr("Print every frame's gesture values of the clips run."));
     parser.addOptions({clipsOpt, labelsOpt, splitOpt, clipOpt, configOpt, handlerOpt, paramOpt,
-                       allOpt, saveOpt, framesOpt, transcodeOpt, photosOpt, screenOpt,
+                       allOpt, saveOpt, framesOpt, transcodeOpt, scaleOpt, photosOpt, screenOpt,
                        detailsOpt, traceOpt});
     parser.process(app);
     if (!parser.isSet(clipsOpt) && !parser.isSet(framesOpt))
@@ -496,6 +509,12 @@ int main(int argc, char *argv[]) {
         if (transcodeSize.width < 16 || transcodeSize.height < 16)
             return fail(QStringLiteral("--transcode %1: give WxH").arg(parser.value(transcodeOpt)));
     }
+    double scale = 0;
+    if (parser.isSet(scaleOpt)) {
+        scale = parser.value(scaleOpt).toDouble();
+        if (!(scale > 0.05 && scale <= 4))
+            return fail(QStringLiteral("--scale %1: give a factor such as 0.5").arg(parser.value(scaleOpt)));
+    }
     if (parser.isSet(saveOpt))
         QDir().mkpath(parser.value(saveOpt));
 
@@ -519,8 +538,8 @@ int main(int argc, char *argv[]) {
         } else {
             if (!QFileInfo::exists(source))
                 return fail(QStringLiteral("%1: no such clip").arg(source));
-            if (parser.isSet(transcodeOpt))
-                source = transcode(source, transcodeSize, tmp.path());
+            if (parser.isSet(transcodeOpt) || scale > 0)
+                source = transcode(source, transcodeSize, scale, tmp.path());
             fps = videoFps(source);
             p.insert(QStringLiteral("video"), source);
         }
@@ -625,7 +644,7 @@ int main(int argc, char *argv[]) {
             cv::Mat img = cv::imread(dir.filePath(name).toStdString());
             if (img.empty())
                 continue;
-            const double s = 640.0 / img.cols;
+            const double s = 640.0 / img.cols * (scale > 0 ? scale : 1.0);
             cv::resize(img, img, cv::Size(), s, s, cv::INTER_AREA);
             const QString video = QDir(tmp.path()).filePath(name + QStringLiteral(".avi"));
             {

@@ -4,7 +4,7 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/../support/support.cmake)
 
 quadrobot_add_gtest(facegesture_logic_test
-    SOURCES gesturedetector_test.cpp headpointer_test.cpp facehealth_test.cpp
+    SOURCES gesturedetector_test.cpp headpointer_test.cpp headpose_test.cpp facehealth_test.cpp
     LIBS facegesture_core)
 quadrobot_add_gtest(facegesture_traces_test SOURCES facegesture_traces_test.cpp
     LIBS facegesture_core facegesture_eval device_test_support)

@@ -230,3 +230,37 @@ TEST(HeadPointer, TheNeutralIgnoresTheFirstFramesOfANewFace) {
         hp.update(nose(370, 250), t, false);
     EXPECT_NEAR(settle(hp, 320, 240, &t).x(), 960, 2);
 }
+
+TEST(HeadPointer, ASmallFaceIsHeldAsStillAsALargeOne) {
+    // A face 30 px between the eyes (far from the camera, or a 320×240 webcam) with 0.8 px
+    // of landmark noise: each pixel of it is twice the screen distance it is on a 60 px face.
+    // Without steadyEyesPx the pointer shakes (about 15 px RMS); with the default the dead
+    // zone and speed floor grow for this face and it holds still. A deliberate turn still
+    // reaches the edge.
+    const auto jitter = [](double steadyEyes, double *reachX) {
+        HeadPointer::Params p;
+        p.steadyEyesPx = steadyEyes;
+        HeadPointer hp(p);
+        hp.setWindow(QRectF(0, 0, 1920, 1080));
+        std::mt19937 rng(9);
+        std::normal_distribution<double> noise(0, 0.8);
+        std::int64_t t = 0;
+        for (int i = 0; i < 60; ++i, t += 33)
+            hp.update(nose(160, 120, 30), t, false);
+        const QPointF rest = hp.position();
+        double sum2 = 0;
+        for (int i = 0; i < 300; ++i, t += 33) {
+            hp.update(nose(160 + noise(rng), 120 + noise(rng), 30), t, false);
+            const QPointF d = hp.position() - rest;
+            sum2 += d.x() * d.x() + d.y() * d.y();
+        }
+        for (int i = 0; i < 90; ++i, t += 33)
+            hp.update(nose(160 - 0.3 * 30 + noise(rng), 120 + noise(rng), 30), t, false);
+        *reachX = hp.position().x();
+        return std::sqrt(sum2 / 300);
+    };
+    double reach = 0;
+    EXPECT_GT(jitter(0, &reach), 2.0) << "the noise this test needs";
+    EXPECT_LE(jitter(HeadPointer::Params{}.steadyEyesPx, &reach), 2.0);
+    EXPECT_NEAR(reach, 1919, 1);
+}
