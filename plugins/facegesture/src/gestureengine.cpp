@@ -76,7 +76,8 @@ GestureEngine::GestureEngine(EngineParams params)
     , m_mouthRest(kBaselineFrames, 0.2)
     , m_browRest(kBaselineFrames, 0.5)
     , m_yawRest(kBaselineFrames, 0.5)
-    , m_pitchRest(kBaselineFrames, 0.5) {
+    , m_pitchRest(kBaselineFrames, 0.5)
+    , m_rollRest(kBaselineFrames, 0.5) {
     setParams(params);
 }
 
@@ -138,6 +139,7 @@ void GestureEngine::updateBaselines(const FaceMeasures &m) {
         m_yawRest.add(m.yawDeg);
     if (!warm || !familyBusy({Gesture::Nod}))
         m_pitchRest.add(m.pitchDeg);
+    m_rollRest.add(m.rollDeg);
 }
 
 void GestureEngine::computeValues(const FaceMeasures &m) {
@@ -165,6 +167,13 @@ void GestureEngine::computeValues(const FaceMeasures &m) {
     const bool frontal = std::abs(m.yawDeg - m_yawRest.value()) < kWinkMaxTurnDeg;
     m_values[idx(Gesture::WinkLeft)] = frontal ? closedLeft - closedRight : 0;
     m_values[idx(Gesture::WinkRight)] = frontal ? closedRight - closedLeft : 0;
+    // A head tilted towards a shoulder: no eye gesture until it is upright again (its own
+    // upright: a habitual tilt becomes the neutral within a few seconds).
+    if (std::abs(m.rollDeg - m_rollRest.value()) > kEyeMaxRollDeg) {
+        m_values[idx(Gesture::EyesClosed)] = 0;
+        m_values[idx(Gesture::WinkLeft)] = 0;
+        m_values[idx(Gesture::WinkRight)] = 0;
+    }
     m_values[idx(Gesture::MouthOpen)] = m.mouthGap - m_mouthRest.value();
     m_values[idx(Gesture::BrowsRaised)] = ratio(m.browHeight, m_browRest.value()) - 1;
     // Turning to one's left moves the nose to the right of an unmirrored picture (+yaw).
@@ -231,6 +240,7 @@ EngineOutput GestureEngine::process(const FaceFrame &frame) {
         m_browRest.clear();
         m_yawRest.clear();
         m_pitchRest.clear();
+        m_rollRest.clear();
     }
     updateBaselines(m_measures);
     ++m_goodFrames;

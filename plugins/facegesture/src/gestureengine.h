@@ -114,6 +114,12 @@ public:
     static constexpr int kBaselineFrames = 240;
     /// Winks count only while the head is turned less than this from its neutral (degrees).
     static constexpr double kWinkMaxTurnDeg = 8;
+    /// Eye gestures (closure, winks) count only while the head's roll (tilt to a shoulder) is
+    /// within this of its neutral (degrees): the eye landmarks of a tilted head read the eyes
+    /// as partly closed (the development clip ef_headshake: 0.24 of the open eye "lost" at 19°
+    /// of roll, eyes open), while no labelled closure in the development clips was made with
+    /// more than 9° of roll.
+    static constexpr double kEyeMaxRollDeg = 15;
     /// After this long without a usable face the baselines are learnt again.
     static constexpr int kForgetFaceMs = 3000;
 
@@ -138,6 +144,7 @@ private:
     RunningPercentile m_browRest;
     RunningPercentile m_yawRest;
     RunningPercentile m_pitchRest;
+    RunningPercentile m_rollRest;
     double m_openLeft = 1;
     double m_openRight = 1;
     int m_goodFrames = 0;

@@ -5,17 +5,22 @@
 // runs exactly the live gesture logic, head pointer and health, without video or threads.
 #include "facegesturehandler.h"
 #include "faceparams.h"
+#include "gestureengine.h"
 #include "labels.h"
 #include "scoring.h"
 
 #include "qtapp.h"
 
 #include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTemporaryFile>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 using namespace quadrobot;
 using namespace quadrobot::facegesture;
@@ -203,4 +208,53 @@ TEST(RecordedTraces, ABrokenRecordingIsRefusedWithFileAndLine) {
     EXPECT_EQ(h.health(), DeviceHealth::Unavailable);
     EXPECT_TRUE(h.healthMessage().contains(QStringLiteral(":1:1: this is a recording of a MindWave")))
         << h.healthMessage().toStdString();
+}
+
+TEST(RecordedTraces, AHeadTiltedToAShoulderGivesNoEyeCommand) {
+    // lp_d9's recorded frames through the gesture logic, once as recorded and once with the
+    // face tilted 20° in the picture (landmarks turned about the eyes' midpoint) from frame
+    // 510 to 540, around the deliberate closure 521-533: upright it selects, tilted it does
+    // not (eye readings of a tilted head are not trusted); the closures before and after
+    // still select.
+    QFile file(trace("lp_d9_from360.jsonl"));
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    std::vector<FaceFrame> frames;
+    while (!file.atEnd()) {
+        const QJsonObject line = QJsonDocument::fromJson(file.readLine()).object();
+        if (!line.contains(QLatin1String("text")))
+            continue;
+        QString error;
+        const auto f = FaceFrame::fromJson(line.value(QLatin1String("text")).toString().toUtf8(), &error);
+        ASSERT_TRUE(f) << error.toStdString();
+        frames.push_back(*f);
+    }
+    ASSERT_GT(frames.size(), 200u);
+    const auto selects = [&](double tiltDeg) {
+        GestureEngine engine;
+        std::vector<qint64> at;
+        const double a = tiltDeg * std::numbers::pi / 180;
+        for (FaceFrame f : frames) {
+            if (f.found && f.index >= 510 && f.index <= 540) {
+                const ImagePoint l = f.landmarks[36], r = f.landmarks[45];
+                const double cx = (l.x + r.x) / 2, cy = (l.y + r.y) / 2;
+                for (ImagePoint &p : f.landmarks)
+                    p = {cx + (p.x - cx) * std::cos(a) - (p.y - cy) * std::sin(a),
+                         cy + (p.x - cx) * std::sin(a) + (p.y - cy) * std::cos(a)};
+            }
+            for (const auto &c : engine.process(f).commands)
+                if (c.action == Action::SelectCurrent)
+                    at.push_back(f.index);
+        }
+        return at;
+    };
+    const auto upright = selects(0);
+    const auto inRange = [](const std::vector<qint64> &v, qint64 from, qint64 to) {
+        return std::count_if(v.begin(), v.end(), [&](qint64 i) { return i >= from && i <= to; });
+    };
+    EXPECT_EQ(inRange(upright, 521, 545), 1);
+    const auto tilted = selects(20);
+    EXPECT_EQ(inRange(tilted, 510, 545), 0);
+    EXPECT_EQ(inRange(tilted, 360, 509), inRange(upright, 360, 509));
+    EXPECT_GE(inRange(tilted, 360, 509), 1);
+    EXPECT_EQ(inRange(tilted, 546, 600), 1); // 554-566
 }
