@@ -520,7 +520,13 @@ def measure(app, method, task, lines, extra):
                    and e.get("command") != "cursorCoordinates")
     selections = sum(1 for e in events if e["type"] == "item_selected" and upto(e))
     typed = [e.get("text") for e in events if e["type"] == "text_changed"]
+    # What a failed run did instead: each selection and screen change at its time after the
+    # first command, and when the script's last command was due.
+    trail = [f"{(e['ms'] - first) / 1000:.2f}s {e['type']} {e.get('item', '')!r}"
+             for e in events if e["type"] in ("item_selected", "screen_shown")]
+    planned = sum(int(l.split()[0]) for l in lines[1:]) / 1000
     return {"method": method, "task": task.title, "ok": ok, "commands": commands,
+            "trail": trail, "planned": planned,
             "discrete": discrete, "selections": selections,
             "seconds": (end - first) / 1000 if end else None,
             "typed": typed[-1] if typed else None}
@@ -579,7 +585,9 @@ def main(argv=None):
               f"{r['selections']} | {secs} | {done} |")
     failed = [r for r in runs if not r["ok"]]
     for r in failed:
-        print(f"screens_benchmark: {r['method']} | {r['task']} did not complete", file=sys.stderr)
+        print(f"screens_benchmark: {r['method']} | {r['task']} did not complete; script "
+              f"{r['planned']:.2f}s long; what happened: {'; '.join(r['trail'])}",
+              file=sys.stderr)
     return 1 if failed else 0
 
 
