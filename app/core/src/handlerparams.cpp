@@ -15,6 +15,21 @@ QString tr(const char *text) {
 }
 } // namespace
 
+XmlNode *findHandlerElement(const XmlDocument &doc, const QString &plugin, const QString &id) {
+    XmlNode *handlers = doc.root ? doc.root->firstElement(QStringLiteral("handlers")) : nullptr;
+    if (!handlers)
+        return nullptr;
+    for (XmlNode *h : handlers->elements(QStringLiteral("handler"))) {
+        const QString hPlugin = h->attribute(QStringLiteral("plugin"));
+        if (!plugin.isEmpty() && hPlugin != plugin)
+            continue;
+        // A handler without an id is known by its plugin's name, as the app loads it.
+        if (id.isEmpty() || h->attribute(QStringLiteral("id"), hPlugin).trimmed() == id)
+            return h;
+    }
+    return nullptr;
+}
+
 QVariantMap handlerParameterValues(const XmlNode &handler) {
     QVariantMap values;
     for (const XmlNode *p : handler.elements(QStringLiteral("param")))
@@ -91,17 +106,7 @@ bool setHandlerParameters(const QString &configPath, const QString &handlerId,
     auto doc = XmlDocument::load(configPath, &xmlError);
     if (!doc)
         return fail(xmlError.toString());
-    XmlNode *handlers = doc->root ? doc->root->firstElement(QStringLiteral("handlers")) : nullptr;
-    XmlNode *handler = nullptr;
-    for (XmlNode *h : handlers ? handlers->elements(QStringLiteral("handler"))
-                               : std::vector<XmlNode *>{}) {
-        // A handler without an id is known by its plugin's name, as the app loads it.
-        if (h->attribute(QStringLiteral("id"), h->attribute(QStringLiteral("plugin"))).trimmed() ==
-            handlerId) {
-            handler = h;
-            break;
-        }
-    }
+    XmlNode *handler = findHandlerElement(*doc, {}, handlerId);
     if (!handler)
         return fail(tr("%1: there is no handler with id \"%2\"")
                         .arg(QFileInfo(configPath).fileName(), handlerId));

@@ -16,6 +16,7 @@
 #include "labels.h"
 #include "scoring.h"
 
+#include "quadrobot/core/handlerparams.h"
 #include "quadrobot/core/xmltree.h"
 
 #include <QCommandLineParser>
@@ -422,29 +423,20 @@ int main(int argc, char *argv[]) {
         const auto doc = XmlDocument::load(parser.value(configOpt), &xmlError);
         if (!doc)
             return fail(xmlError.toString());
-        XmlNode *handlers = doc->root ? doc->root->firstElement(QStringLiteral("handlers")) : nullptr;
-        XmlNode *found = nullptr;
-        for (XmlNode *h : handlers ? handlers->elements(QStringLiteral("handler"))
-                                   : std::vector<XmlNode *>{}) {
-            if (h->attribute(QStringLiteral("plugin")) == QLatin1String("FaceGesture") &&
-                (!parser.isSet(handlerOpt) ||
-                 h->attribute(QStringLiteral("id")) == parser.value(handlerOpt))) {
-                found = h;
-                break;
-            }
-        }
+        XmlNode *found = findHandlerElement(
+            *doc, QStringLiteral("FaceGesture"),
+            parser.isSet(handlerOpt) ? parser.value(handlerOpt) : QString());
         if (!found)
             return fail(QStringLiteral("%1: no FaceGesture handler").arg(parser.value(configOpt)));
         const QString base = QFileInfo(parser.value(configOpt)).absolutePath();
-        for (XmlNode *p : found->elements(QStringLiteral("param"))) {
-            QString value = p->hasAttribute(QStringLiteral("value"))
-                                ? p->attribute(QStringLiteral("value"))
-                                : p->innerText();
-            const QString name = p->attribute(QStringLiteral("name"));
-            if ((name == QLatin1String("faceModel") || name == QLatin1String("landmarkModel")) &&
+        const QVariantMap values = handlerParameterValues(*found);
+        for (auto it = values.cbegin(); it != values.cend(); ++it) {
+            QString value = it.value().toString();
+            if ((it.key() == QLatin1String("faceModel") ||
+                 it.key() == QLatin1String("landmarkModel")) &&
                 !value.isEmpty() && QDir::isRelativePath(value))
                 value = QDir(base).absoluteFilePath(value);
-            params.insert(name, value);
+            params.insert(it.key(), value);
         }
     }
     for (const QString &kv : parser.values(paramOpt)) {

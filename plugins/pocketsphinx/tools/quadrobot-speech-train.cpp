@@ -361,19 +361,9 @@ int main(int argc, char *argv[]) {
         doc = XmlDocument::load(path, &xmlError);
         if (!doc)
             return fail(xmlError.toString());
-        XmlNode *handlers =
-            doc->root ? doc->root->firstElement(QStringLiteral("handlers")) : nullptr;
-        for (XmlNode *h :
-             handlers ? handlers->elements(QStringLiteral("handler")) : std::vector<XmlNode *>{}) {
-            if (h->attribute(QStringLiteral("plugin")) != QLatin1String("PocketSphinx"))
-                continue;
-            if (!parser.isSet(handlerOpt) ||
-                h->attribute(QStringLiteral("id"), h->attribute(QStringLiteral("plugin")))
-                        .trimmed() == parser.value(handlerOpt)) {
-                handler = h;
-                break;
-            }
-        }
+        handler = findHandlerElement(*doc, QStringLiteral("PocketSphinx"),
+                                     parser.isSet(handlerOpt) ? parser.value(handlerOpt)
+                                                              : QString());
         if (!handler)
             return fail(QCoreApplication::translate("quadrobot-speech-train",
                                                     "%1: no PocketSphinx handler%2")

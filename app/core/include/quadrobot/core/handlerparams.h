@@ -8,6 +8,11 @@
 
 namespace quadrobot {
 
+/// The <handler> element of a configuration tree that the app knows as \a id (its id
+/// attribute, or its plugin's name when it has none); with an empty \a id, the first handler
+/// of \a plugin; with both given, the handler must be of that plugin. nullptr if none is.
+XmlNode *findHandlerElement(const XmlDocument &doc, const QString &plugin, const QString &id);
+
 /// The <param> values of one <handler> element, in either form the app reads
 /// (<param name="x" value="1"/> or <param name="x">1</param>).
 QVariantMap handlerParameterValues(const XmlNode &handler);
