@@ -34,8 +34,9 @@ struct FaceMeasures {
     /// with both turning and leaning; averaging nine points halves the landmark noise).
     double noseX = 0;
     double noseY = 0;
-    /// Head pose from cv::solvePnP (HeadPoseEstimator; GestureEngine fills these, measureFace
-    /// cannot: the fit starts from the previous frame's pose). poseValid false: no fit.
+    /// Head pose from cv::solvePnP (HeadPoseEstimator; GestureEngine fills these when the
+    /// pointer's source is the pose, measureFace cannot: the fit starts from the previous
+    /// frame's pose). poseValid false: no fit, or not asked for.
     bool poseValid = false;
     double facingX = 0; ///< HeadPoseAngles::facingX: + nose towards the picture's right
     double facingY = 0; ///< + nose down

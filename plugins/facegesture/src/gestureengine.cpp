@@ -200,7 +200,9 @@ void GestureEngine::computeValues(const FaceMeasures &m) {
 EngineOutput GestureEngine::process(const FaceFrame &frame) {
     EngineOutput out;
     m_measures = measureFace(frame);
-    if (m_measures.valid) {
+    // Only the pointer's pose source uses the head pose: with the nose source (the default)
+    // no cv::solvePnP runs.
+    if (m_measures.valid && m_params.pointerParams.source == PointerSource::Pose) {
         if (const auto pose = m_pose.estimate(frame)) {
             m_measures.poseValid = true;
             m_measures.facingX = pose->facingX;
