@@ -786,16 +786,16 @@ void Cyclops::computeStrips(const Params &p, const cv::Mat &left, const cv::Mat 
         // With overlapping sub-images a row takes the later strip.
         const auto lowF = static_cast<float>(low);
         for (int y = y0; y < y1; ++y) {
-            const short *in = stripDisparity.ptr<short>(y - c0) - a;
+            const short *in = stripDisparity.ptr<short>(y - c0);
             float *out = disparity.ptr<float>(y);
             for (int x = xStart; x < x1; ++x) {
-                const short v = in[x];
+                const short v = in[x - a];
                 out[x] = v >= lowest && v <= highest ? lowF + v / 16.0f : kInvalidDisparity;
             }
             if (!revalidate)
                 continue;
             for (int x = xStart; x < x1; ++x) {
-                const short v = in[x];
+                const short v = in[x - a];
                 const auto b = static_cast<std::size_t>(x / kBlock);
                 ++blockPixels[b];
                 lowHits[b] += lowOpen && v >= 0 && v < 16;
